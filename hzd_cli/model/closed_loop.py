@@ -61,7 +61,7 @@ class ClosedLoop:
                  controllers: list | None = None) -> None:
         self.system = system
         self.robot = system.robot
-        self.gait = gait
+        self.gait = system.gait_for(gait)
         self.epsilon = float(epsilon)
         self.controllers = controllers or [HumanInspiredController(d.name, d.actuation, epsilon, y1_gain)
                                            for d in system.domains]

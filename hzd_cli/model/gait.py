@@ -80,6 +80,15 @@ class Gait:
         return Gait(self.velocity_output, float(x[0]), self.outputs, dict(self.functions), params,
                     self.domain_outputs, self.tau_offset)
 
+    def with_domain_outputs(self, domain_outputs: list[tuple[str, ...]] | None) -> "Gait":
+        """A copy with per-domain output subsets (each a subset of ``outputs``)."""
+        for names in domain_outputs or []:
+            missing = [n for n in names if n not in self.outputs]
+            if missing:
+                raise KeyError(f"a domain controls output '{missing[0]}', which the gait does not define")
+        return Gait(self.velocity_output, self.v_hip, self.outputs, dict(self.functions), dict(self.params),
+                    domain_outputs, self.tau_offset)
+
     def with_tau_offset(self, offset: float | None) -> "Gait":
         """A copy with another tau offset."""
         return Gait(self.velocity_output, self.v_hip, self.outputs, dict(self.functions), dict(self.params),

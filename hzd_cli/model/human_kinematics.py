@@ -33,6 +33,8 @@ class HumanKinematics:
         for foot in ("stance_foot", "swing_foot"):
             if f"{foot}_pitch" in angles:
                 self._pitch[foot] = np.asarray(angles[f"{foot}_pitch"], dtype=float)
+        # no trunk markers in the shipped data: the trunk's reference is upright (Zhao Ex. 9's theta_tor = 0)
+        self._pitch["torso"] = np.zeros_like(sc)
         self._length = {"thigh": float(thigh), "shank": float(shank)}
         zero = np.zeros_like(sc)
         knee = (-shank * np.sin(sc), shank * np.cos(sc))

@@ -18,6 +18,10 @@ from hzd_cli.model.outputs import output
 from hzd_cli.model.walking_functions import WalkingFunction
 
 
+#: Range [rad or m] that weights a constant reference (the upright trunk of theta_tor).
+CONSTANT_REFERENCE_RANGE = 0.1
+
+
 @dataclass
 class HumanOutputs:
     """Sampled human outputs of one step.
@@ -42,7 +46,7 @@ class HumanOutputs:
             if output(name).velocity_modulating:
                 values = values - values[0]
             y[name] = values
-        weight = {n: 1.0 / float(np.ptp(v)) for n, v in y.items()}
+        weight = {n: 1.0 / max(float(np.ptp(v)), CONSTANT_REFERENCE_RANGE) for n, v in y.items()}
         return cls(t=np.asarray(subject.t, dtype=float), y=y, weight=weight)
 
     @property
@@ -65,5 +69,8 @@ class HumanOutputs:
         return 2.0 * self.weight[name] * (fn.gradient(self.t, params).T @ r)
 
     def correlation(self, name: str, fn: WalkingFunction, params: np.ndarray) -> float:
-        """Pearson correlation of the fitted function with the data (Ames Table 1 'Cor.')."""
+        """Pearson correlation of the fitted function with the data (Ames Table 1 'Cor.'); NaN for a
+        constant reference (the upright trunk), where it is undefined."""
+        if np.ptp(self.y[name]) == 0.0:
+            return float("nan")
         return float(np.corrcoef(fn.value(self.t, params), self.y[name])[0, 1])

@@ -108,6 +108,19 @@ class HybridSystem:
                                       f"'{sorted(missing)[0]}', which the next domain '{target.name}' does not hold",
                                       file=self.robot.description.path, name=f"hybrid.{self.variant}")
 
+    def gait_for(self, gait):
+        """The gait with the per-domain outputs the domains declare (``outputs:`` in the YAML)."""
+        if all(d.spec.outputs is None for d in self.domains):
+            return gait
+        subsets = [d.spec.outputs if d.spec.outputs is not None else gait.outputs for d in self.domains]
+        for domain, names in zip(self.domains, subsets):
+            missing = [n for n in names if n not in gait.outputs]
+            if missing:
+                raise RobotModelError(f"domain '{domain.name}' controls output '{missing[0]}', which the gait does "
+                                      f"not define", file=self.robot.description.path,
+                                      name=f"hybrid.{self.variant}.{domain.name}.outputs")
+        return gait.with_domain_outputs(subsets)
+
     def __len__(self) -> int:
         return len(self.domains)
 

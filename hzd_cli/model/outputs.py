@@ -133,12 +133,25 @@ COMBINATIONS: dict[str, tuple[str, str, str, str]] = {
 }
 
 
+#: Outputs a robot YAML declares (``outputs:``, linear in its joint coordinates, Zhao (25)); each
+#: evaluates through the kinematics' ``joint_output``, so two robots may share a name.
+DECLARED: dict[str, Output] = {}
+
+
+def declare_robot_outputs(names) -> None:
+    """Make a robot's declared outputs known by name (called when the robot is built)."""
+    for name in names:
+        DECLARED.setdefault(name, Output(name, name, "rad", "declared by the robot YAML: a linear combination of "
+                                         "joint coordinates (Zhao (25))", False,
+                                         lambda k, _n=name: k.joint_output(_n)))
+
+
 def output(name: str) -> Output:
     """Look up an output by name; KeyError lists the known names."""
-    try:
-        return OUTPUTS[name]
-    except KeyError:
-        raise KeyError(f"unknown output {name!r}; known outputs: {', '.join(OUTPUTS)}") from None
+    found = OUTPUTS.get(name) or DECLARED.get(name)
+    if found is None:
+        raise KeyError(f"unknown output {name!r}; known outputs: {', '.join([*OUTPUTS, *DECLARED])}")
+    return found
 
 
 def parse_output_selection(text: str) -> tuple[str, ...]:

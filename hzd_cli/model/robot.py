@@ -17,6 +17,7 @@ import numpy as np
 import pinocchio as pin
 
 from hzd_cli.errors import RobotModelError
+from hzd_cli.model.outputs import declare_robot_outputs
 from hzd_cli.model.robot_description import RobotDescription
 
 BASE_NAMES = {"x": "base_x", "z": "base_z", "pitch": "base_pitch"}
@@ -65,6 +66,10 @@ class Robot:
                           self.coordinate_index(sp.joints[1], f"springs.{sp.name}"), sp.stiffness, sp.damping)
                          for sp in description.springs]
         self.total_mass = float(sum(inertia.mass for inertia in self.model.inertias))
+        for name, coefficients in description.outputs.items():
+            for joint in coefficients:
+                self.coordinate_index(joint, f"outputs.{name}")
+        declare_robot_outputs(description.outputs)
 
     # -- construction helpers -------------------------------------------------
     def _frame(self, role: str, frame: str) -> int:

@@ -14,6 +14,7 @@ from typing import Any
 
 from hzd_cli.config.schema import load_yaml
 from hzd_cli.errors import ConfigError, RobotModelError
+from hzd_cli.model.outputs import OUTPUTS
 
 BASE_COORDINATES = ("x", "z", "pitch")
 #: Contact types and the world components each holds: x, z (force), pitch (moment).
@@ -96,6 +97,8 @@ class DomainSpec:
         guard: ('height', point role) or ('normal_force', contact role).
         impact: Contact roles established by the impact on the outgoing edge (empty: smooth).
         relabel: Whether the outgoing edge swaps stance and swing.
+        outputs: Position outputs this domain controls (Zhao (30): the rows of H_v it takes),
+            or None for all of the gait's.
     """
 
     name: str
@@ -104,6 +107,7 @@ class DomainSpec:
     guard: tuple[str, str]
     impact: tuple[str, ...]
     relabel: bool
+    outputs: tuple[str, ...] | None = None
 
 
 @dataclass
@@ -129,6 +133,7 @@ class RobotDescription:
     lock: list[str] = field(default_factory=list)
     springs: list[SpringSpec] = field(default_factory=list)
     closures: list[ClosureSpec] = field(default_factory=list)
+    outputs: dict[str, dict[str, float]] = field(default_factory=dict)
 
     @property
     def directory(self) -> Path:
@@ -136,7 +141,7 @@ class RobotDescription:
 
 
 TOP_KEYS = {"name", "description", "urdf", "base", "sides", "points", "segments", "feet", "lengths", "contacts",
-            "actuators", "relabel", "guard_seed", "hybrid", "lock", "springs", "closures"}
+            "actuators", "relabel", "guard_seed", "hybrid", "lock", "springs", "closures", "outputs"}
 
 
 def load_robot_description(path: Path | str) -> RobotDescription:
@@ -179,6 +184,7 @@ def load_robot_description(path: Path | str) -> RobotDescription:
     swap = [r.pair("relabel.swap", s) for s in relabel.get("swap", [])]
     negate = [r.sub(n) for n in relabel.get("negate", [])]
     seed = {r.sub(k): float(v) for k, v in r.mapping("guard_seed", (int, float), optional=True).items()}
+    joint_outputs = {k: _joint_output(r, k, v) for k, v in r.mapping("outputs", dict, optional=True).items()}
     hybrid = {name: [_domain(r, name, i, d, contacts, actuators, points) for i, d in enumerate(cycle)]
               for name, cycle in r.mapping("hybrid", list).items()}
     lock = [r.sub(j) for j in raw.get("lock", [])]
@@ -186,7 +192,18 @@ def load_robot_description(path: Path | str) -> RobotDescription:
     closures = [_closure(r, i, c) for i, c in enumerate(raw.get("closures", []))]
     return RobotDescription(p, r.get("name", str), str(raw.get("description", "")), r.get("urdf", dict), base, sides,
                             points, segments, feet, lengths, contacts, actuators, swap, negate, seed, hybrid, lock,
-                            springs, closures)
+                            springs, closures, joint_outputs)
+
+
+def _joint_output(r: _Reader, key: str, raw: dict[str, Any]) -> dict[str, float]:
+    """A linear output y = sum_j c_j q_j of joint coordinates (Zhao (25), e.g. ATRIAS Ex. 10)."""
+    if key in OUTPUTS:
+        raise RobotModelError(f"output '{key}' is a built-in output; give the robot's own output another name",
+                              file=r.path, name=f"outputs.{key}")
+    if not raw or not all(isinstance(v, (int, float)) for v in raw.values()):
+        raise RobotModelError("an output maps joint names to coefficients, {JOINT: c, ...}", file=r.path,
+                              name=f"outputs.{key}")
+    return {r.sub(j): float(c) for j, c in raw.items()}
 
 
 def _spring(r: _Reader, index: int, raw: Any) -> SpringSpec:
@@ -269,8 +286,12 @@ def _actuator(r: _Reader, key: str, raw: dict[str, Any], segments: dict[str, tup
 def _domain(r: _Reader, variant: str, index: int, raw: Any, contacts: dict[str, ContactSpec],
             actuators: dict[str, ActuatorSpec], points: dict[str, str]) -> DomainSpec:
     key = f"hybrid.{variant}[{index}]"
-    if not isinstance(raw, dict) or set(raw) - {"name", "contacts", "actuators", "guard", "reset"}:
-        raise RobotModelError("a domain has keys name, contacts, actuators, guard, reset", file=r.path, name=key)
+    if not isinstance(raw, dict) or set(raw) - {"name", "contacts", "actuators", "guard", "reset", "outputs"}:
+        raise RobotModelError("a domain has keys name, contacts, actuators, guard, reset (and may have outputs)",
+                              file=r.path, name=key)
+    outputs = raw.get("outputs")
+    if outputs is not None and not (isinstance(outputs, list) and all(isinstance(o, str) for o in outputs)):
+        raise RobotModelError("a domain's outputs are a list of output names", file=r.path, name=f"{key}.outputs")
     for k in ("name", "contacts", "actuators", "guard", "reset"):
         if k not in raw:
             raise RobotModelError(f"domain lacks '{k}'", file=r.path, name=key)
@@ -295,4 +316,4 @@ def _domain(r: _Reader, variant: str, index: int, raw: Any, contacts: dict[str, 
         if c not in contacts:
             raise RobotModelError(f"impact contact '{c}' is not defined under 'contacts'", file=r.path, name=key)
     return DomainSpec(str(raw["name"]), tuple(raw["contacts"]), tuple(raw["actuators"]), (kind, str(target)),
-                      impact, bool(reset.get("relabel", False)))
+                      impact, bool(reset.get("relabel", False)), None if outputs is None else tuple(outputs))

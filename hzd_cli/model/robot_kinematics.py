@@ -85,6 +85,16 @@ class RobotKinematics:
         return (Jet(float(com[0]), J[0].copy(), float(vcom[0]), float(acom[0])),
                 Jet(float(com[2]), J[2].copy(), float(vcom[2]), float(acom[2])))
 
+    def joint_output(self, name: str) -> Jet:
+        """A robot-declared linear output sum_j c_j q_j (Zhao (25)) as a jet [rad]."""
+        coefficients = self.robot.description.outputs.get(name)
+        if coefficients is None:
+            raise KeyError(f"robot '{self.robot.name}' declares no output '{name}'")
+        c = np.zeros(self.robot.nv)
+        for joint, weight in coefficients.items():
+            c[self.robot.coordinate_index(joint, f"outputs.{name}")] += weight
+        return Jet(float(c @ self.q), c, float(c @ self.v), 0.0)
+
     def length(self, segment: str) -> float:
         return self.robot.lengths[segment]
 

@@ -62,15 +62,18 @@ hybrid:                      # Zhao Fig. 3 / Ex. 3: v+ -> v^i -> v- -> (heel str
     - name: post_impact      # v+: stance heel and trailing (swing) toe down; 9 - 4 = 5 < 6: over-actuated
       contacts: [stance_heel, swing_toe]
       actuators: [stance_hip, swing_hip, stance_knee, swing_knee, stance_ankle, swing_ankle]
+      outputs: [theta_sa, theta_sk, theta_tor, theta_nsf]          # H_v+ = rows 1, 2, 5, 6 of H_v- (Ex. 9)
       guard: {height: stance_toe}                # the stance toe reaches the ground
       reset: {impact: [stance_toe_vertical]}     # minor impact (toe strike), no relabelling
     - name: intermediate     # v^i: stance foot flat (heel + toe); 9 - 3 = 6: fully actuated
       contacts: [stance_heel, stance_toe_vertical]
       actuators: [stance_hip, swing_hip, stance_knee, swing_knee, stance_ankle, swing_ankle]
+      outputs: [theta_sk, theta_nsk, theta_hip, theta_tor, theta_nsf]  # H_vi = rows 2-6
       guard: {normal_force: stance_heel}         # heel lift: its normal force crosses zero
       reset: {}                                  # smooth: identity
     - name: pre_impact       # v-: stance toe only; 9 - 2 = 7 > 6: under-actuated
       contacts: [stance_toe]
       actuators: [stance_hip, swing_hip, stance_knee, swing_knee, stance_ankle, swing_ankle]
+      outputs: [theta_sa, theta_sk, theta_nsk, theta_hip, theta_tor, theta_nsf]  # H_v-: all six
       guard: {height: swing_heel}                # heel strike
       reset: {impact: [swing_heel], relabel: true}
