@@ -34,6 +34,7 @@ from hzd_cli.model.phzd import PHZDConstraints
 from hzd_cli.model.phzd_optimization import OptimizationResult, PHZDProblem
 from hzd_cli.model.robot_library import RobotChoice
 from hzd_cli.stages.fit import FitResult, fit_subject
+from hzd_cli.stages.optimize_multi_domain import run_multi_domain
 
 #: Equality tolerance a solution must meet to be accepted (Theorem 1's (C1), (C2)).
 FEASIBILITY_TOL = 1e-8
@@ -53,7 +54,7 @@ class OptimizeConfig:
     outputs: str = setting("Y1", "Output combination Y1..Y6 (Jiang Table III; Y1 is Ames 2011's) or four names "
                            "(velocity-modulating first).")
     actuation: str = setting("full", "Domain cycle: 'full' (actuated ankle) or 'under' (no ankle torque, "
-                             "Ames Sect. 6).")
+                             "Ames Sect. 6); a robot with a single cycle (AMBER2, ATRIAS: 'multi_domain') uses it.")
     hzd: str = setting("partial", "Constraint (C2) for partial HZD or (C2') for full HZD (Ames Theorem 1 and "
                        "its remark).", choices=("partial", "full"))
     fit: Path | None = setting(None, "A 'fit' artifact to start from (default: fit the subject on the fly).",
@@ -66,6 +67,12 @@ class OptimizeConfig:
     starts: int = setting(3, "Starts of the multi-start search (the fit, then seeded perturbations of it).")
     seed: int = setting(0, "Seed of the perturbed starts (same seed, same result).")
     epsilon: float = setting(20.0, "Controller gain eps [1/s] stored with the gait for simulate and stability.")
+    velocity_output: str = setting("p_hip_lin", "Multi-domain cycles: the velocity-modulating output (Zhao (41)).")
+    sigma: float = setting(0.1, "Multi-domain: bound on the output-rate jump of a minor impact, Zhao (RC6) [rad/s].")
+    h_max: float = setting(0.02, "Multi-domain: peak of the swing-foot clearance quadratic, Zhao (RC9-10) [m].")
+    min_step_length: float = setting(0.25, "Multi-domain: MIN_steplength of Zhao (RC11) [m].")
+    max_iterations: int = setting(200, "Multi-domain: SLSQP iteration limit.")
+    workers: int = setting(2, "Multi-domain: processes for the difference Jacobians.")
     output: Path | None = setting(None, "Artifact to write [default: out/<subject>.<outputs>.optimize.h5].",
                                   short="-o", metavar="FILE")
 
@@ -162,7 +169,11 @@ def run_optimize(config: OptimizeConfig) -> OptimizeResult:
     combination = next((k for k, v in COMBINATIONS.items() if v == names), ",".join(names))
     subject = read_subject_csv(config.subject)
     choice = RobotChoice.resolve(config.robot, config.subject, config.params, config.placement)
-    system = HybridSystem(choice.build(), config.actuation)
+    robot = choice.build()
+    cycles = list(robot.description.hybrid)
+    system = HybridSystem(robot, cycles[0] if config.actuation not in cycles and len(cycles) == 1 else config.actuation)
+    if len(system) > 1:
+        return run_multi_domain(config, choice, system, subject)
     if len(system) != 1:
         raise ConfigError(f"the cycle '{config.actuation}' of robot '{config.robot}' has {len(system)} domains; "
                           "hzd optimize solves single-domain cycles (Ames Theorem 1)", key="actuation",

@@ -1,0 +1,176 @@
+"""What a multi-domain gait optimization returns, and the solver both of Zhao's use.
+
+Zhao's HIO problem (52) takes two forms: the human-data fit of Appendix A (AMBER2,
+:mod:`hzd_cli.model.human_inspired_optimization`) and the SLIP-inspired optimization (63)
+of Appendix B (ATRIAS, :mod:`hzd_cli.model.slip_inspired_optimization`). Both extend the
+parameters alpha to beta with a few numbers that fix a point of the zero dynamics
+surface (hip positions, pre-impact zero-dynamics state), impose named equality and
+inequality constraints and return a :class:`MultiDomainResult`, which the optimize stage
+writes and ``simulate`` / ``stability`` / ``export-trajectory`` read like any gait.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Protocol
+
+import numpy as np
+from scipy.optimize import minimize
+
+from hzd_cli.io.progress import progress
+from hzd_cli.model.gait import Gait
+
+
+@dataclass
+class MultiDomainResult:
+    """Outcome of a multi-domain optimization.
+
+    Attributes:
+        gait: alpha* (with its per-domain outputs and tau offset y_sa(theta+)).
+        x_minus: The designed state on the last domain's guard before the major impact (2 nv,).
+        extras: The parameters of beta beyond alpha, by name.
+        cost: The cost at beta* ((57) or (59)).
+        equalities: Constraint name -> |residual| at beta*.
+        inequalities: Constraint name -> margin at beta* (>= 0 where satisfied).
+        success: The solver converged and every constraint holds to tolerance.
+        message: Solver message.
+        iterations: Solver iterations; evaluations: constraint evaluations.
+        seconds: Wall-clock time [s].
+        curves: Named arrays for reports and figures (e.g. robot and reference outputs over the step).
+    """
+
+    gait: Gait
+    x_minus: np.ndarray
+    extras: dict[str, float]
+    cost: float
+    equalities: dict[str, float]
+    inequalities: dict[str, float]
+    success: bool
+    message: str
+    iterations: int
+    evaluations: int
+    seconds: float
+    curves: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def max_equality(self) -> float:
+        return max(self.equalities.values(), default=0.0)
+
+    @property
+    def worst_inequality(self) -> float:
+        """The smallest margin (negative: violated)."""
+        return min(self.inequalities.values(), default=0.0)
+
+    def violated(self, tolerance: float) -> dict[str, float]:
+        """Constraint name -> violation, for those violated by more than ``tolerance``."""
+        out = {k: v for k, v in self.equalities.items() if v > tolerance}
+        out.update({k: -v for k, v in self.inequalities.items() if v < -tolerance})
+        return out
+
+
+_WORKER_PROBLEM = None
+
+
+def _set_worker_problem(problem) -> None:
+    global _WORKER_PROBLEM
+    _WORKER_PROBLEM = problem
+
+
+def _constraint_column(args: tuple[np.ndarray, int, float]) -> np.ndarray:
+    x, k, h = args
+    xk = x.copy()
+    xk[k] += h
+    return np.concatenate([_WORKER_PROBLEM.equalities(xk), _WORKER_PROBLEM.inequalities(xk)])
+
+
+class DifferenceJacobians:
+    """Forward-difference Jacobians of a problem's equalities and inequalities, one sweep of
+    evaluations for both, spread over ``workers`` forked processes (each with a copy of the problem).
+
+    Args:
+        problem: Has ``equalities(x)`` and ``inequalities(x)``.
+        step: Relative step h = step max(1, |x_k|).
+        workers: Processes (1: in this process).
+    """
+
+    def __init__(self, problem, step: float, workers: int = 1) -> None:
+        self.problem, self.step, self.workers = problem, step, max(1, int(workers))
+        self._pool = None
+        self._last: tuple[bytes, np.ndarray, np.ndarray] | None = None
+
+    def __enter__(self) -> "DifferenceJacobians":
+        if self.workers > 1:
+            import multiprocessing
+            self._pool = multiprocessing.get_context("fork").Pool(self.workers, _set_worker_problem, (self.problem,))
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._pool is not None:
+            self._pool.terminate()
+            self._pool = None
+
+    def both(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        key = x.tobytes()
+        if self._last is not None and self._last[0] == key:
+            return self._last[1], self._last[2]
+        e0, i0 = self.problem.equalities(x), self.problem.inequalities(x)
+        f0 = np.concatenate([e0, i0])
+        steps = [self.step * max(1.0, abs(v)) for v in x]
+        tasks = [(x, k, h) for k, h in enumerate(steps)]
+        columns = (self._pool.map(_constraint_column, tasks) if self._pool is not None else
+                   [self._column(t) for t in tasks])
+        J = np.column_stack([(c - f0) / h for c, h in zip(columns, steps)])
+        self._last = (key, J[:e0.size], J[e0.size:])
+        return self._last[1], self._last[2]
+
+    def _column(self, args: tuple[np.ndarray, int, float]) -> np.ndarray:
+        x, k, h = args
+        xk = x.copy()
+        xk[k] += h
+        return np.concatenate([self.problem.equalities(xk), self.problem.inequalities(xk)])
+
+    def equality_jacobian(self, x: np.ndarray) -> np.ndarray:
+        return self.both(x)[0]
+
+    def inequality_jacobian(self, x: np.ndarray) -> np.ndarray:
+        return self.both(x)[1]
+
+
+class ConstrainedProblem(Protocol):
+    """What :func:`solve_slsqp` needs of a problem in beta."""
+
+    def cost(self, x: np.ndarray) -> float: ...
+
+    def equalities(self, x: np.ndarray) -> np.ndarray: ...
+
+    def inequalities(self, x: np.ndarray) -> np.ndarray: ...
+
+
+def solve_slsqp(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, max_iterations: int = 100,
+                cost_gradient: Callable[[np.ndarray], np.ndarray] | None = None, ftol: float = 1e-10,
+                jacobians: DifferenceJacobians | None = None, bounds: list[tuple[float, float]] | None = None):
+    """SLSQP on a problem in beta, reporting progress. The constraint Jacobians come from
+    ``jacobians`` where given, else from scipy's forward differences.
+
+    Returns scipy's OptimizeResult and the wall-clock time [s].
+    """
+    t0 = time.perf_counter()
+    count = [0]
+
+    def report(xk: np.ndarray) -> None:
+        count[0] += 1
+        eq, ineq = problem.equalities(xk), problem.inequalities(xk)
+        violation = max(float(np.max(np.abs(eq), initial=0.0)), float(-np.min(ineq, initial=0.0)))
+        progress(f"{label}: iteration {count[0]}, cost {problem.cost(xk):.5g}, constraint violation {violation:.2e}, "
+                 f"{time.perf_counter() - t0:.0f} s")
+
+    eq = {"type": "eq", "fun": problem.equalities}
+    ineq = {"type": "ineq", "fun": problem.inequalities}
+    if jacobians is not None:
+        eq["jac"], ineq["jac"] = jacobians.equality_jacobian, jacobians.inequality_jacobian
+    with np.errstate(all="ignore"):
+        sol = minimize(problem.cost, x0, jac=cost_gradient, method="SLSQP", callback=report, constraints=[eq, ineq],
+                       bounds=bounds,
+                       options={"maxiter": max_iterations, "ftol": ftol})
+    return sol, time.perf_counter() - t0

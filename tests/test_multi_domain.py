@@ -1,0 +1,160 @@
+"""Multi-domain gaits: per-domain outputs, robot-declared outputs, points on PZ_v (Zhao (43)),
+and the HIO constructions of Zhao Appendix A on AMBER2 (RC1-RC11), checked independently."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from click.testing import CliRunner
+
+from hzd_cli.cli.main import hzd
+from hzd_cli.errors import RobotModelError, SingularDecouplingError
+from hzd_cli.io.subject_csv import read_subject_csv
+from hzd_cli.model.closed_loop import ClosedLoop
+from hzd_cli.model.contact_dynamics import contact_constraints
+from hzd_cli.model.controller import output_state
+from hzd_cli.model.human_inspired_optimization import HIOProblem, HIOSettings
+from hzd_cli.model.human_outputs import HumanOutputs
+from hzd_cli.model.hybrid_system import HybridSystem
+from hzd_cli.model.outputs import output
+from hzd_cli.model.robot import Robot
+from hzd_cli.model.robot_description import load_robot_description
+from hzd_cli.model.robot_kinematics import RobotKinematics
+from hzd_cli.model.robot_library import ROBOTS_DIR, load_robot, urdf_text_of
+from hzd_cli.model.simulator import Simulator, Tolerances
+from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints
+from hzd_cli.stages.optimize_multi_domain import human_start
+
+SUBJECT = Path("data/subject1.csv")
+
+
+@lru_cache(maxsize=None)
+def amber2() -> HybridSystem:
+    return HybridSystem(load_robot("amber2"), "multi_domain")
+
+
+@lru_cache(maxsize=None)
+def start():
+    subject = read_subject_csv(SUBJECT)
+    names = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
+    gait, p0, share = human_start(amber2(), subject, names)
+    return subject, gait, p0, share, HumanOutputs.of_subject(subject, names)
+
+
+def test_domains_take_their_outputs_from_the_yaml():
+    _, gait, _, _, _ = start()
+    subsets = [gait.outputs_of(i) for i in range(3)]
+    assert subsets[0] == ("theta_sa", "theta_sk", "theta_tor", "theta_nsf")
+    assert set(subsets[1]) == {"theta_sk", "theta_nsk", "theta_hip", "theta_tor", "theta_nsf"}
+    assert len(subsets[2]) == 6
+    # y1 + 4 outputs for the 9 - 4 degrees of freedom of v+, y1 + 5 for the 6 of v^i, one per motor in v-
+    for domain, names in zip(amber2().domains, subsets):
+        free = amber2().robot.nv - domain.n_constraints
+        expected = len(domain.actuators) if domain.actuation == "under" else free - 1
+        assert len(names) == expected
+
+
+def test_a_domain_output_the_gait_lacks_names_the_cycle():
+    _, gait, _, _, _ = start()
+    partial = gait.__class__(gait.velocity_output, gait.v_hip, gait.outputs[:2], dict(gait.functions),
+                             {n: gait.params[n] for n in gait.outputs[:2]})
+    with pytest.raises(RobotModelError, match="domain 'post_impact' controls output 'theta_tor'"):
+        amber2().gait_for(partial)
+
+
+def _declared_robot(tmp_path: Path, outputs: dict) -> Robot:
+    raw = yaml.safe_load((ROBOTS_DIR / "amber2" / "robot.yaml").read_text())
+    raw["outputs"] = outputs
+    raw["urdf"] = {"file": str(ROBOTS_DIR / "amber2" / "amber2.urdf")}
+    path = tmp_path / "robot.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    desc = load_robot_description(path)
+    return Robot(desc, urdf_text_of(desc, None))
+
+
+def test_robot_declared_linear_output_is_c_q(tmp_path: Path):
+    robot = _declared_robot(tmp_path, {"leg_sum": {"{stance}_hip": 0.5, "{stance}_knee": 0.5}})
+    rng = np.random.default_rng(3)
+    q, v = rng.normal(size=robot.nq) * 0.3, rng.normal(size=robot.nv)
+    jet = output("leg_sum")(RobotKinematics(robot, q, v))
+    i, k = robot.coordinate_index("left_hip"), robot.coordinate_index("left_knee")
+    assert jet.value == pytest.approx(0.5 * (q[i] + q[k]))
+    assert jet.rate == pytest.approx(0.5 * (v[i] + v[k]))
+    assert jet.drift == 0.0 and np.count_nonzero(jet.J) == 2
+
+
+def test_declared_output_may_not_shadow_a_builtin(tmp_path: Path):
+    with pytest.raises(RobotModelError, match="built-in output") as error:
+        _declared_robot(tmp_path, {"theta_sk": {"{stance}_knee": 1.0}})
+    assert error.value.name == "outputs.theta_sk" and str(error.value.file).endswith("robot.yaml")
+    with pytest.raises(RobotModelError, match="no_such_joint") as error:
+        _declared_robot(tmp_path, {"odd": {"no_such_joint": 1.0}})
+    assert error.value.name == "outputs.odd"
+
+
+def test_point_on_the_intermediate_surface_meets_its_equations():
+    _, gait, p0, share, data = start()
+    points = SurfacePoints(amber2())
+    hip = p0 + gait.v_hip * share * data.duration
+    x = points.point(1, gait, p0, SurfaceConditions(hip=hip, speed=gait.v_hip), points.seed("stance_heel"))
+    robot = amber2().robot
+    n = robot.nq
+    kin = RobotKinematics(robot, x[:n], x[n:])
+    J, _, pos, _ = contact_constraints(kin, amber2().domains[1].contacts)
+    assert np.max(np.abs(pos)) < 1e-10                   # heel at the origin, toe on the ground
+    assert np.max(np.abs(J @ x[n:])) < 1e-10              # contacts at rest
+    state = output_state(kin, gait, gait.outputs_of(1), p0)
+    assert max(abs(y.value) for y in state.y2) < 1e-10    # y2 = 0 (Zhao (43), Psi)
+    assert max(abs(y.rate) for y in state.y2) < 1e-10     # d y2 = 0 (Phi)
+    assert state.velocity.value == pytest.approx(hip, abs=1e-10)
+    assert state.velocity.rate == pytest.approx(gait.v_hip, abs=1e-10)
+
+
+def test_point_with_too_few_conditions_names_the_domain():
+    _, gait, p0, _, _ = start()
+    points = SurfacePoints(amber2())
+    with pytest.raises(SingularDecouplingError, match="post_impact"):
+        points.point(0, gait, p0, SurfaceConditions(speed=gait.v_hip), points.seed("stance_heel"))
+
+
+def test_hio_constraints_agree_with_an_independent_evaluation():
+    """RC2/RC3 and the guard equality from an independent flow of v- and impact."""
+    _, gait, p0, share, data = start()
+    problem = HIOProblem(amber2(), data, gait, HIOSettings())
+    x0 = problem.start_vector(gait, p0, share, data.duration)
+    ev = problem.evaluate(x0)
+    assert ev is not None
+    names = " ".join(list(ev.equalities) + list(ev.inequalities))
+    for tag in ("RC1", "RC2", "RC3", "RC4", "RC5", "RC6", "RC7", "RC8", "RC9-10", "RC11"):
+        assert f"({tag})" in names
+    g = problem.gait(x0)
+    system, robot = amber2(), amber2().robot
+    n = robot.nq
+    points = SurfacePoints(system)
+    x_vi = points.point(1, g, p0, SurfaceConditions(hip=float(x0[-2]), speed=g.v_hip), points.seed("stance_heel"))
+    loop = ClosedLoop(system, g, problem.settings.epsilon)
+    assert ev.equalities["(RC1) heel normal force at the end of v^i [N]"][0] == pytest.approx(
+        loop.guard(1, x_vi, p0, None) / 100.0, rel=1e-8)
+    seg = Simulator(loop, Tolerances(1e-11, 1e-11)).flow(2, x_vi, 0.0, p0, 0, record=False, duration=float(x0[-1]))
+    x_minus = seg.x[-1]
+    assert np.max(np.abs(x_minus - ev.x_minus)) < 1e-6
+    q, v, _ = system.reset(2, x_minus[:n], x_minus[n:])
+    after = output_state(RobotKinematics(robot, q, v), g, g.outputs_of(0), p0)
+    assert np.allclose(ev.equalities["(RC2) y2 of v+ after the heel strike"], [y.value for y in after.y2], atol=1e-6)
+    assert np.allclose(ev.equalities["(RC3) d y2 of v+ after the heel strike"], [y.rate for y in after.y2],
+                       atol=1e-5)
+    assert ev.equalities["heel on the ground at the end of v- [m]"][0] == pytest.approx(
+        robot.point_position(x_minus[:n], "swing_heel")[1], abs=1e-7)
+
+
+def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Path):
+    out = tmp_path / "amber2.optimize.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "--robot", "amber2",
+                                      "--max-iterations", "1", "--workers", "1", "-o", str(out)])
+    assert result.exit_code != 0
+    assert "domain 'pre_impact'" in result.output and "RC" in result.output
+    assert not out.exists()
