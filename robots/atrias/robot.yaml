@@ -55,6 +55,11 @@ closures:                    # always active: the parallelograms and the gears
     coefficients: {"{swing}_thigh_rotor": 1.0, "{swing}_thigh_motor": -50.0}
   - name: "{swing}_shin_gear"
     coefficients: {"{swing}_shin_rotor": 1.0, "{swing}_shin_motor": -50.0}
+outputs:                     # Zhao Ex. 10, from the MOTOR angles (m1 = shin, m2 = thigh, README: Zhao's theta_1, theta_2)
+  theta_msl: {"{stance}_thigh_motor": 0.5, "{stance}_shin_motor": 0.5}    # virtual stance leg angle (m2s + m1s) / 2, rel. torso
+  theta_mnsl: {"{swing}_thigh_motor": 0.5, "{swing}_shin_motor": 0.5}     # virtual non-stance leg angle
+  theta_msk: {"{stance}_thigh_motor": 1.0, "{stance}_shin_motor": -1.0}   # stance knee m2s - m1s (leg length cos(knee / 2))
+  theta_mnsk: {"{swing}_thigh_motor": 1.0, "{swing}_shin_motor": -1.0}    # non-stance knee m2ns - m1ns
 relabel:
   swap:
     - ["{stance}_thigh", "{swing}_thigh"]
@@ -87,10 +92,12 @@ hybrid:                      # Zhao Ex. 4, Fig. 7: v+ (double support) -> v- (si
     - name: double_support   # 19 - 8 closures - 4 contact rows = 7 > 4 motors: under-actuated (springs)
       contacts: [stance_foot, swing_foot]
       actuators: [stance_thigh_motor, stance_shin_motor, swing_thigh_motor, swing_shin_motor]
+      outputs: [theta_msl, theta_mnsl, theta_msk, theta_mnsk]   # Zhao Ex. 10/12: the same H_v in both domains
       guard: {normal_force: swing_foot}     # the trailing foot lifts off
       reset: {}                             # smooth: identity
     - name: single_support   # 19 - 8 - 2 = 9 > 4: under-actuated
       contacts: [stance_foot]
       actuators: [stance_thigh_motor, stance_shin_motor, swing_thigh_motor, swing_shin_motor]
+      outputs: [theta_msl, theta_mnsl, theta_msk, theta_mnsk]
       guard: {height: swing_ankle}          # foot strike
       reset: {impact: [swing_foot], relabel: true}

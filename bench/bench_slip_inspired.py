@@ -1,0 +1,56 @@
+"""Benchmark of the SLIP-inspired optimization of ATRIAS (Zhao Appendix B).
+
+Prints the wall time of the optimization from the kinematic SLIP-like start, the numbers of
+parameters and constraints, the evaluations (one simulated step each) and the time per
+evaluation.
+
+    .venv/bin/python bench/bench_slip_inspired.py [--iterations N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from hzd_cli.model import slip_inspired_optimization as so
+from hzd_cli.model.hybrid_system import HybridSystem
+from hzd_cli.model.robot_library import load_robot
+from hzd_cli.stages.slip_gait import SlipConfig, run_slip
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--iterations", type=int, default=60)
+    args = parser.parse_args()
+    system = HybridSystem(load_robot("atrias"), "multi_domain")
+    slip = run_slip(SlipConfig(rate=100.0))
+    tr = slip.trajectory
+    reference = (tr.t, tr.x, tr.z)
+    start = so.kinematic_start(system, (tr.t, tr.x, tr.z, tr.liftoff_time), slip.gait.step_length)
+    problem = so.SlipInspiredProblem(system, reference, slip.gait.model.touchdown_angle, start[0], epsilon=100.0,
+                                     mu=0.8)
+    beta = problem.beta(*start)
+    t0 = time.perf_counter()
+    ev = problem._evaluate(beta)
+    per_eval = time.perf_counter() - t0
+    result = so.optimize_slip_inspired(system, reference, slip.gait.model.touchdown_angle, start,
+                                       max_iterations=args.iterations)
+    print("start: the kinematic SLIP-like start")
+    print(f"parameters: {beta.size}  equalities: {len(ev.eq_names)}  inequalities: {len(ev.ineq_names)}")
+    print(f"one evaluation (one simulated step + forces): {per_eval:.3f} s")
+    print(f"optimization: {result.seconds:.1f} s, {result.iterations} iterations, {result.evaluations} evaluations "
+          f"({result.seconds / max(result.evaluations, 1):.3f} s per evaluation)")
+    print(f"success {result.success}: {result.message}")
+    print(f"cost (59) {result.cost:.6g} m^2 over {tr.t.size} SLIP samples, max |eq| {result.max_equality:.2e}, "
+          f"worst margin {result.worst_inequality:.3g}")
+    print(f"v_hip {result.gait.v_hip:.4f} m/s, tau offset {result.gait.tau_offset:.4f} m, "
+          f"step time {result.curves['step_t'][-1]:.4f} s (SLIP {tr.step_time:.4f} s)")
+    print("max |eq| by group:", {g: f"{max(v for k, v in result.equalities.items() if k.startswith(g)):.1e}"
+                                 for g in ("SC1", "SC3", "SC4", "SC9", "periodic")})
+    _ = np.asarray(beta)
+
+
+if __name__ == "__main__":
+    main()
