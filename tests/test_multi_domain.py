@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 import yaml
 from click.testing import CliRunner
+from scipy.integrate import solve_ivp
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.errors import RobotModelError, SingularDecouplingError
@@ -25,8 +26,8 @@ from hzd_cli.model.robot import Robot
 from hzd_cli.model.robot_description import load_robot_description
 from hzd_cli.model.robot_kinematics import RobotKinematics
 from hzd_cli.model.robot_library import ROBOTS_DIR, load_robot, urdf_text_of
-from hzd_cli.model.simulator import Simulator, Tolerances
-from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints
+from hzd_cli.model.pivot_zero_dynamics import PivotZeroDynamics
+from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints, velocity_output_value
 from hzd_cli.stages.optimize_multi_domain import human_start
 
 SUBJECT = Path("data/subject1.csv")
@@ -121,8 +122,37 @@ def test_point_with_too_few_conditions_names_the_domain():
         points.point(0, gait, p0, SurfaceConditions(speed=gait.v_hip), points.seed("stance_heel"))
 
 
+def _flow_to_hip(loop: ClosedLoop, i: int, x0: np.ndarray, p0: float, hip_end: float) -> np.ndarray:
+    """Integrate domain i of the closed loop (DOP853, 1e-11) until y_sa reaches hip_end."""
+    robot, n = loop.robot, loop.robot.nq
+
+    def event(_t, x):
+        return velocity_output_value(robot, loop.gait, x[:n]) - hip_end
+
+    event.terminal = True
+    sol = solve_ivp(lambda _t, x: loop.evaluate(i, x, p0, None).xdot, (0.0, 2.0), x0, method="DOP853",
+                    rtol=1e-11, atol=1e-11, events=event)
+    return sol.y_events[0][0]
+
+
+def test_pivot_zero_dynamics_quadrature_equals_the_simulated_domain():
+    """v- in closed form (angular momentum about the toe, a quadrature in tau) against the ODE."""
+    _, gait, p0, share, data = start()
+    system = amber2()
+    n = system.robot.nq
+    points = SurfacePoints(system)
+    hip0 = p0 + gait.v_hip * share * data.duration
+    x_start = points.point(2, gait, p0, SurfaceConditions(hip=hip0, speed=gait.v_hip), points.seed("stance_toe"))
+    hip_end = p0 + gait.v_hip * 0.45
+    sweep = PivotZeroDynamics(system, 2).sweep(gait, p0, x_start[:n], 1.0, hip_end, np.linspace(0.0, 1.0, 5))
+    simulated = _flow_to_hip(ClosedLoop(system, gait, 20.0), 2, x_start, p0, hip_end)
+    assert np.max(np.abs(simulated[:n] - sweep.x_end[:n])) < 1e-9
+    assert np.max(np.abs(simulated[n:] - sweep.x_end[n:])) < 1e-8
+    assert 0.0 < sweep.zeta_min <= sweep.zeta_start
+
+
 def test_hio_constraints_agree_with_an_independent_evaluation():
-    """RC2/RC3 and the guard equality from an independent flow of v- and impact."""
+    """RC1, RC2/RC3 and the strike equality from an independent flow of v- and impact."""
     _, gait, p0, share, data = start()
     problem = HIOProblem(amber2(), data, gait, HIOSettings())
     x0 = problem.start_vector(gait, p0, share, data.duration)
@@ -135,26 +165,28 @@ def test_hio_constraints_agree_with_an_independent_evaluation():
     system, robot = amber2(), amber2().robot
     n = robot.nq
     points = SurfacePoints(system)
-    x_vi = points.point(1, g, p0, SurfaceConditions(hip=float(x0[-2]), speed=g.v_hip), points.seed("stance_heel"))
+    p_vi, p_minus = float(x0[-2]), float(x0[-1])
+    x_vi = points.point(1, g, p0, SurfaceConditions(hip=p_vi, speed=g.v_hip), points.seed("stance_heel"))
     loop = ClosedLoop(system, g, problem.settings.epsilon)
     assert ev.equalities["(RC1) heel normal force at the end of v^i [N]"][0] == pytest.approx(
         loop.guard(1, x_vi, p0, None) / 100.0, rel=1e-8)
-    seg = Simulator(loop, Tolerances(1e-11, 1e-11)).flow(2, x_vi, 0.0, p0, 0, record=False, duration=float(x0[-1]))
-    x_minus = seg.x[-1]
-    assert np.max(np.abs(x_minus - ev.x_minus)) < 1e-6
+    x_start = points.point(2, g, p0, SurfaceConditions(hip=p_vi, speed=g.v_hip), x_vi[:n])
+    x_minus = _flow_to_hip(loop, 2, x_start, p0, p_minus)
+    assert np.max(np.abs(x_minus[1:] - ev.x_minus[1:])) < 1e-7      # up to the frame's x origin
     q, v, _ = system.reset(2, x_minus[:n], x_minus[n:])
     after = output_state(RobotKinematics(robot, q, v), g, g.outputs_of(0), p0)
-    assert np.allclose(ev.equalities["(RC2) y2 of v+ after the heel strike"], [y.value for y in after.y2], atol=1e-6)
+    assert np.allclose(ev.equalities["(RC2) y2 of v+ after the heel strike"], [y.value for y in after.y2], atol=1e-7)
     assert np.allclose(ev.equalities["(RC3) d y2 of v+ after the heel strike"], [y.rate for y in after.y2],
-                       atol=1e-5)
-    assert ev.equalities["heel on the ground at the end of v- [m]"][0] == pytest.approx(
-        robot.point_position(x_minus[:n], "swing_heel")[1], abs=1e-7)
+                       atol=1e-6)
+    assert ev.equalities["heel on the ground at the strike [m]"][0] == pytest.approx(
+        robot.point_position(x_minus[:n], "swing_heel")[1], abs=1e-8)
 
 
 def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Path):
     out = tmp_path / "amber2.optimize.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "--robot", "amber2",
-                                      "--max-iterations", "1", "--workers", "1", "-o", str(out)])
+                                      "--max-iterations", "1", "--restore-evaluations", "2", "--workers", "1",
+                                      "-o", str(out)])
     assert result.exit_code != 0
     assert "domain 'pre_impact'" in result.output and "RC" in result.output
     assert not out.exists()

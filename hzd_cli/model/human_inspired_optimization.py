@@ -15,10 +15,12 @@ with the trailing toe where the impact put it, so alpha_phip^{v+} follows from t
 instead of being a parameter. With them:
 
 * (RC1) the heel's normal force vanishes at (v(beta_vi), v_dot(beta_vi)) = (Psi, Phi) of (43);
-* (56) the under-actuated domain v- is integrated from there (the closed loop restricted
-  to PZ_{v-}) for its duration T_{v-}, a parameter of beta, and the end phi(beta) is put on
-  the guard by the equality "heel on the ground" (with the heel above h_quad before):
-  the flow is then defined for every beta, which an event-terminated one is not;
+* (56) the under-actuated domain v- runs from there on its zero dynamics to the heel strike
+  phi(beta) at xi_1 = alpha_phip^{v-} (a third extra parameter), integrated in closed form
+  (:mod:`hzd_cli.model.pivot_zero_dynamics`: one unactuated degree of freedom about the
+  toe, so the angular momentum about it is a quadrature in tau); the equality "heel on the
+  ground" puts phi(beta) on the guard and the clearance keeps the heel up before it; the
+  domain must complete (L^2/2 stays positive);
   (RC2), (RC3): y2_{v+} and its rate vanish after the impact; (RC4): the heel descends;
 * (RC5) the outputs v^i adds to those of v+ vanish at the toe strike, (RC6) the minor
   impact changes the output rates of v^i by less than sigma, (RC7) the toe descends;
@@ -27,10 +29,25 @@ instead of being a parameter. With them:
   length at the strike at least a minimum; and the admissibility of every domain (normal
   forces and impulses compressive, the trailing toe lifts at the toe strike).
 
+Also imposed: at the heel lift the outputs v- adds to v^i (theta_sa) and their rates vanish,
+so that v- starts on PZ_{v-} (the transition is smooth, Zhao "without further constraints":
+that holds only then).
+
 The cost is Cost_HD of (57) with the per-output weights of Ames (11). The v+ and v^i
 points are on PZ with xi_2 = v_hip, the paper's assumption of a y1 row fast enough to
 settle within v+; the simulated closed loop does not assume it, and its fixed point is
 found by the stability stage.
+
+Solver: a trust-region least-squares restoration of the constraints nearest the start
+(:func:`~hzd_cli.model.multi_domain_gait.restore_feasibility`), then SLSQP on the cost,
+both with forward-difference Jacobians spread over worker processes.
+
+Status (measured on subject 1 from the ECWF fit, 2 cores): 46 parameters, 15 equality and
+259 inequality rows; one evaluation 40 ms, one Jacobian 1.1 s on 2 workers. NOT yet solved:
+after 150 restoration evaluations and 80 SLSQP iterations (224 s) the largest remaining
+violations are the heel-strike position (heel 6 cm above the ground at the strike), the
+tau offset (7.5 cm), theta_sa's rate at the heel lift (0.17 rad/s) and the swing clearance
+(5 cm below h_quad); RC1, RC3, RC5 and RC6 reach 2e-3..2e-2.
 """
 
 from __future__ import annotations
@@ -47,9 +64,10 @@ from hzd_cli.model.controller import output_state
 from hzd_cli.model.gait import Gait
 from hzd_cli.model.human_outputs import HumanOutputs
 from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.multi_domain_gait import DifferenceJacobians, MultiDomainResult, solve_slsqp
+from hzd_cli.model.multi_domain_gait import (DifferenceJacobians, MultiDomainResult, restore_feasibility,
+                                             solve_slsqp, violation)
 from hzd_cli.model.robot_kinematics import RobotKinematics
-from hzd_cli.model.simulator import Simulator, Tolerances
+from hzd_cli.model.pivot_zero_dynamics import PivotZeroDynamics
 from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints, velocity_output_value
 from hzd_cli.model.walking_functions import walking_function
 
@@ -62,9 +80,7 @@ INFEASIBLE_VALUE = 1.0
 #: Forward-difference step of the constraint Jacobians (relative to max(1, |beta_k|)).
 FD_STEP = 1e-6
 #: Half-widths of the box around the start (relative to |beta_k|, and absolute).
-BOX_RELATIVE, BOX_ABSOLUTE = 0.3, 0.05
-#: Integration of v- inside the optimization.
-OPT_TOLERANCES = Tolerances(rtol=1e-10, atol=1e-10, max_domain_time=2.0)
+BOX_RELATIVE, BOX_ABSOLUTE = 0.5, 0.1
 
 
 @dataclass(frozen=True)
@@ -121,7 +137,8 @@ class HIOProblem:
         self.robot = system.robot
         self.points = SurfacePoints(system)
         self.n_alpha = self.template.vector().size
-        self.extra_names = ("p0 = y_sa(theta+) [m]", "alpha_phip^vi [m]", "T_v- [s]")
+        self.extra_names = ("p0 = y_sa(theta+) [m]", "alpha_phip^vi [m]", "alpha_phip^v- [m]")
+        self.pivot = PivotZeroDynamics(system, 2)
         self.names = (template.velocity_output,) + template.outputs
         self._guesses: dict[str, np.ndarray] = {}
         self._cache: OrderedDict[bytes, HIOEvaluation | None] = OrderedDict()
@@ -137,7 +154,7 @@ class HIOProblem:
     def start_vector(self, start: Gait, p0: float, fraction_vi: float, duration: float) -> np.ndarray:
         """beta from a gait, the hip offset and the human share of the step before heel lift."""
         return np.concatenate([start.vector(), [p0, p0 + start.v_hip * fraction_vi * duration,
-                                                (1.0 - fraction_vi) * duration]])
+                                                p0 + start.v_hip * duration]])
 
     # -- cost (57) ------------------------------------------------------------
     def _functions(self, g: Gait):
@@ -176,14 +193,13 @@ class HIOProblem:
         return result
 
     def _point(self, name: str, i: int, gait: Gait, p0: float, cond: SurfaceConditions,
-               seed_contact: str) -> np.ndarray:
-        guess = self._guesses.get(name)
-        try:
-            x = self.points.point(i, gait, p0, cond, self.points.seed(seed_contact) if guess is None else guess)
-        except InfeasibleError:
-            if guess is None:
-                raise
-            x = self.points.point(i, gait, p0, cond, self.points.seed(seed_contact))
+               guess: np.ndarray | str) -> np.ndarray:
+        """A point of PZ_i by Newton from ``guess`` (a configuration on the branch wanted: the
+        neighbouring point of the step, so that e.g. the trailing knee keeps its sense), or,
+        for a contact name, from the last solution (else the seed with that contact at the origin)."""
+        if isinstance(guess, str):
+            guess = self._guesses.get(name, self.points.seed(guess))
+        x = self.points.point(i, gait, p0, cond, guess)
         self._guesses[name] = x[:self.robot.nq].copy()
         return x
 
@@ -197,12 +213,16 @@ class HIOProblem:
         # end of v^i: (Psi, Phi) of (43) at xi_1 = alpha_phip^vi, xi_2 = v_hip; (RC1)
         x_vi = self._point("vi", 1, gait, p0, SurfaceConditions(hip=p_vi, speed=gait.v_hip), inter.contacts[0])
         eq["(RC1) heel normal force at the end of v^i [N]"] = np.array([loop.guard(1, x_vi, p0, None) / 100.0])
-        # (56): v- integrated to the heel strike
-        sim = Simulator(loop, OPT_TOLERANCES)
-        seg = sim.flow(2, x_vi, 0.0, p0, 0, record=False, fractions=FRACTIONS[2], duration=float(x[-1]))
-        x_minus = seg.x[-1]
-        eq["heel on the ground at the end of v- [m]"] = np.array([self.robot.point_position(
-            x_minus[:n], pre.spec.guard[1])[1]])
+        eq["heel lift on PZ of v-: outputs v- adds to v^i, and their rates"] = self._added_outputs(
+            gait, p0, x_vi, 1, 2)
+        # (56): v- on its zero dynamics to the heel strike (closed form, one unactuated DOF)
+        x_lift = self._point("lift", 2, gait, p0, SurfaceConditions(hip=p_vi, speed=gait.v_hip), x_vi[:n])
+        sweep = self.pivot.sweep(gait, p0, x_lift[:n], 1.0, float(x[self.n_alpha + 2]), FRACTIONS[2])
+        x_minus = sweep.x_end
+        eq["heel on the ground at the strike [m]"] = np.array([self.robot.point_position(x_minus[:n],
+                                                                                        pre.spec.guard[1])[1]])
+        ineq["v- completes: smallest L^2/2 along it, relative"] = np.array([sweep.zeta_min / sweep.zeta_start
+                                                                            - MARGIN])
         q_plus, v_plus, impact = self.system.reset(2, x_minus[:n], x_minus[n:])
         x_plus = np.concatenate([q_plus, v_plus])
         after = output_state(RobotKinematics(self.robot, q_plus, v_plus), gait, gait.outputs_of(0), p0)
@@ -217,7 +237,7 @@ class HIOProblem:
         strike = kin_minus.point(pre.spec.guard[1])[0].value
         stance = kin_minus.point(self.robot.description.contacts[pre.contacts[0]].point)[0].value
         ineq["(RC11) step length - MIN_steplength [m]"] = np.array([strike - stance - s.min_step_length])
-        tau_end = (velocity_output_value(self.robot, gait, x_minus[:n]) - p0) / gait.v_hip
+        tau_end = sweep.tau_end
         ineq["tau at the strike <= max step time [s]"] = np.array([s.max_step_time - tau_end])
         # end of v+: PZ_{v+} on its guard, trailing toe where the impact put it
         trailing = post.contacts[1]
@@ -226,7 +246,7 @@ class HIOProblem:
         origin = RobotKinematics(self.robot, q_plus, v_plus).point(
             self.robot.description.contacts[post.contacts[0]].point)[0].value
         cond_plus = SurfaceConditions(speed=gait.v_hip, on_guard=True, contact_x=((trailing, toe_x - origin),))
-        x_p = self._point("plus", 0, gait, p0, cond_plus, post.contacts[0])
+        x_p = self._point("plus", 0, gait, p0, cond_plus, q_plus)
         kin_p = RobotKinematics(self.robot, x_p[:n], x_p[n:])
         hip_p = velocity_output_value(self.robot, gait, x_p[:n])
         hip_plus = velocity_output_value(self.robot, gait, q_plus)
@@ -234,11 +254,9 @@ class HIOProblem:
                                                                               - MARGIN])
         ineq["domain order: v+ lasts [m]"] = np.array([hip_p - hip_plus - MARGIN])
         ineq["domain order: v^i lasts [m]"] = np.array([p_vi - hip_p - MARGIN])
-        ineq["domain order: v- lasts [s]"] = np.array([x[-1] - 10 * MARGIN])
         # minor impact: (RC5), (RC6), its impulses, the trailing toe lifts
-        state_i = output_state(kin_p, gait, gait.outputs_of(1), p0)
-        added = [k for k, name in enumerate(gait.outputs_of(1)) if name not in gait.outputs_of(0)]
-        eq["(RC5) outputs of v^i not in v+ at the toe strike"] = np.array([state_i.y2[k].value for k in added])
+        added = self._added_outputs(gait, p0, x_p, 0, 1)
+        eq["(RC5) outputs of v^i not in v+ at the toe strike"] = added[:added.size // 2]    # positions only
         q_i, v_i, minor = self.system.reset(0, x_p[:n], x_p[n:])
         jump = output_state(RobotKinematics(self.robot, q_i, v_i), gait, gait.outputs_of(1), p0)
         rates = np.array([y.rate for y in jump.y2])
@@ -248,7 +266,8 @@ class HIOProblem:
         lift = RobotKinematics(self.robot, q_i, v_i).point(self.robot.description.contacts[trailing].point)[1].rate
         ineq["trailing toe lifts at the toe strike [m/s]"] = np.array([lift - MARGIN])
         # path constraints along the three domains
-        paths = self._paths(loop, gait, p0, (hip_plus, hip_p, p_vi), trailing, toe_x - origin, seg)
+        paths = self._paths(loop, gait, p0, (hip_plus, hip_p, p_vi), trailing, toe_x - origin, sweep.states,
+                            (q_plus, x_p[:n]))
         tau_lift, swing = (hip_p - p0) / gait.v_hip, []
         for i, states in paths:
             ineq.update(self._path_constraints(loop, i, states, p0))
@@ -257,17 +276,26 @@ class HIOProblem:
         ineq["(RC9-10) swing toe and heel above h_quad [m]"] = self._clearance(gait, swing, p0, tau_lift, tau_end)
         return HIOEvaluation(eq, ineq, x_minus, x_plus, tau_end)
 
-    def _paths(self, loop, gait, p0, hips, trailing, toe_x, seg) -> list[tuple[int, list[np.ndarray]]]:
-        """States along v+ and v^i on PZ (the reconstruction (43) at sampled xi_1) and along v- (integrated)."""
+    def _added_outputs(self, gait: Gait, p0: float, x: np.ndarray, before: int, after: int) -> np.ndarray:
+        """y2 and d y2 at x of the outputs domain ``after`` controls and domain ``before`` does not."""
+        n = self.robot.nq
+        state = output_state(RobotKinematics(self.robot, x[:n], x[n:]), gait, gait.outputs_of(after), p0)
+        added = [k for k, name in enumerate(gait.outputs_of(after)) if name not in gait.outputs_of(before)]
+        return np.array([state.y2[k].value for k in added] + [state.y2[k].rate for k in added])
+
+    def _paths(self, loop, gait, p0, hips, trailing, toe_x, pre, starts) -> list[tuple[int, list[np.ndarray]]]:
+        """States along v+ and v^i on PZ (the reconstruction (43) at sampled xi_1, each Newton started
+        from the previous point, the first from the domain's start) and along v- (its zero dynamics)."""
         hip_plus, hip_p, p_vi = hips
         out = []
         for i, (a, b), extra in ((0, (hip_plus, hip_p), ((trailing, toe_x),)), (1, (hip_p, p_vi), ())):
-            states = []
+            states, guess = [], starts[i]
             for f in FRACTIONS[i][1:-1]:
                 cond = SurfaceConditions(hip=a + f * (b - a), speed=gait.v_hip, contact_x=extra)
-                states.append(self._point(f"path{i}_{f:.3f}", i, gait, p0, cond, loop.system.domains[i].contacts[0]))
+                states.append(self._point(f"path{i}_{f:.3f}", i, gait, p0, cond, guess))
+                guess = states[-1][:self.robot.nq]
             out.append((i, states))
-        out.append((2, list(seg.x[:-1])))
+        out.append((2, list(pre[:-1])))
         return out
 
     def _path_constraints(self, loop: ClosedLoop, i: int, states: list[np.ndarray], p0: float) -> dict[str, np.ndarray]:
@@ -338,24 +366,32 @@ class HIOProblem:
                 {k: float(np.min(v)) for k, v in ev.inequalities.items() if v.size})
 
     # -- solve ------------------------------------------------------------------
-    def solve(self, x0: np.ndarray, *, max_iterations: int = 100, tolerance: float = 1e-6,
-              workers: int = 1) -> MultiDomainResult:
-        """SLSQP from beta_0 (difference Jacobians on ``workers`` processes); a start where the
-        construction fails is an error naming the domain."""
+    def solve(self, x0: np.ndarray, *, max_iterations: int = 100, tolerance: float = 1e-6, workers: int = 1,
+              restore_evaluations: int = 60) -> MultiDomainResult:
+        """Phase one (:func:`restore_feasibility`, the constraints nearest the start), then SLSQP on
+        the cost (57) from there; difference Jacobians on ``workers`` processes. The result is the
+        SLSQP point if feasible, else the restored one if feasible, else the less violated. A start
+        where the construction fails is an error naming the domain."""
         if self.evaluate(x0) is None:
             raise InfeasibleError("the HIO construction fails at the start: no point of the zero dynamics surface "
                                   "or the under-actuated domain does not reach its guard",
                                   domain=self.domain_names[-1], hint="check the robot's guard_seed and the fit")
         self.equalities(x0)
+        bounds = self.bounds(x0)
         with DifferenceJacobians(self, FD_STEP, workers) as jacobians:
-            sol, seconds = solve_slsqp(self, x0, label="optimize (HIO)", max_iterations=max_iterations,
-                                       cost_gradient=self.cost_gradient, jacobians=jacobians,
-                                       bounds=self.bounds(x0))
-        x = sol.x if self.evaluate(sol.x) is not None else x0
+            phase1, t1 = restore_feasibility(self, x0, jacobians, label="optimize (HIO)", bounds=bounds,
+                                             max_evaluations=restore_evaluations)
+            x1 = phase1.x if self.evaluate(phase1.x) is not None else x0
+            sol, t2 = solve_slsqp(self, x1, label="optimize (HIO)", max_iterations=max_iterations,
+                                  cost_gradient=self.cost_gradient, jacobians=jacobians, bounds=bounds)
+        x2 = sol.x if self.evaluate(sol.x) is not None else x1
+        feasible = [x for x in (x2, x1) if violation(self, x) <= tolerance]
+        x = feasible[0] if feasible else min((x2, x1), key=lambda z: violation(self, z))
         eqs, ineqs = self.named(x)
         ev = self.evaluate(x)
+        message = f"restoration: {phase1.message}; SLSQP: {sol.message}" + ("" if x is x2 else " (kept the restored "
+                                                                                              "point)")
         result = MultiDomainResult(self.gait(x), ev.x_minus, dict(zip(self.extra_names, map(float, x[self.n_alpha:]))),
-                                   self.cost(x), eqs, ineqs, False, str(sol.message), int(sol.nit), self.evaluations,
-                                   seconds)
-        result.success = bool(sol.success) and not result.violated(tolerance)
+                                   self.cost(x), eqs, ineqs, False, message, int(sol.nit), self.evaluations, t1 + t2)
+        result.success = bool(feasible) and not result.violated(tolerance)
         return result

@@ -147,6 +147,44 @@ class ConstrainedProblem(Protocol):
     def inequalities(self, x: np.ndarray) -> np.ndarray: ...
 
 
+def violation(problem: ConstrainedProblem, x: np.ndarray) -> float:
+    """Largest equality residual or inequality violation at x."""
+    eq, ineq = problem.equalities(x), problem.inequalities(x)
+    return max(float(np.max(np.abs(eq), initial=0.0)), float(-np.min(ineq, initial=0.0)))
+
+
+def restore_feasibility(problem: ConstrainedProblem, x0: np.ndarray, jacobians: DifferenceJacobians, *,
+                        label: str, bounds: list[tuple[float, float]] | None = None, max_evaluations: int = 60,
+                        anchor: float = 1e-6):
+    """Phase one: a trust-region least-squares solve of the constraints alone.
+
+    Minimizes |eq(x)|^2 + |min(0, ineq(x))|^2 + anchor |(x - x0) / s|^2 (s = max(|x0|, 0.1)):
+    the point nearest the start (the human fit) that meets the constraints. SLSQP's full
+    steps from an infeasible start leave the region where the robot walks at all; a trust
+    region shrinks instead. Returns scipy's OptimizeResult and the wall-clock time [s].
+    """
+    from scipy.optimize import least_squares
+    t0 = time.perf_counter()
+    scale = np.maximum(np.abs(x0), 0.1)
+    weight = np.sqrt(anchor) / scale
+
+    def residual(x: np.ndarray) -> np.ndarray:
+        return np.concatenate([problem.equalities(x), np.minimum(problem.inequalities(x), 0.0), weight * (x - x0)])
+
+    def jacobian(x: np.ndarray) -> np.ndarray:
+        Je, Ji = jacobians.both(x)
+        active = (problem.inequalities(x) < 0.0)[:, None]
+        progress(f"{label}: restoring feasibility, constraint violation {violation(problem, x):.2e}, "
+                 f"{time.perf_counter() - t0:.0f} s")
+        return np.vstack([Je, Ji * active, np.diag(weight)])
+
+    lower, upper = (np.array(b) for b in zip(*bounds)) if bounds else (-np.inf, np.inf)
+    with np.errstate(all="ignore"):
+        sol = least_squares(residual, x0, jac=jacobian, bounds=(lower, upper), method="trf",
+                            max_nfev=max_evaluations, xtol=1e-12, ftol=1e-14, gtol=1e-14)
+    return sol, time.perf_counter() - t0
+
+
 def solve_slsqp(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, max_iterations: int = 100,
                 cost_gradient: Callable[[np.ndarray], np.ndarray] | None = None, ftol: float = 1e-10,
                 jacobians: DifferenceJacobians | None = None, bounds: list[tuple[float, float]] | None = None):

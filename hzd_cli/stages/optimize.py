@@ -72,6 +72,8 @@ class OptimizeConfig:
     h_max: float = setting(0.02, "Multi-domain: peak of the swing-foot clearance quadratic, Zhao (RC9-10) [m].")
     min_step_length: float = setting(0.25, "Multi-domain: MIN_steplength of Zhao (RC11) [m].")
     max_iterations: int = setting(200, "Multi-domain: SLSQP iteration limit.")
+    restore_evaluations: int = setting(150, "Multi-domain: evaluation limit of the feasibility restoration that "
+                                       "precedes SLSQP.")
     workers: int = setting(2, "Multi-domain: processes for the difference Jacobians.")
     output: Path | None = setting(None, "Artifact to write [default: out/<subject>.<outputs>.optimize.h5].",
                                   short="-o", metavar="FILE")

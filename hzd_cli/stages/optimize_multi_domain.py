@@ -132,7 +132,8 @@ def run_multi_domain(config, choice: RobotChoice, system: HybridSystem, subject:
                            max_step_time=config.max_step_time or 2.0 * data.duration, epsilon=config.epsilon)
     problem = HIOProblem(system, data, start, settings)
     result = problem.solve(problem.start_vector(start, p0, share, data.duration),
-                           max_iterations=config.max_iterations, tolerance=MULTI_DOMAIN_TOL, workers=config.workers)
+                           max_iterations=config.max_iterations, tolerance=MULTI_DOMAIN_TOL, workers=config.workers,
+                           restore_evaluations=config.restore_evaluations)
     if not result.success:
         violated = result.violated(MULTI_DOMAIN_TOL)
         listing = "; ".join(f"{k} (by {v:.3g})" for k, v in sorted(violated.items(), key=lambda kv: -kv[1])[:4])
