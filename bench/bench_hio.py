@@ -1,7 +1,7 @@
 """Cost of AMBER2's HIO problem (Zhao Appendix A): one evaluation, one Jacobian, a solve.
 
-From the shipped default start (the ECWF fit of data/subject1.csv with the human hip offset
-and heel-lift share) this prints the numbers of parameters and constraints, the time of one
+From the shipped default start (the ECWF fit of data/subject11.csv, the subject whose leg
+length equals AMBER2's, with the human hip offset and the heel-lift and foot-flat shares) this prints the numbers of parameters and constraints, the time of one
 evaluation of every constraint (points of PZ in v+ and v^i, the closed-form zero dynamics of
 v-, both impacts, the path samples), of one forward-difference Jacobian with 1 and 2 worker
 processes (and their ratio), and, with ``--solve``, of the full solve (restoration + SLSQP)
@@ -32,12 +32,12 @@ def main() -> None:
     parser.add_argument("--solve", action="store_true", help="also time the whole solve")
     parser.add_argument("--iterations", type=int, default=80)
     args = parser.parse_args()
-    subject = read_subject_csv(Path("data/subject1.csv"))
+    subject = read_subject_csv(Path("data/subject11.csv"))
     system = HybridSystem(load_robot("amber2"), "multi_domain")
-    gait, p0, share = human_start(system, subject, NAMES)
+    gait, p0, shares = human_start(system, subject, NAMES)
     data = HumanOutputs.of_subject(subject, NAMES)
     problem = HIOProblem(system, data, gait, HIOSettings())
-    x0 = problem.start_vector(gait, p0, share, data.duration)
+    x0 = problem.start_vector(gait, p0, shares[0], data.duration, shares[1])
     eq, ineq = problem.equalities(x0), problem.inequalities(x0)
     print(f"parameters: {x0.size}  equalities: {eq.size}  inequalities: {ineq.size}")
     times = []

@@ -42,8 +42,8 @@ def amber2() -> HybridSystem:
 def start():
     subject = read_subject_csv(SUBJECT)
     names = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
-    gait, p0, share = human_start(amber2(), subject, names)
-    return subject, gait, p0, share, HumanOutputs.of_subject(subject, names)
+    gait, p0, shares = human_start(amber2(), subject, names)
+    return subject, gait, p0, shares, HumanOutputs.of_subject(subject, names)
 
 
 def test_domains_take_their_outputs_from_the_yaml():
@@ -98,9 +98,9 @@ def test_declared_output_may_not_shadow_a_builtin(tmp_path: Path):
 
 
 def test_point_on_the_intermediate_surface_meets_its_equations():
-    _, gait, p0, share, data = start()
+    _, gait, p0, shares, data = start()
     points = SurfacePoints(amber2())
-    hip = p0 + gait.v_hip * share * data.duration
+    hip = p0 + gait.v_hip * shares[0] * data.duration
     x = points.point(1, gait, p0, SurfaceConditions(hip=hip, speed=gait.v_hip), points.seed("stance_heel"))
     robot = amber2().robot
     n = robot.nq
@@ -137,11 +137,11 @@ def _flow_to_hip(loop: ClosedLoop, i: int, x0: np.ndarray, p0: float, hip_end: f
 
 def test_pivot_zero_dynamics_quadrature_equals_the_simulated_domain():
     """v- in closed form (angular momentum about the toe, a quadrature in tau) against the ODE."""
-    _, gait, p0, share, data = start()
+    _, gait, p0, shares, data = start()
     system = amber2()
     n = system.robot.nq
     points = SurfacePoints(system)
-    hip0 = p0 + gait.v_hip * share * data.duration
+    hip0 = p0 + gait.v_hip * shares[0] * data.duration
     x_start = points.point(2, gait, p0, SurfaceConditions(hip=hip0, speed=gait.v_hip), points.seed("stance_toe"))
     hip_end = p0 + gait.v_hip * 0.45
     sweep = PivotZeroDynamics(system, 2).sweep(gait, p0, x_start[:n], 1.0, hip_end, np.linspace(0.0, 1.0, 5))
@@ -153,9 +153,9 @@ def test_pivot_zero_dynamics_quadrature_equals_the_simulated_domain():
 
 def test_hio_constraints_agree_with_an_independent_evaluation():
     """RC1, RC2/RC3 and the strike equality from an independent flow of v- and impact."""
-    _, gait, p0, share, data = start()
+    _, gait, p0, shares, data = start()
     problem = HIOProblem(amber2(), data, gait, HIOSettings())
-    x0 = problem.start_vector(gait, p0, share, data.duration)
+    x0 = problem.start_vector(gait, p0, shares[0], data.duration, shares[1])
     ev = problem.evaluate(x0)
     assert ev is not None
     names = " ".join(list(ev.equalities) + list(ev.inequalities))
@@ -165,7 +165,7 @@ def test_hio_constraints_agree_with_an_independent_evaluation():
     system, robot = amber2(), amber2().robot
     n = robot.nq
     points = SurfacePoints(system)
-    p_vi, p_minus = float(x0[-2]), float(x0[-1])
+    p_vi, p_minus = float(x0[-3]), float(x0[-2])
     x_vi = points.point(1, g, p0, SurfaceConditions(hip=p_vi, speed=g.v_hip), points.seed("stance_heel"))
     loop = ClosedLoop(system, g, problem.settings.epsilon)
     assert ev.equalities["(RC1) heel normal force at the end of v^i [N]"][0] == pytest.approx(

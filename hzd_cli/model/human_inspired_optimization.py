@@ -10,9 +10,10 @@ alpha serves the whole step; beta extends it by
   tied to it by the equality "tau offset";
 * alpha_phip^{v^i} = xi_1 at the end of v^i (Appendix A).
 
-The point at the end of v+ is the one of PZ_{v+} on its guard (stance toe height zero)
-with the trailing toe where the impact put it, so alpha_phip^{v+} follows from the guard
-instead of being a parameter. With them:
+* alpha_phip^{v+} = xi_1 at the end of v+ (Appendix A), whose point of PZ_{v+} (trailing toe
+  where the impact put it) the equality "stance toe on the ground" puts on the guard.
+
+With them:
 
 * (RC1) the heel's normal force vanishes at (v(beta_vi), v_dot(beta_vi)) = (Psi, Phi) of (43);
 * (56) the under-actuated domain v- runs from there on its zero dynamics to the heel strike
@@ -42,12 +43,15 @@ Solver: a trust-region least-squares restoration of the constraints nearest the 
 (:func:`~hzd_cli.model.multi_domain_gait.restore_feasibility`), then SLSQP on the cost,
 both with forward-difference Jacobians spread over worker processes.
 
-Status (measured on subject 1 from the ECWF fit, 2 cores): 46 parameters, 15 equality and
-259 inequality rows; one evaluation 40 ms, one Jacobian 1.1 s on 2 workers. NOT yet solved:
-after 150 restoration evaluations and 80 SLSQP iterations (224 s) the largest remaining
-violations are the heel-strike position (heel 6 cm above the ground at the strike), the
-tau offset (7.5 cm), theta_sa's rate at the heel lift (0.17 rad/s) and the swing clearance
-(5 cm below h_quad); RC1, RC3, RC5 and RC6 reach 2e-3..2e-2.
+Status (measured, 2 cores): 47 parameters, 16 equality and 259 inequality rows; one
+evaluation 40 ms, one Jacobian 1.1 s on 2 workers. NOT yet solved. From the ECWF fit of
+subject11 (the subject whose thigh + shank, 0.835 m, equal AMBER2's) the restoration stops
+after 20 Jacobians (trust region collapsed) and 80 SLSQP iterations do not improve it (120 s
+in all); left: RC3 0.90 rad/s, RC5 0.29 rad (the trailing leg is at full reach when the
+stance toe strikes, where the v+ point's Newton also starts to fail), theta_sa's rate at the
+heel lift 0.26 rad/s, the trailing toe pulled by the heel-strike impulse (-0.82 N s; Zhao's
+RC set does not require it), RC2 0.12 rad. Without the admissibility rows Zhao does not
+impose, RC5 still stalls at 0.29 rad.
 """
 
 from __future__ import annotations
@@ -137,7 +141,7 @@ class HIOProblem:
         self.robot = system.robot
         self.points = SurfacePoints(system)
         self.n_alpha = self.template.vector().size
-        self.extra_names = ("p0 = y_sa(theta+) [m]", "alpha_phip^vi [m]", "alpha_phip^v- [m]")
+        self.extra_names = ("p0 = y_sa(theta+) [m]", "alpha_phip^vi [m]", "alpha_phip^v- [m]", "alpha_phip^v+ [m]")
         self.pivot = PivotZeroDynamics(system, 2)
         self.names = (template.velocity_output,) + template.outputs
         self._guesses: dict[str, np.ndarray] = {}
@@ -151,10 +155,12 @@ class HIOProblem:
     def gait(self, x: np.ndarray) -> Gait:
         return self.template.with_vector(x[:self.n_alpha]).with_tau_offset(float(x[self.n_alpha]))
 
-    def start_vector(self, start: Gait, p0: float, fraction_vi: float, duration: float) -> np.ndarray:
-        """beta from a gait, the hip offset and the human share of the step before heel lift."""
+    def start_vector(self, start: Gait, p0: float, fraction_vi: float, duration: float,
+                     fraction_plus: float) -> np.ndarray:
+        """beta from a gait, the hip offset and the human shares of the step before heel lift and foot flat."""
         return np.concatenate([start.vector(), [p0, p0 + start.v_hip * fraction_vi * duration,
-                                                p0 + start.v_hip * duration]])
+                                                p0 + start.v_hip * duration,
+                                                p0 + start.v_hip * fraction_plus * duration]])
 
     # -- cost (57) ------------------------------------------------------------
     def _functions(self, g: Gait):
@@ -245,8 +251,11 @@ class HIOProblem:
             self.robot.description.contacts[trailing].point)[0].value
         origin = RobotKinematics(self.robot, q_plus, v_plus).point(
             self.robot.description.contacts[post.contacts[0]].point)[0].value
-        cond_plus = SurfaceConditions(speed=gait.v_hip, on_guard=True, contact_x=((trailing, toe_x - origin),))
+        cond_plus = SurfaceConditions(hip=float(x[self.n_alpha + 3]), speed=gait.v_hip,
+                                      contact_x=((trailing, toe_x - origin),))
         x_p = self._point("plus", 0, gait, p0, cond_plus, q_plus)
+        eq["stance toe on the ground at the toe strike [m]"] = np.array([self.robot.point_position(
+            x_p[:n], post.spec.guard[1])[1]])
         kin_p = RobotKinematics(self.robot, x_p[:n], x_p[n:])
         hip_p = velocity_output_value(self.robot, gait, x_p[:n])
         hip_plus = velocity_output_value(self.robot, gait, q_plus)

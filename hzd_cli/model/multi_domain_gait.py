@@ -180,7 +180,7 @@ def restore_feasibility(problem: ConstrainedProblem, x0: np.ndarray, jacobians: 
 
     lower, upper = (np.array(b) for b in zip(*bounds)) if bounds else (-np.inf, np.inf)
     with np.errstate(all="ignore"):
-        sol = least_squares(residual, x0, jac=jacobian, bounds=(lower, upper), method="trf",
+        sol = least_squares(residual, x0, jac=jacobian, bounds=(lower, upper), method="trf", x_scale="jac",
                             max_nfev=max_evaluations, xtol=1e-12, ftol=1e-14, gtol=1e-14)
     return sol, time.perf_counter() - t0
 

@@ -98,16 +98,19 @@ class MultiDomainOptimizeResult:
                 h5.create_dataset(f"curves/{key}", data=value)
 
 
-def human_start(system: HybridSystem, subject: Subject, names: tuple[str, ...]) -> tuple[Gait, float, float]:
-    """The ECWF fit (26) of the outputs as a gait, the human hip offset p0 [m] and heel-lift share."""
+def human_start(system: HybridSystem, subject: Subject,
+                names: tuple[str, ...]) -> tuple[Gait, float, tuple[float, float]]:
+    """The ECWF fit (26) of the outputs as a gait, the human hip offset p0 [m] and the shares of the
+    step at heel lift and at foot flat (the ends of v^i and v+)."""
     fit = fit_subject(subject, names, "ecwf")
     params = fit.params()
     gait = Gait(names[0], float(params[names[0]][0]), names[1:], {n: "ecwf" for n in names[1:]},
                 {n: params[n] for n in names[1:]})
     p0 = float(np.asarray(output(names[0])(HumanKinematics.of_subject(subject)))[0])
     events = (subject.metadata or {}).get("events", {})
-    share = float(events.get("stance_heel_lift", {}).get("mean_fraction", 0.5))
-    return system.gait_for(gait), p0, share
+    shares = (float(events.get("stance_heel_lift", {}).get("mean_fraction", 0.5)),
+              float(events.get("stance_foot_flat", {}).get("mean_fraction", 0.15)))
+    return system.gait_for(gait), p0, shares
 
 
 def correlations_of(data: HumanOutputs, gait: Gait) -> dict[str, float]:
@@ -126,12 +129,12 @@ def run_multi_domain(config, choice: RobotChoice, system: HybridSystem, subject:
     if len(names) < 2:
         raise ConfigError(f"the domains of cycle '{system.variant}' declare no outputs", key="actuation",
                           hint="list each domain's outputs in the robot YAML (docs/robots.md)")
-    start, p0, share = human_start(system, subject, names)
+    start, p0, shares = human_start(system, subject, names)
     data = HumanOutputs.of_subject(subject, names)
     settings = HIOSettings(sigma=config.sigma, h_max=config.h_max, min_step_length=config.min_step_length,
                            max_step_time=config.max_step_time or 2.0 * data.duration, epsilon=config.epsilon)
     problem = HIOProblem(system, data, start, settings)
-    result = problem.solve(problem.start_vector(start, p0, share, data.duration),
+    result = problem.solve(problem.start_vector(start, p0, shares[0], data.duration, shares[1]),
                            max_iterations=config.max_iterations, tolerance=MULTI_DOMAIN_TOL, workers=config.workers,
                            restore_evaluations=config.restore_evaluations)
     if not result.success:
