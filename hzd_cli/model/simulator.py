@@ -106,15 +106,8 @@ class Simulator:
         self.unilateral = unilateral
         self._violations: list[SimulationError] = []
 
-    def flow(self, i: int, x0: np.ndarray, t0: float, tau_start: float, step: int, record: bool = True,
-             fractions: np.ndarray | None = None, duration: float | None = None) -> Segment:
-        """Integrate domain i from x0 until its guard; returns the segment (last state on the guard).
-
-        ``fractions``: sample at these fractions of the domain's duration (in [0, 1]) instead of
-        at ``samples_per_second`` (a fixed count, as optimization constraints need).
-        ``duration``: integrate for exactly this time [s] and ignore the guard (a shooting
-        segment whose end the caller puts on the guard by a constraint).
-        """
+    def flow(self, i: int, x0: np.ndarray, t0: float, tau_start: float, step: int, record: bool = True) -> Segment:
+        """Integrate domain i from x0 until its guard; returns the segment (last state on the guard)."""
         loop = self.loop
         n = loop.n
         kin0 = RobotKinematics(loop.robot, x0[:n], x0[n:])
@@ -132,26 +125,20 @@ class Simulator:
             return loop.guard(i, x, tau_start, anchor)
 
         guard.terminal, guard.direction = True, -1.0
-        span = self.tol.max_domain_time if duration is None else float(duration)
-        sol = solve_ivp(rhs, (t0, t0 + span), x0, method="DOP853", rtol=self.tol.rtol, atol=self.tol.atol,
-                        events=None if duration is not None else guard, dense_output=record or fractions is not None)
+        sol = solve_ivp(rhs, (t0, t0 + self.tol.max_domain_time), x0, method="DOP853", rtol=self.tol.rtol,
+                        atol=self.tol.atol, events=guard, dense_output=record)
         domain = loop.system.domains[i]
         if sol.status == -1:
             raise SimulationError(f"integration failed ({sol.message})", step=step, time=float(sol.t[-1]),
                                   domain=domain.name, reason="integration")
-        if duration is not None:
-            sol.t_events, sol.y_events = [np.array([sol.t[-1]])], [sol.y[:, -1:].T]
-        elif sol.status != 1 or len(sol.t_events[0]) == 0:
+        if sol.status != 1 or len(sol.t_events[0]) == 0:
             raise SimulationError(f"the guard ({domain.spec.guard[0]} of {domain.spec.guard[1]}) was not reached "
                                   f"within {self.tol.max_domain_time} s", step=step, time=float(sol.t[-1]),
                                   domain=domain.name, reason="guard_not_reached",
                                   hint="the gait is not periodic from this state; check the fixed point and eps")
         t_end = float(sol.t_events[0][0])
         x_end = sol.y_events[0][0]
-        if fractions is not None:
-            ts = t0 + np.asarray(fractions, dtype=float) * (t_end - t0)
-            xs = sol.sol(ts).T
-        elif record:
+        if record:
             count = max(2, int(np.ceil((t_end - t0) * self.rate)) + 1)
             ts = np.linspace(t0, t_end, count)
             xs = sol.sol(ts).T
