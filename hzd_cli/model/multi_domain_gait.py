@@ -77,11 +77,16 @@ def _set_worker_problem(problem) -> None:
     _WORKER_PROBLEM = problem
 
 
-def _constraint_column(args: tuple[np.ndarray, int, float]) -> np.ndarray:
+def _perturbed_constraints(problem, args: tuple[np.ndarray, int, float]) -> np.ndarray:
+    """(equalities, inequalities) of ``problem`` at x + h e_k."""
     x, k, h = args
     xk = x.copy()
     xk[k] += h
-    return np.concatenate([_WORKER_PROBLEM.equalities(xk), _WORKER_PROBLEM.inequalities(xk)])
+    return np.concatenate([problem.equalities(xk), problem.inequalities(xk)])
+
+
+def _constraint_column(args: tuple[np.ndarray, int, float]) -> np.ndarray:
+    return _perturbed_constraints(_WORKER_PROBLEM, args)
 
 
 class DifferenceJacobians:
@@ -119,16 +124,10 @@ class DifferenceJacobians:
         steps = [self.step * max(1.0, abs(v)) for v in x]
         tasks = [(x, k, h) for k, h in enumerate(steps)]
         columns = (self._pool.map(_constraint_column, tasks) if self._pool is not None else
-                   [self._column(t) for t in tasks])
+                   [_perturbed_constraints(self.problem, t) for t in tasks])
         J = np.column_stack([(c - f0) / h for c, h in zip(columns, steps)])
         self._last = (key, J[:e0.size], J[e0.size:])
         return self._last[1], self._last[2]
-
-    def _column(self, args: tuple[np.ndarray, int, float]) -> np.ndarray:
-        x, k, h = args
-        xk = x.copy()
-        xk[k] += h
-        return np.concatenate([self.problem.equalities(xk), self.problem.inequalities(xk)])
 
     def equality_jacobian(self, x: np.ndarray) -> np.ndarray:
         return self.both(x)[0]

@@ -68,22 +68,19 @@ violation (3.1 -> 11 -> 20 -> 36). No feasible beta has been found yet.
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
-from scipy.optimize import minimize
 
 from hzd_cli.errors import HzdError
-from hzd_cli.io.progress import progress
 from hzd_cli.model.closed_loop import ClosedLoop
 from hzd_cli.model.contact_dynamics import normal_index
 from hzd_cli.model.controller import output_state
 from hzd_cli.model.function_fit import fit_function
 from hzd_cli.model.gait import Gait
 from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.multi_domain_gait import MultiDomainResult
+from hzd_cli.model.multi_domain_gait import DifferenceJacobians, MultiDomainResult, solve_slsqp
 from hzd_cli.model.robot_kinematics import RobotKinematics
 from hzd_cli.model.simulator import Segment, Simulator, Tolerances
 from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints, velocity_output_value
@@ -189,7 +186,6 @@ class SlipInspiredProblem:
         self.points = SurfacePoints(system)
         self.weight = self.robot.total_mass * GRAVITY
         self._cache: dict[bytes, Evaluation] = {}
-        self._jac_cache: dict[bytes, np.ndarray] = {}
         self._q_guess = self.points.seed("stance_foot")
         self.evaluations = 0
 
@@ -362,34 +358,11 @@ class SlipInspiredProblem:
     def inequalities(self, beta: np.ndarray) -> np.ndarray:
         return self.evaluate(beta).ineq
 
-    def jacobian(self, beta: np.ndarray) -> np.ndarray:
-        """Forward differences of (eq, ineq) (n_eq + n_ineq, n): one simulated step per column."""
-        key = np.asarray(beta, dtype=float).tobytes()
-        if key not in self._jac_cache:
-            self._jac_cache.clear()
-            base = self.evaluate(beta)
-            f0 = np.concatenate([base.eq, base.ineq])
-            columns = []
-            for j in range(beta.size):
-                e = np.zeros(beta.size)
-                e[j] = FD_STEP * max(1.0, abs(beta[j]))
-                ev = self._evaluate(beta + e)
-                self.evaluations += 1
-                columns.append((np.concatenate([ev.eq, ev.ineq]) - f0) / e[j])
-            self._jac_cache[key] = np.stack(columns, axis=1)
-        return self._jac_cache[key]
-
-    def eq_jacobian(self, beta: np.ndarray) -> np.ndarray:
-        return self.jacobian(beta)[:len(self.evaluate(beta).eq)]
-
-    def ineq_jacobian(self, beta: np.ndarray) -> np.ndarray:
-        return self.jacobian(beta)[len(self.evaluate(beta).eq):]
-
 
 def optimize_slip_inspired(system: HybridSystem, reference: tuple[np.ndarray, np.ndarray, np.ndarray],
                            touchdown: float, start: tuple[Gait, np.ndarray], *, epsilon: float = 100.0,
                            max_iterations: int = 60, mu: float = 0.8, tolerances: Tolerances = TOLERANCES,
-                           label: str = "slip-inspired", log=progress) -> MultiDomainResult:
+                           label: str = "slip-inspired") -> MultiDomainResult:
     """Solve (63) by SLSQP from ``start`` (gait, x^-), e.g. :func:`kinematic_start`.
 
     Args:
@@ -397,26 +370,15 @@ def optimize_slip_inspired(system: HybridSystem, reference: tuple[np.ndarray, np
         reference: SLIP CoM samples (t [s], x [m], z [m]) of one step from touch-down (``ComTrajectory``).
         touchdown: The SLIP's touch-down angle alpha_TD [rad] (SC9).
         epsilon: Controller gain [1/s]; mu: friction coefficient of SC7.
-        log: Receives one progress line per iteration (default: the terminal's stderr).
+        label: Prefix of the progress lines (one per iteration, on a terminal's stderr).
     """
     gait0, x0 = start
     problem = SlipInspiredProblem(system, reference, touchdown, gait0, epsilon=epsilon, mu=mu, tolerances=tolerances)
     beta0 = problem.beta(gait0, x0)
-    t0 = time.perf_counter()
-    count = [0]
-
-    def report(b: np.ndarray) -> None:
-        count[0] += 1
-        ev = problem.evaluate(b)
-        log(f"{label}: iteration {count[0]}, cost {ev.cost:.5g} m^2, |eq| {np.max(np.abs(ev.eq)):.2e}, "
-                 f"min ineq {np.min(ev.ineq):.2e}, {time.perf_counter() - t0:.0f} s")
-
-    with np.errstate(all="ignore"):
-        sol = minimize(problem.cost, beta0, jac=problem.cost_gradient, method="SLSQP", callback=report,
-                       constraints=[{"type": "eq", "fun": problem.equalities, "jac": problem.eq_jacobian},
-                                    {"type": "ineq", "fun": problem.inequalities, "jac": problem.ineq_jacobian}],
-                       options={"maxiter": max_iterations, "ftol": 1e-9})
-    return result_at(problem, sol.x, bool(sol.success), str(sol.message), int(sol.nit), time.perf_counter() - t0)
+    jacobians = DifferenceJacobians(problem, FD_STEP)      # one shared column sweep for both constraint sets
+    sol, seconds = solve_slsqp(problem, beta0, label=label, max_iterations=max_iterations,
+                               cost_gradient=problem.cost_gradient, ftol=1e-9, jacobians=jacobians)
+    return result_at(problem, sol.x, bool(sol.success), str(sol.message), int(sol.nit), seconds)
 
 
 def result_at(problem: SlipInspiredProblem, beta: np.ndarray, converged: bool, message: str, iterations: int,
