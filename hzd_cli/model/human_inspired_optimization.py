@@ -66,14 +66,13 @@ from hzd_cli.model.closed_loop import ClosedLoop
 from hzd_cli.model.contact_dynamics import normal_index
 from hzd_cli.model.controller import output_state
 from hzd_cli.model.gait import Gait
-from hzd_cli.model.human_outputs import HumanOutputs
+from hzd_cli.model.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.hybrid_system import HybridSystem
 from hzd_cli.model.multi_domain_gait import (DifferenceJacobians, MultiDomainResult, restore_feasibility,
                                              solve_slsqp, violation)
 from hzd_cli.model.robot_kinematics import RobotKinematics
 from hzd_cli.model.pivot_zero_dynamics import PivotZeroDynamics
 from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints, velocity_output_value
-from hzd_cli.model.walking_functions import walking_function
 
 #: Margin of strict inequalities [s, m, m/s, N, N s].
 MARGIN = 1e-3
@@ -163,19 +162,11 @@ class HIOProblem:
                                                 p0 + start.v_hip * fraction_plus * duration]])
 
     # -- cost (57) ------------------------------------------------------------
-    def _functions(self, g: Gait):
-        return {n: (walking_function("linear") if n == g.velocity_output else g.function(n)) for n in self.names}
-
-    def _params(self, g: Gait) -> dict[str, np.ndarray]:
-        return {g.velocity_output: np.array([g.v_hip]), **g.params}
-
     def cost(self, x: np.ndarray) -> float:
-        g = self.gait(x)
-        return self.data.cost(self._functions(g), self._params(g))
+        return self.data.cost(*gait_terms(self.gait(x)))
 
     def cost_gradient(self, x: np.ndarray) -> np.ndarray:
-        g = self.gait(x)
-        fns, params = self._functions(g), self._params(g)
+        fns, params = gait_terms(self.gait(x))
         parts = [self.data.cost_gradient(n, fns[n], params[n]) for n in self.names]
         return np.concatenate(parts + [np.zeros(x.size - self.n_alpha)])
 

@@ -13,9 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from hzd_cli.io.subject_csv import Subject
+from hzd_cli.model.gait import Gait
 from hzd_cli.model.human_kinematics import HumanKinematics
 from hzd_cli.model.outputs import output
-from hzd_cli.model.walking_functions import WalkingFunction
+from hzd_cli.model.walking_functions import WalkingFunction, walking_function
 
 
 #: Range [rad or m] that weights a constant reference (the upright trunk of theta_tor).
@@ -74,3 +75,11 @@ class HumanOutputs:
         if np.ptp(self.y[name]) == 0.0:
             return float("nan")
         return float(np.corrcoef(fn.value(self.t, params), self.y[name])[0, 1])
+
+
+def gait_terms(gait: Gait) -> tuple[dict[str, WalkingFunction], dict[str, np.ndarray]]:
+    """Each output's walking function and parameters as the cost compares them with the data:
+    the velocity-modulating output as the line v_hip t (its data start at zero), the position
+    outputs with their CWF/ECWF."""
+    functions = {gait.velocity_output: walking_function("linear"), **{n: gait.function(n) for n in gait.outputs}}
+    return functions, {gait.velocity_output: np.array([gait.v_hip]), **gait.params}

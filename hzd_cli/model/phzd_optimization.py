@@ -26,10 +26,9 @@ from scipy.optimize import minimize
 from hzd_cli.errors import HzdError, InfeasibleError
 from hzd_cli.io.progress import progress
 from hzd_cli.model.gait import Gait
-from hzd_cli.model.human_outputs import HumanOutputs
+from hzd_cli.model.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.phzd import PHZDConstraints, PHZDPoint
 from hzd_cli.model.robot_kinematics import RobotKinematics
-from hzd_cli.model.walking_functions import WalkingFunction, walking_function
 
 #: Margin of the strict inequalities tau > 0 [s] and of the impact conditions [N s, m/s].
 STRICT_MARGIN = 1e-3
@@ -137,11 +136,12 @@ class PHZDProblem:
 
     def cost(self, x: np.ndarray) -> float:
         g = self.gait(x)
-        return self.data.cost({n: self._function(g, n) for n in self.names}, self._params(g))
+        return self.data.cost(*gait_terms(g))
 
     def cost_gradient(self, x: np.ndarray) -> np.ndarray:
         g = self.gait(x)
-        parts = [self.data.cost_gradient(n, self._function(g, n), self._params(g)[n]) for n in self.names]
+        functions, params = gait_terms(g)
+        parts = [self.data.cost_gradient(n, functions[n], params[n]) for n in self.names]
         return np.concatenate(parts)
 
     def equalities(self, x: np.ndarray) -> np.ndarray:
@@ -206,14 +206,6 @@ class PHZDProblem:
                 progress(f"optimize: start {index + 1}/{total}, iteration {count[0]}, cost {self.cost(xk):.4f}, "
                          f"constraint violation {self.violation(xk):.2e}")
         return report
-
-    @staticmethod
-    def _function(g: Gait, name: str) -> WalkingFunction:
-        return walking_function("linear") if name == g.velocity_output else g.function(name)
-
-    @staticmethod
-    def _params(g: Gait) -> dict[str, np.ndarray]:
-        return {g.velocity_output: np.array([g.v_hip]), **g.params}
 
     # -- solve ----------------------------------------------------------------
     def solve(self, start: Gait, *, starts: int = 4, seed: int = 0, spread: float = 0.05,
@@ -290,9 +282,9 @@ class PHZDProblem:
 
     def _result(self, sol, point: PHZDPoint, starts: int, history, seconds: float, tol: float) -> OptimizationResult:
         g = self.gait(sol.x)
-        params = self._params(g)
-        costs = {n: self.data.output_cost(n, self._function(g, n), params[n]) for n in self.names}
-        cors = {n: self.data.correlation(n, self._function(g, n), params[n]) for n in self.names}
+        functions, params = gait_terms(g)
+        costs = {n: self.data.output_cost(n, functions[n], params[n]) for n in self.names}
+        cors = {n: self.data.correlation(n, functions[n], params[n]) for n in self.names}
         ok = bool(sol.success) and self.violation(sol.x) < tol
         return OptimizationResult(g, point, float(sum(costs.values())), costs, cors, ok, str(sol.message), starts,
                                   int(sol.nit), seconds, history)

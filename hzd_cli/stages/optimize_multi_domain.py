@@ -27,12 +27,11 @@ from hzd_cli.io.subject_csv import Subject
 from hzd_cli.model.gait import Gait
 from hzd_cli.model.human_inspired_optimization import HIOProblem, HIOSettings
 from hzd_cli.model.human_kinematics import HumanKinematics
-from hzd_cli.model.human_outputs import HumanOutputs
+from hzd_cli.model.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.hybrid_system import HybridSystem
 from hzd_cli.model.multi_domain_gait import MultiDomainResult
 from hzd_cli.model.outputs import output
 from hzd_cli.model.robot_library import RobotChoice
-from hzd_cli.model.walking_functions import walking_function
 from hzd_cli.stages.fit import fit_subject
 
 #: Equalities a multi-domain solution must meet (the issue's 1e-6).
@@ -115,12 +114,8 @@ def human_start(system: HybridSystem, subject: Subject,
 
 def correlations_of(data: HumanOutputs, gait: Gait) -> dict[str, float]:
     """Correlation of each desired output with the human data (NaN for a constant reference)."""
-    out = {}
-    for name in (gait.velocity_output,) + gait.outputs:
-        fn = walking_function("linear") if name == gait.velocity_output else gait.function(name)
-        p = np.array([gait.v_hip]) if name == gait.velocity_output else gait.params[name]
-        out[name] = data.correlation(name, fn, p) if np.ptp(data.y[name]) > 0 else float("nan")
-    return out
+    functions, params = gait_terms(gait)
+    return {n: data.correlation(n, functions[n], params[n]) for n in functions}
 
 
 def run_multi_domain(config, choice: RobotChoice, system: HybridSystem, subject: Subject) -> MultiDomainOptimizeResult:
