@@ -56,7 +56,7 @@ impose, RC5 still stalls at 0.29 rad.
 
 from __future__ import annotations
 
-from collections import Counter, OrderedDict
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -114,7 +114,6 @@ class HIOEvaluation:
     equalities: dict[str, np.ndarray]
     inequalities: dict[str, np.ndarray]
     x_minus: np.ndarray
-    x_plus: np.ndarray
     tau_end: float
 
 
@@ -146,7 +145,6 @@ class HIOProblem:
         self._guesses: dict[str, np.ndarray] = {}
         self._cache: OrderedDict[bytes, HIOEvaluation | None] = OrderedDict()
         self.evaluations = 0
-        self.failures: Counter[str] = Counter()
         self.domain_names = [d.name for d in system.domains]
         self._shape: tuple[list[tuple[str, int]], list[tuple[str, int]]] | None = None
 
@@ -181,8 +179,7 @@ class HIOProblem:
         try:
             with np.errstate(over="raise", invalid="raise", divide="raise"):
                 result = self._evaluate(x)
-        except (HzdError, np.linalg.LinAlgError, ArithmeticError) as error:
-            self.failures[type(error).__name__ + ": " + str(error).split("\n")[0][:90]] += 1
+        except (HzdError, np.linalg.LinAlgError, ArithmeticError):
             result = None
         self._cache[key] = result
         if len(self._cache) > 8:
@@ -221,8 +218,8 @@ class HIOProblem:
         ineq["v- completes: smallest L^2/2 along it, relative"] = np.array([sweep.zeta_min / sweep.zeta_start
                                                                             - MARGIN])
         q_plus, v_plus, impact = self.system.reset(2, x_minus[:n], x_minus[n:])
-        x_plus = np.concatenate([q_plus, v_plus])
-        after = output_state(RobotKinematics(self.robot, q_plus, v_plus), gait, gait.outputs_of(0), p0)
+        kin_plus = RobotKinematics(self.robot, q_plus, v_plus)
+        after = output_state(kin_plus, gait, gait.outputs_of(0), p0)
         eq["(RC2) y2 of v+ after the heel strike"] = np.array([y.value for y in after.y2])
         eq["(RC3) d y2 of v+ after the heel strike"] = np.array([y.rate for y in after.y2])
         eq["tau offset p0 = y_sa(theta+) [m]"] = np.array([velocity_output_value(self.robot, gait, q_plus) - p0])
@@ -236,12 +233,10 @@ class HIOProblem:
         ineq["(RC11) step length - MIN_steplength [m]"] = np.array([strike - stance - s.min_step_length])
         tau_end = sweep.tau_end
         ineq["tau at the strike <= max step time [s]"] = np.array([s.max_step_time - tau_end])
-        # end of v+: PZ_{v+} on its guard, trailing toe where the impact put it
+        # end of v+: PZ_{v+} at xi_1 = alpha_phip^v+, trailing toe where the impact put it; on the guard by an equality
         trailing = post.contacts[1]
-        toe_x = RobotKinematics(self.robot, q_plus, v_plus).point(
-            self.robot.description.contacts[trailing].point)[0].value
-        origin = RobotKinematics(self.robot, q_plus, v_plus).point(
-            self.robot.description.contacts[post.contacts[0]].point)[0].value
+        toe_x = kin_plus.point(self.robot.description.contacts[trailing].point)[0].value
+        origin = kin_plus.point(self.robot.description.contacts[post.contacts[0]].point)[0].value
         cond_plus = SurfaceConditions(hip=float(x[self.n_alpha + 3]), speed=gait.v_hip,
                                       contact_x=((trailing, toe_x - origin),))
         x_p = self._point("plus", 0, gait, p0, cond_plus, q_plus)
@@ -266,7 +261,7 @@ class HIOProblem:
         lift = RobotKinematics(self.robot, q_i, v_i).point(self.robot.description.contacts[trailing].point)[1].rate
         ineq["trailing toe lifts at the toe strike [m/s]"] = np.array([lift - MARGIN])
         # path constraints along the three domains
-        paths = self._paths(loop, gait, p0, (hip_plus, hip_p, p_vi), trailing, toe_x - origin, sweep.states,
+        paths = self._paths(gait, p0, (hip_plus, hip_p, p_vi), trailing, toe_x - origin, sweep.states,
                             (q_plus, x_p[:n]))
         tau_lift, swing = (hip_p - p0) / gait.v_hip, []
         for i, states in paths:
@@ -274,7 +269,7 @@ class HIOProblem:
             if i > 0:
                 swing.extend(states)
         ineq["(RC9-10) swing toe and heel above h_quad [m]"] = self._clearance(gait, swing, p0, tau_lift, tau_end)
-        return HIOEvaluation(eq, ineq, x_minus, x_plus, tau_end)
+        return HIOEvaluation(eq, ineq, x_minus, tau_end)
 
     def _added_outputs(self, gait: Gait, p0: float, x: np.ndarray, before: int, after: int) -> np.ndarray:
         """y2 and d y2 at x of the outputs domain ``after`` controls and domain ``before`` does not."""
@@ -283,7 +278,7 @@ class HIOProblem:
         added = [k for k, name in enumerate(gait.outputs_of(after)) if name not in gait.outputs_of(before)]
         return np.array([state.y2[k].value for k in added] + [state.y2[k].rate for k in added])
 
-    def _paths(self, loop, gait, p0, hips, trailing, toe_x, pre, starts) -> list[tuple[int, list[np.ndarray]]]:
+    def _paths(self, gait, p0, hips, trailing, toe_x, pre, starts) -> list[tuple[int, list[np.ndarray]]]:
         """States along v+ and v^i on PZ (the reconstruction (43) at sampled xi_1, each Newton started
         from the previous point, the first from the domain's start) and along v- (its zero dynamics)."""
         hip_plus, hip_p, p_vi = hips
