@@ -42,6 +42,21 @@ def angular_momentum_about(robot, q: np.ndarray, v: np.ndarray, point: np.ndarra
     return float(momentum.angular[1] + np.cross(r, momentum.linear)[1])
 
 
+def momentum_terms(robot, contact_point: str, q: np.ndarray, w: np.ndarray) -> tuple[float, float]:
+    """a = angular momentum about a contact point of the velocity w [kg m^2/s per unit tau_dot], and
+    the gravity torque about it, m g (x_com - x_contact) [N m]: the integrand of W is their product."""
+    contact = robot.point_position(q, contact_point)
+    a = angular_momentum_about(robot, q, w, contact)
+    x_com = pin.centerOfMass(robot.model, robot.dynamics_data, q)[0]
+    return a, robot.total_mass * GRAVITY * (x_com - contact[0])
+
+
+def work_antiderivative(nodes: np.ndarray, integrand: np.ndarray) -> np.polynomial.legendre.Legendre:
+    """The antiderivative (zero at -1) of the Legendre series interpolating the integrand at the nodes."""
+    series = np.polynomial.legendre.Legendre.fit(nodes, integrand, len(nodes) - 1, domain=[-1.0, 1.0])
+    return series.integ(lbnd=-1.0)
+
+
 @dataclass(frozen=True)
 class RestrictedPoincare:
     """The restricted Poincare map zeta- -> delta^2 zeta- + W of a gait.
@@ -98,16 +113,13 @@ class HybridZeroDynamics:
             q = self.constraints.configuration_at(gait, float(tau), tau_start, guesses[k] if guesses else q)
             configurations.append(q)
             w = self.constraints.zero_dynamics_velocity(q, gait, tau_start, gait.v_hip)  # dq/dtau (tau_dot = 1)
-            contact = robot.point_position(q, self.contact_point)
-            a = angular_momentum_about(robot, q, w, contact)
-            x_com = pin.centerOfMass(robot.model, robot.dynamics_data, q)[0]
-            integrand.append(robot.total_mass * GRAVITY * (x_com - contact[0]) * a)
+            a, torque = momentum_terms(robot, self.contact_point, q, w)
+            integrand.append(torque * a)
         self._guesses = configurations
         integrand = np.asarray(integrand)
         work = float(0.5 * point.tau_end * weights @ integrand)
         # W(tau) on a dense grid: integrate the interpolating Legendre series of the integrand
-        series = np.polynomial.legendre.Legendre.fit(nodes, integrand, NODES - 1, domain=[-1.0, 1.0])
-        antiderivative = series.integ(lbnd=-1.0)
+        antiderivative = work_antiderivative(nodes, integrand)
         cumulative = 0.5 * point.tau_end * antiderivative(np.linspace(-1.0, 1.0, 4 * NODES))
         contact_minus = robot.point_position(point.q_minus, self.contact_point)
         l_minus = angular_momentum_about(robot, point.q_minus, point.v_minus, contact_minus)

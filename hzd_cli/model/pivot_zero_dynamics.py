@@ -21,12 +21,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pinocchio as pin
 
 from hzd_cli.errors import InfeasibleError
 from hzd_cli.model.gait import Gait
 from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.hybrid_zero_dynamics import GRAVITY, NODES, angular_momentum_about
+from hzd_cli.model.hybrid_zero_dynamics import NODES, momentum_terms, work_antiderivative
 from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints, velocity_output_value
 
 
@@ -73,10 +72,7 @@ class PivotZeroDynamics:
     def _momentum_terms(self, gait: Gait, p0: float, q: np.ndarray) -> tuple[np.ndarray, float, float]:
         """w = dq/dtau, a = A(q) w and the gravity torque m g (x_com - x_contact) at q."""
         w = self.points.velocity(self.index, gait, p0, q, SurfaceConditions(speed=gait.v_hip))
-        contact = self.robot.point_position(q, self.contact)
-        a = angular_momentum_about(self.robot, q, w, contact)
-        x_com = pin.centerOfMass(self.robot.model, self.robot.dynamics_data, q)[0]
-        return w, a, self.robot.total_mass * GRAVITY * (x_com - contact[0])
+        return (w, *momentum_terms(self.robot, self.contact, q, w))
 
     def sweep(self, gait: Gait, p0: float, q_start: np.ndarray, tau_dot_start: float, hip_end: float,
               fractions: np.ndarray) -> PivotSweep:
@@ -89,7 +85,7 @@ class PivotZeroDynamics:
                                   domain=self.system.domains[self.index].name)
         _, a0, _ = self._momentum_terms(gait, p0, q_start)
         zeta0 = 0.5 * (a0 * tau_dot_start) ** 2
-        nodes, weights = np.polynomial.legendre.leggauss(NODES)
+        nodes, _ = np.polynomial.legendre.leggauss(NODES)
         half = 0.5 * (tau1 - tau0)
         integrand, q = [], q_start
         for k, node in enumerate(nodes):
@@ -97,8 +93,7 @@ class PivotZeroDynamics:
             q = self._state(f"node{k}", gait, p0, SurfaceConditions(hip=hip), q)
             _, a, torque = self._momentum_terms(gait, p0, q)
             integrand.append(torque * a)
-        series = np.polynomial.legendre.Legendre.fit(nodes, np.asarray(integrand), NODES - 1, domain=[-1.0, 1.0])
-        work = series.integ(lbnd=-1.0)
+        work = work_antiderivative(nodes, np.asarray(integrand))
         zeta = zeta0 + half * work(np.linspace(-1.0, 1.0, 4 * NODES))
         taus, states = tau0 + (tau1 - tau0) * np.asarray(fractions, dtype=float), []
         q = q_start
