@@ -3,7 +3,8 @@
 With the human reference (Appendix A, e.g. AMBER2's three domains) the cost is the
 human-data cost (57) and the constraints RC1-RC11 of
 :mod:`hzd_cli.model.human_inspired_optimization`; the start is the ECWF fit (26) of the
-subject with the hip offset p0 and the heel-lift share of the step from the human data.
+subject with the hip offset p0 and the heel-lift and foot-flat shares of the step from the
+human data.
 Writes an ``optimize`` artifact that ``simulate``, ``stability`` and
 ``export-trajectory`` read like a single-domain one (its initial state is the designed
 pre-impact state on the last domain's guard), with every constraint by name.
@@ -47,6 +48,7 @@ class MultiDomainOptimizeResult:
     data: HumanOutputs | None
     subject_name: str
     correlations: dict[str, float]
+    coordinates: list[str]
     artifact: Path | None = None
 
     def summary(self) -> dict[str, Any]:
@@ -84,8 +86,7 @@ class MultiDomainOptimizeResult:
             g.create_group("inequalities").attrs.update(r.inequalities)
             g.create_group("extras").attrs.update(r.extras)
             h5.create_dataset("fixed_point/x_minus", data=r.x_minus)
-            h5["fixed_point"].create_dataset("coordinates", data=list(self.spec.robot.build().coordinates),
-                                             dtype=h5py.string_dtype())
+            h5["fixed_point"].create_dataset("coordinates", data=self.coordinates, dtype=h5py.string_dtype())
             if self.data is not None:
                 hd = h5.create_group("human")
                 hd.create_dataset("t", data=self.data.t)
@@ -139,7 +140,8 @@ def run_multi_domain(config, choice: RobotChoice, system: HybridSystem, subject:
                               f"best point: {listing or 'solver did not converge'}", domain=system.domains[-1].name,
                               residuals=violated, hint="raise --max-iterations, loosen --min-step-length or --h-max")
     spec = GaitSpec(choice, system.variant, result.gait, config.epsilon, None, result.x_minus, Path(config.subject))
-    out = MultiDomainOptimizeResult(spec, result, data, subject.name, correlations_of(data, result.gait))
+    out = MultiDomainOptimizeResult(spec, result, data, subject.name, correlations_of(data, result.gait),
+                                    list(system.robot.coordinates))
     path = config.output or Path("out") / f"{Path(config.subject).stem}.{system.robot.name}.optimize.h5"
     out.write(path, as_dict(config), {"subject": config.subject})
     out.artifact = path
