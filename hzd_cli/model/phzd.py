@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hzd_cli.errors import InfeasibleError, SingularDecouplingError
+from hzd_cli.errors import InfeasibleError
 from hzd_cli.model.contact_dynamics import contact_constraints
 from hzd_cli.model.controller import output_state
 from hzd_cli.model.gait import Gait
@@ -30,6 +30,7 @@ from hzd_cli.model.hybrid_system import HybridSystem
 from hzd_cli.model.impact import ImpactResult
 from hzd_cli.model.outputs import output
 from hzd_cli.model.robot_kinematics import RobotKinematics
+from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints
 
 NEWTON_TOL = 1e-12
 NEWTON_ITERATIONS = 40
@@ -84,18 +85,13 @@ class PHZDConstraints:
         self.system = system
         self.robot = system.robot
         self.domain = system.domains[0]
+        self.points = SurfacePoints(system)
         self._cache: dict[tuple, np.ndarray] = {}
 
     # -- (23) -----------------------------------------------------------------
     def seed(self) -> np.ndarray:
         """The guard seed with the stance contacts moved to the origin."""
-        robot = self.robot
-        q = robot.configuration(robot.description.guard_seed)
-        contact = robot.description.contacts[self.domain.contacts[0]]
-        x, z = robot.point_position(q, contact.point)
-        q[robot.coordinate_index("base_x")] -= x
-        q[robot.coordinate_index("base_z")] -= z
-        return q
+        return self.points.seed(self.domain.contacts[0])
 
     def guard_configuration(self, gait: Gait) -> np.ndarray:
         """vartheta(alpha) of (23) by Newton's method; cached on the outputs' initial values."""
@@ -146,23 +142,8 @@ class PHZDConstraints:
         Solves contacts(q) = 0, y_sa(q) - tau_start = v_hip tau (the definition (15) of tau) and
         y_a2(q) = y_d2(tau), starting from q_guess (e.g. the solution at a nearby tau).
         """
-        targets = np.array([gait.desired(n, tau)[0] for n in gait.outputs])
-        velocity_target = tau_start + gait.v_hip * tau
-        zero = np.zeros(self.robot.nv)
-        q = q_guess.copy()
-        for _ in range(NEWTON_ITERATIONS):
-            kin = RobotKinematics(self.robot, q, zero)
-            J_c, _, pos, _ = contact_constraints(kin, self.domain.contacts)
-            ysa = output(gait.velocity_output)(kin)
-            outs = [output(n)(kin) for n in gait.outputs]
-            residual = np.concatenate([pos, [ysa.value - velocity_target], [o.value for o in outs] - targets])
-            if np.max(np.abs(residual)) < 1e-11:
-                return q
-            jacobian = np.vstack([J_c, ysa.J[None, :], np.stack([o.J for o in outs])])
-            step = np.linalg.lstsq(jacobian, -residual, rcond=None)[0]
-            q = q + step * min(1.0, MAX_NEWTON_STEP / max(np.max(np.abs(step)), 1e-300))
-        raise InfeasibleError(f"no configuration on the zero dynamics surface at tau = {tau:.4f} s",
-                              domain=self.domain.name)
+        cond = SurfaceConditions(hip=tau_start + gait.v_hip * tau)
+        return self.points.configuration(0, gait, tau_start, cond, q_guess)
 
     def swing_clearance(self, gait: Gait, point: "PHZDPoint", fractions: np.ndarray,
                         guesses: list[np.ndarray] | None = None) -> tuple[np.ndarray, list[np.ndarray]]:
@@ -183,20 +164,7 @@ class PHZDConstraints:
     # -- (24)-(26) ------------------------------------------------------------
     def zero_dynamics_velocity(self, q: np.ndarray, gait: Gait, tau_start: float, speed: float) -> np.ndarray:
         """The velocity on Z_alpha at q with d y_sa / dt = speed (26)."""
-        robot = self.robot
-        kin = RobotKinematics(robot, q, np.zeros(robot.nv))
-        J_c, _, _, _ = contact_constraints(kin, self.domain.contacts)
-        state = output_state(kin, gait, gait.outputs, tau_start)
-        Y = np.vstack([J_c, state.velocity.J[None, :], np.stack([y.J for y in state.y2])])
-        rhs = np.concatenate([np.zeros(J_c.shape[0]), [speed], np.zeros(len(state.y2))])
-        if Y.shape[0] != Y.shape[1]:
-            raise SingularDecouplingError(self.domain.name, np.inf,
-                                          hint=f"{Y.shape[0] - J_c.shape[0]} outputs for {Y.shape[1] - J_c.shape[0]} "
-                                               "degrees of freedom: use one output per degree of freedom")
-        singular = np.linalg.svd(Y, compute_uv=False)
-        if singular[-1] <= 1e-10 * singular[0]:
-            raise SingularDecouplingError(self.domain.name, singular[0] / max(singular[-1], 1e-300))
-        return np.linalg.solve(Y, rhs)
+        return self.points.velocity(0, gait, tau_start, q, SurfaceConditions(speed=speed))
 
     # -- Theorem 1 ------------------------------------------------------------
     def point(self, gait: Gait) -> PHZDPoint:

@@ -91,14 +91,20 @@ class SurfacePoints:
         zero = np.zeros(self.robot.nv)
         q = np.array(q_guess, dtype=float)
         residual = None
+        # with xi_1 fixed, tau = (hip - tau_start) / v_hip is a constant: y_d is evaluated once
+        targets = None if cond.hip is None else [gait.desired(n, (cond.hip - tau_start) / gait.v_hip)[0] for n in names]
         for _ in range(NEWTON_ITERATIONS):
             kin = RobotKinematics(self.robot, q, zero)
             pos, J = self._position_rows(kin, i, dict(cond.contact_x))
-            state = output_state(kin, gait, names, tau_start)
-            res, jac = [pos, [y.value for y in state.y2]], [J, *[y.J[None, :] for y in state.y2]]
+            if targets is None:
+                state = output_state(kin, gait, names, tau_start)
+                velocity, y2 = state.velocity, state.y2
+            else:
+                velocity, y2 = output(gait.velocity_output)(kin), [output(n)(kin) - t for n, t in zip(names, targets)]
+            res, jac = [pos, [y.value for y in y2]], [J, *[y.J[None, :] for y in y2]]
             if cond.hip is not None:
-                res.append([state.velocity.value - cond.hip])
-                jac.append(state.velocity.J[None, :])
+                res.append([velocity.value - cond.hip])
+                jac.append(velocity.J[None, :])
             if cond.on_guard:
                 h = kin.point(domain.spec.guard[1])[1]
                 res.append([h.value])
@@ -115,8 +121,6 @@ class SurfacePoints:
                 return q
             step = np.linalg.lstsq(jacobian, -residual, rcond=None)[0]
             q = q + step * min(1.0, MAX_NEWTON_STEP / max(np.max(np.abs(step)), 1e-300))
-        if residual is not None and np.max(np.abs(residual)) < 1e-9:
-            return q
         raise InfeasibleError(f"no configuration on the zero dynamics surface of domain '{domain.name}' meets the "
                               f"conditions (residual {np.max(np.abs(residual)):.2e})", domain=domain.name)
 
@@ -136,7 +140,8 @@ class SurfacePoints:
         Y, b = np.vstack(rows), np.concatenate(rhs)
         if Y.shape[0] != Y.shape[1]:
             raise SingularDecouplingError(domain.name, np.inf, hint=(
-                f"{Y.shape[0]} equations fix the {Y.shape[1]} velocities on the zero dynamics surface"))
+                f"{Y.shape[0] - J.shape[0]} outputs and conditions for {Y.shape[1] - J.shape[0]} degrees of "
+                "freedom: use one output per degree of freedom"))
         singular = np.linalg.svd(Y, compute_uv=False)
         if singular[-1] <= 1e-10 * singular[0]:
             raise SingularDecouplingError(domain.name, singular[0] / max(singular[-1], 1e-300))
