@@ -44,14 +44,13 @@ Solver: a trust-region least-squares restoration of the constraints nearest the 
 both with forward-difference Jacobians spread over worker processes.
 
 Status (measured, 2 cores): 47 parameters, 16 equality and 259 inequality rows; one
-evaluation 40 ms, one Jacobian 1.1 s on 2 workers. NOT yet solved. From the ECWF fit of
-subject11 (the subject whose thigh + shank, 0.835 m, equal AMBER2's) the restoration stops
-after 20 Jacobians (trust region collapsed) and 80 SLSQP iterations do not improve it (120 s
-in all); left: RC3 0.90 rad/s, RC5 0.29 rad (the trailing leg is at full reach when the
-stance toe strikes, where the v+ point's Newton also starts to fail), theta_sa's rate at the
-heel lift 0.26 rad/s, the trailing toe pulled by the heel-strike impulse (-0.82 N s; Zhao's
-RC set does not require it), RC2 0.12 rad. Without the admissibility rows Zhao does not
-impose, RC5 still stalls at 0.29 rad.
+evaluation 36 ms, one Jacobian 1.05 s on 2 workers (``bench/bench_hio.py``). NOT yet solved:
+``hzd optimize --subject data/subject11.csv --robot amber2 --max-iterations 80
+--restore-evaluations 150`` (subject11's thigh + shank, 0.835 m, equal AMBER2's) ends after
+130 s with the restoration stopped by its step tolerance (trust region collapsed) and SLSQP
+not improving it; left: RC2 0.20 rad, RC5 0.098 rad, theta_sa at the heel lift 0.095, RC8 in
+v- 0.07 of the bound. The double support of v+ keeps the trailing leg near full reach when
+the stance toe strikes, where the v+ point's Newton starts to fail.
 """
 
 from __future__ import annotations
