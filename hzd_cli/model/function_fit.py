@@ -23,6 +23,8 @@ FREQUENCY_RANGE = (0.5, 25.0)
 DECAY_RANGE = (-8.0, 16.0)
 #: A refined parameter beyond this magnitude means two terms cancel (a degenerate fit).
 MAX_PARAMETER = 1e3
+#: Samples spanning less than this (relative to their magnitude) are a constant.
+CONSTANT_SPAN = 1e-12
 
 
 @dataclass(frozen=True)
@@ -59,6 +61,8 @@ def fit_function(fn: WalkingFunction, t: np.ndarray, y: np.ndarray, *, seed: int
         coef, *_ = np.linalg.lstsq(basis, y, rcond=None)
         r = basis @ coef - y
         return FunctionFit(fn.assemble(np.empty(0), coef), float(r @ r), 0)
+    if np.ptp(y) <= CONSTANT_SPAN * max(1.0, float(np.max(np.abs(y)))):
+        return FunctionFit(_constant(fn, t, float(np.mean(y))), 0.0, 0)
     candidates = _grid_candidates(fn, t, y, grid, max(1, starts // 2))
     rng = np.random.default_rng(seed)
     lo, hi = _nonlinear_bounds(fn)
@@ -78,6 +82,18 @@ def fit_function(fn: WalkingFunction, t: np.ndarray, y: np.ndarray, *, seed: int
         if best is None or sse < best[1]:
             best = (a, sse)
     return FunctionFit(_canonical(fn, best[0]), best[1], len(candidates))
+
+
+def _constant(fn: WalkingFunction, t: np.ndarray, value: float) -> np.ndarray:
+    """The constant ``value`` (e.g. Zhao's upright torso reference): every term that varies
+    vanishes, and the frequencies and decay rate, which then do not change the function, are
+    one period over the samples (a decaying exp(-a4 t), so that the sensitivities to a1, a3
+    stay below one; every decay rate fits, and a growing one would amplify
+    any later change of a1, a3 by exp(|a4| t))."""
+    rate = 2.0 * np.pi / max(float(t[-1] - t[0]), 1e-3)
+    nl = np.full(len(fn.nonlinear_index), rate)
+    basis_size = fn.linear_basis(t[:1], nl).shape[-1]
+    return fn.assemble(nl, np.r_[np.zeros(basis_size - 1), value])
 
 
 def _nonlinear_bounds(fn: WalkingFunction) -> tuple[np.ndarray, np.ndarray]:
