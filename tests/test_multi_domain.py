@@ -3,9 +3,11 @@ and the HIO constructions of Zhao Appendix A on AMBER2 (RC1-RC11), checked indep
 
 from __future__ import annotations
 
+import json
 from functools import lru_cache
 from pathlib import Path
 
+import h5py
 import numpy as np
 import pytest
 import yaml
@@ -14,6 +16,7 @@ from scipy.integrate import solve_ivp
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.errors import RobotModelError, SingularDecouplingError
+from hzd_cli.io.gait_file import load_gait
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.closed_loop import ClosedLoop
 from hzd_cli.model.contact_dynamics import contact_constraints
@@ -36,6 +39,21 @@ SUBJECT = Path("data/subject1.csv")
 @lru_cache(maxsize=None)
 def amber2() -> HybridSystem:
     return HybridSystem(load_robot("amber2"), "multi_domain")
+
+
+SHIPPED_GAIT = ROBOTS_DIR / "amber2" / "gait_subject_mean.yaml"
+MEAN = Path("data/subject_mean.csv")
+
+
+@lru_cache(maxsize=None)
+def shipped_problem() -> tuple[HIOProblem, np.ndarray]:
+    """The HIO problem of the mean subject (eps = 10) and beta of the shipped solution."""
+    subject = read_subject_csv(MEAN)
+    names = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
+    gait, _, _ = human_start(amber2(), subject, names)
+    problem = HIOProblem(amber2(), HumanOutputs.of_subject(subject, names), gait, HIOSettings(epsilon=10.0))
+    spec = load_gait(SHIPPED_GAIT)
+    return problem, problem.start_from_gait(spec.gait, spec.initial_state)
 
 
 @lru_cache(maxsize=None)
@@ -97,6 +115,35 @@ def test_declared_output_may_not_shadow_a_builtin(tmp_path: Path):
     assert error.value.name == "outputs.odd"
 
 
+def test_the_toe_strike_holds_the_trailing_toe_and_releases_it_at_rest():
+    """``reset: {holds: [swing_toe]}``: the minor impact holds the trailing toe with the stance foot;
+    afterwards it is at rest, both stance-foot points too, and its impulse is one of the impact's."""
+    system, robot = amber2(), amber2().robot
+    n = robot.nq
+    _, gait, p0, shares, data = start()
+    points = SurfacePoints(system)
+    cond = SurfaceConditions(hip=p0 + gait.v_hip * shares[1] * data.duration, speed=gait.v_hip,
+                             contact_x=(("swing_toe", -0.35),))
+    x = points.point(0, gait, p0, cond, points.seed("stance_heel"))
+    q, v, impact = system.reset(0, x[:n], x[n:])
+    assert set(impact.rows) == {"stance_heel", "stance_toe_vertical", "swing_toe"}
+    kin = RobotKinematics(robot, q, v)
+    for point in ("swing_toe", "stance_heel", "stance_toe"):
+        assert abs(kin.point(point)[1].rate) < 1e-10
+    assert abs(kin.point("swing_toe")[0].rate) < 1e-10
+
+
+def test_a_reset_that_holds_a_contact_not_in_its_domain_is_refused(tmp_path: Path):
+    raw = yaml.safe_load((ROBOTS_DIR / "amber2" / "robot.yaml").read_text())
+    raw["urdf"] = {"file": str(ROBOTS_DIR / "amber2" / "amber2.urdf")}
+    raw["hybrid"]["multi_domain"][1]["reset"] = {"impact": [], "holds": ["swing_toe"]}
+    path = tmp_path / "robot.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    with pytest.raises(RobotModelError, match="holds 'swing_toe'") as error:
+        load_robot_description(path)
+    assert str(error.value.file).endswith("robot.yaml") and error.value.name == "hybrid.multi_domain[1]"
+
+
 def test_point_on_the_intermediate_surface_meets_its_equations():
     _, gait, p0, shares, data = start()
     points = SurfacePoints(amber2())
@@ -135,6 +182,34 @@ def _flow_to_hip(loop: ClosedLoop, i: int, x0: np.ndarray, p0: float, hip_end: f
     return sol.y_events[0][0]
 
 
+def test_output_transient_is_the_state_the_closed_loop_reaches():
+    """From an entry off PZ (y1, y2 and dy2 all nonzero) the intermediate domain's closed loop,
+    integrated, reaches at a hip position the state that OutputTransient's closed form and the
+    surface point with those outputs give."""
+    from hzd_cli.model.output_transient import OutputTransient
+    _, gait, p0, shares, data = start()
+    system, n = amber2(), amber2().robot.nq
+    points = SurfacePoints(system)
+    hip0 = p0 + gait.v_hip * shares[1] * data.duration
+    x0 = points.point(1, gait, p0, SurfaceConditions(hip=hip0, speed=gait.v_hip - 0.08, y2=(0.01, -0.02, 0.0, 0.005,
+                                                                                              0.0),
+                                                     dy2=(0.05, 0.0, -0.1, 0.0, 0.08)), points.seed("stance_heel"))
+    loop = ClosedLoop(system, gait, 10.0)
+    entry = loop.evaluate(1, x0, p0, None).outputs
+    controller = loop.controllers[1]
+    transient = OutputTransient(hip0, entry.velocity.rate - gait.v_hip, np.array([y.value for y in entry.y2]),
+                                np.array([y.rate for y in entry.y2]), gait.v_hip, controller.y1_gain,
+                                controller.epsilon)
+    assert transient.y1 == pytest.approx(-0.08, abs=1e-9)
+    hip_end = hip0 + 0.06
+    simulated = _flow_to_hip(loop, 1, x0, p0, hip_end)
+    t = transient.time_at_hip(hip_end, "intermediate")
+    y2, dy2 = transient.outputs_at(t)
+    built = points.point(1, gait, p0, SurfaceConditions(hip=hip_end, speed=transient.speed_at(t), y2=tuple(y2),
+                                                        dy2=tuple(dy2)), x0[:n])
+    assert np.max(np.abs(built - simulated)) < 1e-7
+
+
 def test_pivot_zero_dynamics_quadrature_equals_the_simulated_domain():
     """v- in closed form (angular momentum about the toe, a quadrature in tau) against the ODE."""
     _, gait, p0, shares, data = start()
@@ -152,10 +227,12 @@ def test_pivot_zero_dynamics_quadrature_equals_the_simulated_domain():
 
 
 def test_hio_constraints_agree_with_an_independent_evaluation():
-    """RC1, RC2/RC3 and the strike equality from an independent flow of v- and impact."""
-    _, gait, p0, shares, data = start()
-    problem = HIOProblem(amber2(), data, gait, HIOSettings())
-    x0 = problem.start_vector(gait, p0, shares[0], data.duration, shares[1])
+    """The HIO chain from x^- (the shipped solution's) against an independent integration of the closed
+    loop: the heel strike, RC2/RC3 after it, v+ integrated to alpha_phip^v+ (the closed-form transient's
+    end of v+), the toe strike and v^i integrated to alpha_phip^vi (its end, RC1 there), v- integrated
+    to the heel strike (the periodicity residual)."""
+    problem, x0 = shipped_problem()
+    p0 = float(x0[problem.n_alpha])
     ev = problem.evaluate(x0)
     assert ev is not None
     names = " ".join(list(ev.equalities) + list(ev.inequalities))
@@ -163,23 +240,37 @@ def test_hio_constraints_agree_with_an_independent_evaluation():
         assert f"({tag})" in names
     g = problem.gait(x0)
     system, robot = amber2(), amber2().robot
-    n = robot.nq
-    points = SurfacePoints(system)
-    p_vi, p_minus = float(x0[-3]), float(x0[-2])
-    x_vi = points.point(1, g, p0, SurfaceConditions(hip=p_vi, speed=g.v_hip), points.seed("stance_heel"))
-    loop = ClosedLoop(system, g, problem.settings.epsilon)
-    assert ev.equalities["(RC1) heel normal force at the end of v^i [N]"][0] == pytest.approx(
-        loop.guard(1, x_vi, p0, None) / 100.0, rel=1e-8)
-    x_start = points.point(2, g, p0, SurfaceConditions(hip=p_vi, speed=g.v_hip), x_vi[:n])
-    x_minus = _flow_to_hip(loop, 2, x_start, p0, p_minus)
-    assert np.max(np.abs(x_minus[1:] - ev.x_minus[1:])) < 1e-7      # up to the frame's x origin
+    n, k = robot.nq, problem.n_alpha
+    x_minus = problem.state_minus(x0[k + 3:])
+    kin = RobotKinematics(robot, x_minus[:n], x_minus[n:])
+    assert np.allclose([kin.point("stance_toe")[1].value, kin.point("stance_toe")[1].rate,
+                        kin.point("stance_toe")[0].rate], 0.0, atol=1e-12)
+    assert ev.equalities["heel on the ground at the strike [m]"][0] == pytest.approx(kin.point("swing_heel")[1].value,
+                                                                                     abs=1e-12)
     q, v, _ = system.reset(2, x_minus[:n], x_minus[n:])
     after = output_state(RobotKinematics(robot, q, v), g, g.outputs_of(0), p0)
-    assert np.allclose(ev.equalities["(RC2) y2 of v+ after the heel strike"], [y.value for y in after.y2], atol=1e-7)
+    assert np.allclose(ev.equalities["(RC2) y2 of v+ after the heel strike"], [y.value for y in after.y2], atol=1e-12)
     assert np.allclose(ev.equalities["(RC3) d y2 of v+ after the heel strike"], [y.rate for y in after.y2],
-                       atol=1e-6)
-    assert ev.equalities["heel on the ground at the strike [m]"][0] == pytest.approx(
-        robot.point_position(x_minus[:n], "swing_heel")[1], abs=1e-8)
+                       atol=1e-10)
+    loop = ClosedLoop(system, g, 10.0)
+    x_p = _flow_to_hip(loop, 0, np.concatenate([q, v]), p0, float(x0[k + 2]))
+    assert np.max(np.abs(x_p[1:] - ev.states["end of v+"][1:])) < 1e-6         # up to the frame's x origin
+    q_i, v_i, _ = system.reset(0, x_p[:n], x_p[n:])
+    x_vi = _flow_to_hip(loop, 1, np.concatenate([q_i, v_i]), p0, float(x0[k + 1]))
+    assert np.max(np.abs(x_vi[1:] - ev.states["end of v^i"][1:])) < 1e-6
+    assert ev.equalities["(RC1) heel normal force at the end of v^i [N]"][0] == pytest.approx(
+        loop.guard(1, x_vi, p0, None) / 100.0, abs=1e-6)
+    strike = solve_ivp(lambda _t, x: loop.evaluate(2, x, p0, None).xdot, (0.0, 2.0), x_vi, method="DOP853",
+                       rtol=1e-11, atol=1e-11, events=_heel_strike(robot))
+    residual = ev.equalities["periodicity: the step ends at x^- (coordinates [rad], rates [rad/s])"]
+    assert np.max(np.abs(residual - (problem.reduced_state(strike.y_events[0][0]) - x0[k + 3:]))) < 1e-6
+
+
+def _heel_strike(robot):
+    def event(_t, x):
+        return robot.point_position(x[:robot.nq], "swing_heel")[1]
+    event.terminal, event.direction = True, -1.0
+    return event
 
 
 def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Path):
@@ -190,3 +281,30 @@ def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Pa
     assert result.exit_code != 0
     assert "domain 'pre_impact'" in result.output and "RC" in result.output
     assert not out.exists()
+
+
+def test_the_shipped_gait_meets_every_constraint():
+    """robots/amber2/gait_subject_mean.yaml is a solution: equalities below 1e-6, every margin >= 0."""
+    problem, x = shipped_problem()
+    equalities, inequalities = problem.named(x)
+    assert max(equalities.values()) < 1e-6, equalities
+    assert min(inequalities.values()) > -1e-8, inequalities
+
+
+def test_warm_started_optimize_writes_an_artifact_simulate_reads(tmp_path: Path):
+    out = tmp_path / "amber2.optimize.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--subject", str(MEAN), "--robot", "amber2", "--epsilon", "10",
+                                      "--start", str(SHIPPED_GAIT), "--max-iterations", "0", "--workers", "1",
+                                      "-o", str(out), "--json"])
+    assert result.exit_code == 0, result.output
+    summary = json.loads(result.output)
+    assert summary["success"] and summary["max_equality"] < 1e-6 and summary["worst_inequality"] >= -1e-8
+    spec = load_gait(out)
+    assert spec.actuation == "multi_domain" and spec.initial_state.shape == (18,)
+    assert np.max(np.abs(spec.initial_state - load_gait(SHIPPED_GAIT).initial_state)) < 1e-6
+    with h5py.File(out) as h5:
+        assert h5.attrs["multi_domain"] and "periodicity" in " ".join(h5["constraints/equalities"].attrs)
+        assert h5["human/theta_sk/data"].shape == h5["human/t"].shape
+    again = CliRunner().invoke(hzd, ["simulate", str(out), "--steps", "2", "-o", str(tmp_path / "s.h5")])
+    assert again.exit_code == 0, again.output
+    assert "admissible" in again.output

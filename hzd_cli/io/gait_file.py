@@ -77,6 +77,24 @@ class GaitSpec:
             data["initial_state"] = self.initial_state.tolist()
         return data
 
+    def to_gait_yaml(self) -> dict[str, Any]:
+        """The mapping of a gait YAML file (the keys above) that :func:`load_gait` reads back; for
+        a generated robot only with the subject it is generated from."""
+        if self.robot.kneed is not None and self.subject is None:
+            raise ConfigError("a gait of a generated robot needs its subject to be written as YAML", key="subject")
+        data: dict[str, Any] = {"robot": self.robot.robot, "actuation": self.actuation, "epsilon": self.epsilon}
+        if self.subject is not None:
+            data["subject"] = str(self.subject)
+        if self.robot.kneed is not None:
+            data["placement"] = self.robot.kneed.placement
+        if self.y1_gain is not None:
+            data["y1_gain"] = self.y1_gain
+        data.update(self.gait.to_dict())
+        if self.initial_state is not None:
+            n = self.initial_state.size // 2
+            data["initial_state"] = {"q": self.initial_state[:n].tolist(), "v": self.initial_state[n:].tolist()}
+        return data
+
     @classmethod
     def from_dict(cls, data: dict[str, Any], source: Path | None = None) -> "GaitSpec":
         gait = _gait(data, source or Path("<artifact>"))

@@ -5,52 +5,48 @@ v^i (intermediate: stance foot flat, fully actuated) -> v- (pre-impact: stance t
 under-actuated) -> heel strike, relabel (Zhao Fig. 3, Ex. 3). One ECWF parameter set
 alpha serves the whole step; beta extends it by
 
-* p0 = y_sa(theta+), the hip position at the beginning of the step (the offset of tau,
-  (28)), so that every point below can be built before the step's impact is known, and
-  tied to it by the equality "tau offset";
-* alpha_phip^{v^i} = xi_1 at the end of v^i (Appendix A).
+* p0 = y_sa(theta+), the hip position at the beginning of the step (the offset of tau, (28)),
+  tied to the post-impact state by the equality "tau offset";
+* alpha_phip^{v+}, alpha_phip^{v^i}: xi_1 at the ends of v+ and v^i (Appendix A);
+* x^-, the state before the heel strike, by its coordinates and rates less those of the base
+  position (the stance toe at the origin and at rest): as Zhao's theta_z^- of Appendix B (60).
 
-* alpha_phip^{v+} = xi_1 at the end of v+ (Appendix A), whose point of PZ_{v+} (trailing toe
-  where the impact put it) the equality "stance toe on the ground" puts on the guard.
+Each evaluation follows one step from x^-:
 
-With them:
+* the heel strike (on the guard by the equality "heel on the ground"); (RC2), (RC3): y2_{v+}
+  and its rate vanish after it; (RC4): the heel descends; (RC11) the step length;
+* v+ to alpha_phip^{v+}, whose state the equality "stance toe on the ground" puts on the guard;
+  (RC7) the toe descends; the minor impact (it also holds the trailing toe, which v^i
+  releases); (RC5) the outputs v^i adds to those of v+ vanish; (RC6) the minor impact
+  changes the output rates of v^i by less than sigma; the trailing toe accelerates upward;
+* v^i to alpha_phip^{v^i}; (RC1) the heel's normal force vanishes there; theta_sa (the output
+  v- adds) and its rate vanish there, so that v- starts on PZ_{v-};
+* v- to the heel strike, which must be x^- again ("periodicity": the step is a periodic orbit
+  of the closed loop, whose stability the Poincare map then decides; Zhao leaves this to the
+  simulation);
+* along the way: (RC8) |u| within the actuators' bounds, the normal forces and impulses
+  compressive (from the states the impacts leave to the domains' ends), (RC9-10) swing toe and
+  heel above h_quad = 4 h_max s (1 - s) (s: fraction of the swing's tau).
 
-* (RC1) the heel's normal force vanishes at (v(beta_vi), v_dot(beta_vi)) = (Psi, Phi) of (43);
-* (56) the under-actuated domain v- runs from there on its zero dynamics to the heel strike
-  phi(beta) at xi_1 = alpha_phip^{v-} (a third extra parameter), integrated in closed form
-  (:mod:`hzd_cli.model.pivot_zero_dynamics`: one unactuated degree of freedom about the
-  toe, so the angular momentum about it is a quadrature in tau); the equality "heel on the
-  ground" puts phi(beta) on the guard and the clearance keeps the heel up before it; the
-  domain must complete (L^2/2 stays positive);
-  (RC2), (RC3): y2_{v+} and its rate vanish after the impact; (RC4): the heel descends;
-* (RC5) the outputs v^i adds to those of v+ vanish at the toe strike, (RC6) the minor
-  impact changes the output rates of v^i by less than sigma, (RC7) the toe descends;
-* (RC8) |u| within the actuators' bounds, (RC9-10) swing toe and heel above the quadratic
-  h_quad = 4 h_max s (1 - s) over the swing (s: fraction of the swing's tau), (RC11) step
-  length at the strike at least a minimum; and the admissibility of every domain (normal
-  forces and impulses compressive, the trailing toe lifts at the toe strike).
+Two ways to compute the domains' states (:attr:`HIOProblem.exact`):
 
-Also imposed: at the heel lift the outputs v- adds to v^i (theta_sa) and their rates vanish,
-so that v- starts on PZ_{v-} (the transition is smooth, Zhao "without further constraints":
-that holds only then).
+* Zhao's construction: points of PZ_{v+}, PZ_{v^i} with xi_2 = v_hip ((41)-(43), the paper's
+  assumption that the y1 row settles at once) and the zero dynamics of v- in closed form from
+  its point of PZ_{v-} at the heel lift (:mod:`hzd_cli.model.pivot_zero_dynamics`);
+* the closed loop: in v+ and v^i the outputs' transient from the impact in closed form
+  (:mod:`hzd_cli.model.output_transient`: the IO linearization makes it linear), v- integrated.
+  Measured on the mean subject: a gait meeting the constraints of the first (to 1e-9) fell at
+  the second step of the simulation (the stance toe pulled with -112 N at the toe strike of
+  step 2); the closed loop's transient at the heel lift (|y2| 1.3e-3 rad) had changed x^- by
+  0.066 rad/s over one step. With the second the designed step is the simulated one.
 
-The cost is Cost_HD of (57) with the per-output weights of Ames (11). The v+ and v^i
-points are on PZ with xi_2 = v_hip, the paper's assumption of a y1 row fast enough to
-settle within v+; the simulated closed loop does not assume it, and its fixed point is
-found by the stability stage.
+The cost is Cost_HD of (57) with the per-output weights of Ames (11).
 
-Solver: a trust-region least-squares restoration of the constraints nearest the start
-(:func:`~hzd_cli.model.multi_domain_gait.restore_feasibility`), then SLSQP on the cost,
-both with forward-difference Jacobians spread over worker processes.
-
-Status (measured, 2 cores): 47 parameters, 16 equality and 259 inequality rows; one
-evaluation 36 ms, one Jacobian 1.05 s on 2 workers (``bench/bench_hio.py``). NOT yet solved:
-``hzd optimize --subject data/subject11.csv --robot amber2 --max-iterations 80
---restore-evaluations 150`` (subject11's thigh + shank, 0.835 m, equal AMBER2's) ends after
-130 s with the restoration stopped by its step tolerance (trust region collapsed) and SLSQP
-not improving it; left: RC2 0.20 rad, RC5 0.098 rad, theta_sa at the heel lift 0.095, RC8 in
-v- 0.07 of the bound. The double support of v+ keeps the trailing leg near full reach when
-the stance toe strikes, where the v+ point's Newton starts to fail.
+Solver (:meth:`HIOProblem.solve`): Levenberg-Marquardt phases on the constraints
+(:mod:`hzd_cli.model.feasibility`), first of Zhao's construction in the linear parameters
+from the human fit (robust where the closed loop would fall), then of the closed loop, then
+the cost (57) with the constraints as a quadratic penalty, then the constraints again;
+forward-difference Jacobians over worker processes.
 """
 
 from __future__ import annotations
@@ -59,28 +55,37 @@ from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import OptimizeResult
 
 from hzd_cli.errors import HzdError, InfeasibleError
 from hzd_cli.model.closed_loop import ClosedLoop
-from hzd_cli.model.contact_dynamics import normal_index
+from hzd_cli.model.contact_dynamics import contact_constraints, normal_index
 from hzd_cli.model.controller import output_state
 from hzd_cli.model.gait import Gait
 from hzd_cli.model.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.multi_domain_gait import (DifferenceJacobians, MultiDomainResult, restore_feasibility,
-                                             solve_slsqp, violation)
+from hzd_cli.model.multi_domain_gait import MultiDomainResult, restore_feasibility, violation
 from hzd_cli.model.robot_kinematics import RobotKinematics
+from hzd_cli.model.output_transient import OutputTransient
 from hzd_cli.model.pivot_zero_dynamics import PivotZeroDynamics
+from hzd_cli.model.simulator import Simulator, Tolerances
 from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints, velocity_output_value
 
+#: Integration of the under-actuated domain inside the constraints (measured ~30 ms per domain).
+TOLERANCES = Tolerances(rtol=1e-10, atol=1e-10, max_domain_time=2.0)
 #: Margin of strict inequalities [s, m, m/s, N, N s].
 MARGIN = 1e-3
+#: Fraction of the torque bounds (RC8) kept free at the path samples: measured on AMBER2's gait, the
+#: stance ankle's torque peaked between two of v-'s samples 0.13 % above the larger.
+TORQUE_MARGIN = 0.01
 #: Fractions of a domain (in hip position or time) where path constraints are sampled.
 FRACTIONS = {0: np.linspace(0.0, 1.0, 5), 1: np.linspace(0.0, 1.0, 7), 2: np.linspace(0.0, 1.0, 9)}
 #: Constraint value where a point cannot be built (so that SLSQP backs off).
 INFEASIBLE_VALUE = 1.0
 #: Forward-difference step of the constraint Jacobians (relative to max(1, |beta_k|)).
 FD_STEP = 1e-6
+#: Weight of the cost (57) against the squared constraint violation in the penalty phase.
+COST_WEIGHT = 1e-4
 #: Half-widths of the box around the start (relative to |beta_k|, and absolute).
 BOX_RELATIVE, BOX_ABSOLUTE = 0.5, 0.1
 
@@ -99,8 +104,8 @@ class HIOSettings:
     """
 
     sigma: float = 0.1
-    h_max: float = 0.02
-    min_step_length: float = 0.25
+    h_max: float = 0.01
+    min_step_length: float = 0.2
     max_step_time: float = 1.0
     torque_scale: float = 1.0
     epsilon: float = 20.0
@@ -114,6 +119,7 @@ class HIOEvaluation:
     inequalities: dict[str, np.ndarray]
     x_minus: np.ndarray
     tau_end: float
+    states: dict[str, np.ndarray]
 
 
 class HIOProblem:
@@ -138,25 +144,84 @@ class HIOProblem:
         self.robot = system.robot
         self.points = SurfacePoints(system)
         self.n_alpha = self.template.vector().size
-        self.extra_names = ("p0 = y_sa(theta+) [m]", "alpha_phip^vi [m]", "alpha_phip^v- [m]", "alpha_phip^v+ [m]")
+        coords = self.robot.coordinates
+        #: Coordinates of x^- the parameters hold (all but the base position, which the stance toe fixes).
+        self.reduced = np.array([k for k, c in enumerate(coords) if c not in ("base_x", "base_z")])
+        self.extra_names = ("p0 = y_sa(theta+) [m]", "alpha_phip^vi [m]", "alpha_phip^v+ [m]",
+                            *[f"x^- {coords[k]}" for k in self.reduced], *[f"x^- {coords[k]}_dot" for k in self.reduced])
         self.pivot = PivotZeroDynamics(system, 2)
+        self.simulator = Simulator(ClosedLoop(system, self.template, settings.epsilon), TOLERANCES)
         self.names = (template.velocity_output,) + template.outputs
         self._guesses: dict[str, np.ndarray] = {}
         self._cache: OrderedDict[bytes, HIOEvaluation | None] = OrderedDict()
         self.evaluations = 0
         self.domain_names = [d.name for d in system.domains]
         self._shape: tuple[list[tuple[str, int]], list[tuple[str, int]]] | None = None
+        self._exact = True
+
+    @property
+    def exact(self) -> bool:
+        """True: the closed loop's states (transients in closed form, v- integrated); False: Zhao's
+        construction (points of PZ with xi_2 = v_hip, the zero dynamics of v- in closed form)."""
+        return self._exact
+
+    @exact.setter
+    def exact(self, value: bool) -> None:
+        if bool(value) != self._exact:
+            self._exact = bool(value)
+            self._cache.clear()
 
     # -- beta -----------------------------------------------------------------
     def gait(self, x: np.ndarray) -> Gait:
         return self.template.with_vector(x[:self.n_alpha]).with_tau_offset(float(x[self.n_alpha]))
 
+    def state_minus(self, z: np.ndarray) -> np.ndarray:
+        """x^- (2 nv,) from its reduced coordinates and rates z (2 k,): the stance toe at the origin and at rest."""
+        robot, k = self.robot, self.reduced.size
+        q, v = np.zeros(robot.nq), np.zeros(robot.nv)
+        q[self.reduced], v[self.reduced] = z[:k], z[k:]
+        toe = robot.description.contacts[self.system.domains[2].contacts[0]].point
+        x0, z0 = robot.point_position(q, toe)
+        q[robot.coordinate_index("base_x")] -= x0
+        q[robot.coordinate_index("base_z")] -= z0
+        J, _, _, _ = contact_constraints(RobotKinematics(robot, q, v), self.system.domains[2].contacts)
+        base = [robot.coordinate_index("base_x"), robot.coordinate_index("base_z")]
+        v[base] = np.linalg.solve(J[:, base], -J[:, self.reduced] @ v[self.reduced])
+        return np.concatenate([q, v])
+
+    def reduced_state(self, x: np.ndarray) -> np.ndarray:
+        """z (2 k,) of a state (2 nv,)."""
+        return np.concatenate([x[:self.robot.nq][self.reduced], x[self.robot.nq:][self.reduced]])
+
     def start_vector(self, start: Gait, p0: float, fraction_vi: float, duration: float,
                      fraction_plus: float) -> np.ndarray:
-        """beta from a gait, the hip offset and the human shares of the step before heel lift and foot flat."""
-        return np.concatenate([start.vector(), [p0, p0 + start.v_hip * fraction_vi * duration,
-                                                p0 + start.v_hip * duration,
-                                                p0 + start.v_hip * fraction_plus * duration]])
+        """beta from a gait, the hip offset and the human shares of the step before heel lift and foot flat;
+        x^- from Zhao's construction: the point of PZ_v- at the heel lift (alpha_phip^vi) swept on the
+        zero dynamics of v- to the human step's end (raises InfeasibleError naming the domain)."""
+        gait = start.with_tau_offset(p0)
+        p_vi = p0 + start.v_hip * fraction_vi * duration
+        x_pz = self.points.point(1, gait, p0, SurfaceConditions(hip=p_vi, speed=gait.v_hip),
+                                 self.points.seed(self.system.domains[1].contacts[0]))
+        x_lift = self.points.point(2, gait, p0, SurfaceConditions(hip=p_vi, speed=gait.v_hip), x_pz[:self.robot.nq])
+        sweep = self.pivot.sweep(gait, p0, x_lift[:self.robot.nq], 1.0, p0 + start.v_hip * duration, FRACTIONS[2])
+        return np.concatenate([start.vector(), [p0, p_vi, p0 + start.v_hip * fraction_plus * duration],
+                               self.reduced_state(sweep.x_end)])
+
+    def start_from_gait(self, gait: Gait, x_minus: np.ndarray) -> np.ndarray:
+        """beta from a multi-domain gait of this cycle (a warm start, e.g. a previous solution): its
+        alpha, tau offset and x^-, and the hip positions at the ends of v+ and v^i read off one
+        simulated step of its closed loop from x^- (on the last guard)."""
+        if set(gait.outputs) != set(self.template.outputs) or gait.tau_offset is None:
+            raise InfeasibleError(f"the start gait's outputs ({', '.join(gait.outputs)}) and tau offset do not match "
+                                  f"the cycle's ({', '.join(self.template.outputs)})", domain=self.domain_names[0])
+        ordered = Gait(gait.velocity_output, gait.v_hip, self.template.outputs,
+                       {n: gait.functions[n] for n in self.template.outputs},
+                       {n: gait.params[n] for n in self.template.outputs})
+        loop = ClosedLoop(self.system, ordered.with_tau_offset(gait.tau_offset), self.settings.epsilon)
+        step = Simulator(loop, TOLERANCES).run(np.asarray(x_minus, float), 1, record=False, check=False)
+        hips = [velocity_output_value(self.robot, ordered, seg.x[-1][:self.robot.nq]) for seg in step.segments[:2]]
+        return np.concatenate([ordered.vector(), [gait.tau_offset, hips[1], hips[0]],
+                               self.reduced_state(np.asarray(x_minus, float))])
 
     # -- cost (57) ------------------------------------------------------------
     def cost(self, x: np.ndarray) -> float:
@@ -166,6 +231,15 @@ class HIOProblem:
         fns, params = gait_terms(self.gait(x))
         parts = [self.data.cost_gradient(n, fns[n], params[n]) for n in self.names]
         return np.concatenate(parts + [np.zeros(x.size - self.n_alpha)])
+
+    def cost_residuals(self, x: np.ndarray) -> np.ndarray:
+        """Cost (57) as a sum of squares (its rows, shape (n_outputs K,))."""
+        return self.data.residuals(*gait_terms(self.gait(x)))
+
+    def cost_residual_jacobian(self, x: np.ndarray) -> np.ndarray:
+        """d cost_residuals / d beta, shape (n_outputs K, n_beta) (zero in the extra parameters)."""
+        J = self.data.residual_jacobian(*gait_terms(self.gait(x)))
+        return np.hstack([J, np.zeros((J.shape[0], x.size - self.n_alpha))])
 
     # -- the constructions ------------------------------------------------------
     def evaluate(self, x: np.ndarray) -> HIOEvaluation | None:
@@ -197,53 +271,48 @@ class HIOProblem:
         return x
 
     def _evaluate(self, x: np.ndarray) -> HIOEvaluation:
-        gait, p0, p_vi = self.gait(x), float(x[self.n_alpha]), float(x[self.n_alpha + 1])
+        gait, p0 = self.gait(x), float(x[self.n_alpha])
+        p_vi, p_plus = float(x[self.n_alpha + 1]), float(x[self.n_alpha + 2])
         s, n = self.settings, self.robot.nq
         loop = ClosedLoop(self.system, gait, s.epsilon)
         post, inter, pre = self.system.domains
         eq: dict[str, np.ndarray] = {}
         ineq: dict[str, np.ndarray] = {}
-        # end of v^i: (Psi, Phi) of (43) at xi_1 = alpha_phip^vi, xi_2 = v_hip; (RC1)
-        x_vi = self._point("vi", 1, gait, p0, SurfaceConditions(hip=p_vi, speed=gait.v_hip), inter.contacts[0])
-        eq["(RC1) heel normal force at the end of v^i [N]"] = np.array([loop.guard(1, x_vi, p0, None) / 100.0])
-        eq["heel lift on PZ of v-: outputs v- adds to v^i, and their rates"] = self._added_outputs(
-            gait, p0, x_vi, 1, 2)
-        # (56): v- on its zero dynamics to the heel strike (closed form, one unactuated DOF)
-        x_lift = self._point("lift", 2, gait, p0, SurfaceConditions(hip=p_vi, speed=gait.v_hip), x_vi[:n])
-        sweep = self.pivot.sweep(gait, p0, x_lift[:n], 1.0, float(x[self.n_alpha + 2]), FRACTIONS[2])
-        x_minus = sweep.x_end
-        eq["heel on the ground at the strike [m]"] = np.array([self.robot.point_position(x_minus[:n],
-                                                                                        pre.spec.guard[1])[1]])
-        ineq["v- completes: smallest L^2/2 along it, relative"] = np.array([sweep.zeta_min / sweep.zeta_start
-                                                                            - MARGIN])
+        # the heel strike from x^- (on the guard by an equality); in Zhao's construction from the end of
+        # v-'s zero dynamics at x^-'s hip position, so that x^- enters only by it and the periodicity
+        x_minus = self.state_minus(x[self.n_alpha + 3:])
+        if not self._exact:
+            x_minus = self._pre_impact(loop, gait, p0, None, p_vi, x_minus)[-1]
+        kin_minus = RobotKinematics(self.robot, x_minus[:n], x_minus[n:])
+        eq["heel on the ground at the strike [m]"] = np.array([kin_minus.point(pre.spec.guard[1])[1].value])
         q_plus, v_plus, impact = self.system.reset(2, x_minus[:n], x_minus[n:])
         kin_plus = RobotKinematics(self.robot, q_plus, v_plus)
         after = output_state(kin_plus, gait, gait.outputs_of(0), p0)
         eq["(RC2) y2 of v+ after the heel strike"] = np.array([y.value for y in after.y2])
         eq["(RC3) d y2 of v+ after the heel strike"] = np.array([y.rate for y in after.y2])
-        eq["tau offset p0 = y_sa(theta+) [m]"] = np.array([velocity_output_value(self.robot, gait, q_plus) - p0])
-        kin_minus = RobotKinematics(self.robot, x_minus[:n], x_minus[n:])
+        hip_plus = velocity_output_value(self.robot, gait, q_plus)
+        eq["tau offset p0 = y_sa(theta+) [m]"] = np.array([hip_plus - p0])
         ineq["(RC4) heel descends at the strike [m/s]"] = np.array([-kin_minus.point(pre.spec.guard[1])[1].rate
                                                                     - MARGIN])
-        ineq["heel-strike impulses compressive [N s]"] = np.array([impact.normal_impulse(r) for r in impact.rows]) \
-            - MARGIN
+        ineq["heel-strike impulses compressive [N s]"] = np.array([impact.compressive_margin(r) for r in impact.rows])
         strike = kin_minus.point(pre.spec.guard[1])[0].value
         stance = kin_minus.point(self.robot.description.contacts[pre.contacts[0]].point)[0].value
         ineq["(RC11) step length - MIN_steplength [m]"] = np.array([strike - stance - s.min_step_length])
-        tau_end = sweep.tau_end
+        tau_end = (velocity_output_value(self.robot, gait, x_minus[:n]) - p0) / gait.v_hip
         ineq["tau at the strike <= max step time [s]"] = np.array([s.max_step_time - tau_end])
-        # end of v+: PZ_{v+} at xi_1 = alpha_phip^v+, trailing toe where the impact put it; on the guard by an equality
+        # end of v+: the closed loop's state at xi_1 = alpha_phip^v+ (its outputs' transient from the
+        # impact, :mod:`output_transient`), trailing toe where the impact put it; on the guard by an equality
         trailing = post.contacts[1]
         toe_x = kin_plus.point(self.robot.description.contacts[trailing].point)[0].value
         origin = kin_plus.point(self.robot.description.contacts[post.contacts[0]].point)[0].value
-        cond_plus = SurfaceConditions(hip=float(x[self.n_alpha + 3]), speed=gait.v_hip,
-                                      contact_x=((trailing, toe_x - origin),))
-        x_p = self._point("plus", 0, gait, p0, cond_plus, q_plus)
+        transient_plus = self._transient(loop, gait, after, hip_plus)
+        extra_plus = ((trailing, toe_x - origin),)
+        x_p = self._point("plus", 0, gait, p0, self._transient_conditions(transient_plus, p_plus, extra_plus,
+                                                                          post.name), q_plus)
         eq["stance toe on the ground at the toe strike [m]"] = np.array([self.robot.point_position(
             x_p[:n], post.spec.guard[1])[1]])
         kin_p = RobotKinematics(self.robot, x_p[:n], x_p[n:])
         hip_p = velocity_output_value(self.robot, gait, x_p[:n])
-        hip_plus = velocity_output_value(self.robot, gait, q_plus)
         ineq["(RC7) stance toe descends at the toe strike [m/s]"] = np.array([-kin_p.point(post.spec.guard[1])[1].rate
                                                                               - MARGIN])
         ineq["domain order: v+ lasts [m]"] = np.array([hip_p - hip_plus - MARGIN])
@@ -252,24 +321,58 @@ class HIOProblem:
         added = self._added_outputs(gait, p0, x_p, 0, 1)
         eq["(RC5) outputs of v^i not in v+ at the toe strike"] = added[:added.size // 2]    # positions only
         q_i, v_i, minor = self.system.reset(0, x_p[:n], x_p[n:])
-        jump = output_state(RobotKinematics(self.robot, q_i, v_i), gait, gait.outputs_of(1), p0)
-        rates = np.array([y.rate for y in jump.y2])
+        start_vi = loop.evaluate(1, np.concatenate([q_i, v_i]), p0, None)
+        rates = np.array([y.rate for y in start_vi.outputs.y2])
         ineq["(RC6) output-rate jump of the toe strike below sigma [rad/s]"] = np.concatenate([s.sigma - rates,
                                                                                              s.sigma + rates])
-        ineq["toe-strike impulses compressive [N s]"] = np.array([minor.normal_impulse(r) for r in minor.rows])
-        lift = RobotKinematics(self.robot, q_i, v_i).point(self.robot.description.contacts[trailing].point)[1].rate
-        ineq["trailing toe lifts at the toe strike [m/s]"] = np.array([lift - MARGIN])
-        # path constraints along the three domains
-        paths = self._paths(gait, p0, (hip_plus, hip_p, p_vi), trailing, toe_x - origin, sweep.states,
-                            (q_plus, x_p[:n]))
-        tau_lift, swing = (hip_p - p0) / gait.v_hip, []
-        for i, states in paths:
+        ineq["toe-strike impulses compressive [N s]"] = np.array([minor.compressive_margin(r) for r in minor.rows])
+        toe_z = start_vi.kinematics.point(self.robot.description.contacts[trailing].point)[1]
+        lift = float(toe_z.J @ start_vi.xdot[self.robot.nv:] + toe_z.drift)
+        ineq["trailing toe lifts after the toe strike: its upward acceleration [m/s^2]"] = np.array([lift - MARGIN])
+        # end of v^i: the closed loop's state at xi_1 = alpha_phip^vi; (RC1), and theta_sa on PZ_v- there
+        transient_vi = self._transient(loop, gait, start_vi.outputs, hip_p)
+        guess = self._guesses.get("vi_end", q_i)
+        x_vi = self._point("vi_end", 1, gait, p0, self._transient_conditions(transient_vi, p_vi, (), inter.name), guess)
+        eq["(RC1) heel normal force at the end of v^i [N]"] = np.array([loop.guard(1, x_vi, p0, None) / 100.0])
+        eq["heel lift on PZ of v-: outputs v- adds to v^i, and their rates"] = self._added_outputs(
+            gait, p0, x_vi, 1, 2)
+        # (56): v- from there to the heel strike, which must be x^-
+        pre_states = self._pre_impact(loop, gait, p0, x_vi, p_vi, x_minus) if self._exact else self._sweep
+        eq["periodicity: the step ends at x^- (coordinates [rad], rates [rad/s])"] = (
+            self.reduced_state(pre_states[-1]) - x[self.n_alpha + 3:])
+        # path constraints along the three domains: the closed loop's states (v+, v^i in closed form,
+        # v- integrated), from the states the impacts leave to the domains' ends before their guards
+        paths = self._paths(gait, p0, ((hip_plus, hip_p, transient_plus, extra_plus),
+                                       (hip_p, p_vi, transient_vi, ())), (q_plus, x_p[:n]))
+        paths[0] = [np.concatenate([q_plus, v_plus])] + paths[0] + [x_p]
+        paths[1] = [np.concatenate([q_i, v_i])] + paths[1] + [x_vi]
+        paths.append(pre_states)
+        tau_lift = (hip_p - p0) / gait.v_hip
+        for i, states in enumerate(paths):
             ineq.update(self._path_constraints(loop, i, states, p0))
-            if i > 0:
-                swing.extend(states)
+        swing = paths[1][1:-1] + pre_states[1:-1]
         ineq["(RC9-10) swing toe and heel above h_quad [m]"] = self._clearance(gait, swing, p0, tau_lift, tau_end)
-        return HIOEvaluation(eq, ineq, x_minus, tau_end)
+        return HIOEvaluation(eq, ineq, x_minus, tau_end, {"end of v+": x_p, "end of v^i": x_vi,
+                                                          "end of v-": pre_states[-1]})
 
+    def _pre_impact(self, loop: ClosedLoop, gait: Gait, p0: float, x_vi: np.ndarray, p_vi: float,
+                    x_minus: np.ndarray) -> list[np.ndarray]:
+        """States along v- at FRACTIONS[2] of it, from the heel lift to the heel strike: the closed loop
+        integrated from x_vi (exact), or the zero dynamics of v- in closed form from its point of PZ_v-
+        at alpha_phip^vi to the hip position of x^- (Zhao's construction)."""
+        if self._exact:
+            self.simulator.loop = loop
+            return list(self.simulator.flow(2, x_vi, 0.0, p0, 0, record=True, fractions=FRACTIONS[2]).x)
+        n = self.robot.nq
+        cond = SurfaceConditions(hip=p_vi, speed=gait.v_hip)
+        x_pz = self._point("vi", 1, gait, p0, cond, self.system.domains[1].contacts[0])
+        x_lift = self._point("lift", 2, gait, p0, cond, x_pz[:n])
+        sweep = self.pivot.sweep(gait, p0, x_lift[:n], 1.0, velocity_output_value(self.robot, gait, x_minus[:n]),
+                                 FRACTIONS[2])
+        if sweep.zeta_min <= 0.0:
+            raise InfeasibleError("the zero dynamics of v- stop before the heel strike", domain=self.domain_names[2])
+        self._sweep = list(sweep.states)
+        return self._sweep
     def _added_outputs(self, gait: Gait, p0: float, x: np.ndarray, before: int, after: int) -> np.ndarray:
         """y2 and d y2 at x of the outputs domain ``after`` controls and domain ``before`` does not."""
         n = self.robot.nq
@@ -277,19 +380,35 @@ class HIOProblem:
         added = [k for k, name in enumerate(gait.outputs_of(after)) if name not in gait.outputs_of(before)]
         return np.array([state.y2[k].value for k in added] + [state.y2[k].rate for k in added])
 
-    def _paths(self, gait, p0, hips, trailing, toe_x, pre, starts) -> list[tuple[int, list[np.ndarray]]]:
-        """States along v+ and v^i on PZ (the reconstruction (43) at sampled xi_1, each Newton started
-        from the previous point, the first from the domain's start) and along v- (its zero dynamics)."""
-        hip_plus, hip_p, p_vi = hips
+    def _transient(self, loop: ClosedLoop, gait: Gait, entry, hip: float) -> OutputTransient:
+        """The outputs' closed-form evolution in a fully or over-actuated domain from its entry state
+        (``entry``: its OutputState, whose xi_1 is ``hip``)."""
+        controller = loop.controllers[0]
+        return OutputTransient(hip, float(entry.velocity.rate - gait.v_hip), np.array([y.value for y in entry.y2]),
+                               np.array([y.rate for y in entry.y2]), gait.v_hip, controller.y1_gain,
+                               controller.epsilon)
+
+    def _transient_conditions(self, transient: OutputTransient, hip: float, contact_x, domain: str
+                              ) -> SurfaceConditions:
+        """The conditions of the state the closed loop reaches at xi_1 = hip."""
+        if not self._exact:
+            return SurfaceConditions(hip=hip, speed=transient.v_hip, contact_x=contact_x)
+        t = transient.time_at_hip(hip, domain)
+        y2, dy2 = transient.outputs_at(t)
+        return SurfaceConditions(hip=hip, speed=transient.speed_at(t), contact_x=contact_x, y2=tuple(y2),
+                                 dy2=tuple(dy2))
+
+    def _paths(self, gait, p0, domains, starts) -> list[list[np.ndarray]]:
+        """Interior states along v+ and v^i: the closed loop's at sampled xi_1 between each domain's
+        ends, each Newton started from the previous point, the first from the domain's start."""
         out = []
-        for i, (a, b), extra in ((0, (hip_plus, hip_p), ((trailing, toe_x),)), (1, (hip_p, p_vi), ())):
+        for i, (a, b, transient, extra) in enumerate(domains):
             states, guess = [], starts[i]
             for f in FRACTIONS[i][1:-1]:
-                cond = SurfaceConditions(hip=a + f * (b - a), speed=gait.v_hip, contact_x=extra)
+                cond = self._transient_conditions(transient, a + f * (b - a), extra, self.domain_names[i])
                 states.append(self._point(f"path{i}_{f:.3f}", i, gait, p0, cond, guess))
                 guess = states[-1][:self.robot.nq]
-            out.append((i, states))
-        out.append((2, list(pre[:-1])))
+            out.append(states)
         return out
 
     def _path_constraints(self, loop: ClosedLoop, i: int, states: list[np.ndarray], p0: float) -> dict[str, np.ndarray]:
@@ -300,11 +419,11 @@ class HIOProblem:
         guard_contact = domain.spec.guard[1] if domain.spec.guard[0] == "normal_force" else None
         for x in states:
             ev = loop.evaluate(i, x, p0, None)
-            torque.append(np.concatenate([(limits - ev.u) / limits, (limits + ev.u) / limits]))
+            torque.append(np.concatenate([(limits - ev.u) / limits, (limits + ev.u) / limits]) - TORQUE_MARGIN)
             for role in domain.contacts:
                 if role != guard_contact:
                     rows = ev.dynamics.contact_rows[role]
-                    force.append(ev.wrench[rows][normal_index(self.robot, role)] / 100.0)
+                    force.append(ev.wrench[rows][normal_index(self.robot, role)] / 100.0 - MARGIN)
         return {f"(RC8) torque within bounds in {domain.name} [fraction]": np.concatenate(torque),
                 f"normal forces compressive in {domain.name} [100 N]": np.asarray(force)}
 
@@ -360,32 +479,77 @@ class HIOProblem:
                 {k: float(np.min(v)) for k, v in ev.inequalities.items() if v.size})
 
     # -- solve ------------------------------------------------------------------
-    def solve(self, x0: np.ndarray, *, max_iterations: int = 100, tolerance: float = 1e-6, workers: int = 1,
-              restore_evaluations: int = 60) -> MultiDomainResult:
-        """Phase one (:func:`restore_feasibility`, the constraints nearest the start), then SLSQP on
-        the cost (57) from there; difference Jacobians on ``workers`` processes. The result is the
-        SLSQP point if feasible, else the restored one if feasible, else the less violated. A start
-        where the construction fails is an error naming the domain."""
+    def linear_indices(self) -> np.ndarray:
+        """Entries of beta the desired outputs are linear in (v_hip, each ECWF's a1, a3, a5, a7)
+        and the extra parameters: the restoration moves these first, as the frequencies and
+        decay rates make the constraints far more nonlinear."""
+        out, k = [0], 1
+        for name in self.template.outputs:
+            fn = self.template.function(name)
+            out += [k + j for j in range(fn.n_params) if j not in fn.nonlinear_index]
+            k += fn.n_params
+        return np.array(out + list(range(self.n_alpha, self.n_alpha + len(self.extra_names))))
+
+    def solve(self, x0: np.ndarray, *, max_iterations: int = 60, tolerance: float = 1e-6, workers: int = 1,
+              restore_evaluations: int = 200, cost_weight: float = COST_WEIGHT,
+              zhao_first: bool = True) -> MultiDomainResult:
+        """Levenberg-Marquardt phases (:func:`restore_feasibility`), difference Jacobians on ``workers``
+        processes:
+
+        1. the constraints of Zhao's construction (``exact = False``: points of PZ at xi_2 = v_hip,
+           v- on its zero dynamics) in the linear parameters (:meth:`linear_indices`), from the
+           start; robust far from a gait, where the closed loop may fall before the heel strike;
+        2. the constraints of the closed loop (``exact = True``) in all of beta from there;
+        3. the cost (57) times ``cost_weight`` plus the constraint violation (a quadratic penalty),
+           ``max_iterations`` evaluations: moves the gait back toward the human data;
+        4. the constraints again (a projection back onto them).
+
+        The result is phase 4's point if feasible, else phase 2's if feasible, else the less
+        violated. ``zhao_first=False`` skips phase 1 (a warm start from a gait of the closed loop).
+        A start where the construction fails is an error naming the domain."""
+        label = "optimize (HIO)"
+        self.exact = not zhao_first
         if self.evaluate(x0) is None:
             raise InfeasibleError("the HIO construction fails at the start: no point of the zero dynamics surface "
                                   "or the under-actuated domain does not reach its guard",
                                   domain=self.domain_names[-1], hint="check the robot's guard_seed and the fit")
         self.equalities(x0)
-        bounds = self.bounds(x0)
-        with DifferenceJacobians(self, FD_STEP, workers) as jacobians:
-            phase1, t1 = restore_feasibility(self, x0, jacobians, label="optimize (HIO)", bounds=bounds,
-                                             max_evaluations=restore_evaluations)
-            x1 = phase1.x if self.evaluate(phase1.x) is not None else x0
-            sol, t2 = solve_slsqp(self, x1, label="optimize (HIO)", max_iterations=max_iterations,
-                                  cost_gradient=self.cost_gradient, jacobians=jacobians, bounds=bounds)
-        x2 = sol.x if self.evaluate(sol.x) is not None else x1
-        feasible = [x for x in (x2, x1) if violation(self, x) <= tolerance]
-        x = feasible[0] if feasible else min((x2, x1), key=lambda z: violation(self, z))
+        common = dict(workers=workers, step=FD_STEP, bounds=self.bounds(x0))
+        phases: dict[str, OptimizeResult] = {}
+        if zhao_first:
+            phases["Zhao's construction"] = restore_feasibility(
+                self, x0, label=f"{label}, Zhao's construction", free=self.linear_indices(),
+                max_evaluations=restore_evaluations, tolerance=tolerance * 1e-2, **common)
+        x1 = phases["Zhao's construction"].x if zhao_first else x0
+        self.exact = True
+        candidates = []
+        if self.evaluate(x1) is not None:
+            restored = phases["closed loop"] = restore_feasibility(
+                self, x1, label=f"{label}, closed loop", max_evaluations=restore_evaluations,
+                tolerance=tolerance * 1e-2, **common)
+            candidates = [restored.x]
+            if max_iterations > 0:
+                phases["cost"] = restore_feasibility(
+                    self, restored.x, label=f"{label}, cost and constraints", max_evaluations=max_iterations,
+                    weight=cost_weight, objective=(self.cost_residuals, self.cost_residual_jacobian), **common)
+                phases["constraints again"] = restore_feasibility(
+                    self, phases["cost"].x, label=f"{label}, constraints again", max_evaluations=restore_evaluations,
+                    tolerance=tolerance * 1e-2, **common)
+                candidates.insert(0, phases["constraints again"].x)
+            candidates = [c for c in candidates if self.evaluate(c) is not None]
+        feasible = [x for x in candidates if violation(self, x) <= tolerance]
+        x = feasible[0] if feasible else min(candidates, key=lambda z: violation(self, z), default=None)
+        if x is None:
+            self.exact = False
+            x = x1
         eqs, ineqs = self.named(x)
         ev = self.evaluate(x)
-        message = f"restoration: {phase1.message}; SLSQP: {sol.message}" + ("" if x is x2 else " (kept the restored "
-                                                                                              "point)")
-        result = MultiDomainResult(self.gait(x), ev.x_minus, dict(zip(self.extra_names, map(float, x[self.n_alpha:]))),
-                                   self.cost(x), eqs, ineqs, False, message, int(sol.nit), self.evaluations, t1 + t2)
+        message = "; ".join(f"{name}: {p.message}" for name, p in phases.items())
+        if not self.exact:
+            message += " (the closed loop could not be evaluated from Zhao's construction's point)"
+        x_minus = ev.x_minus if ev is not None else self.state_minus(x[self.n_alpha + 3:])
+        result = MultiDomainResult(self.gait(x), x_minus, dict(zip(self.extra_names, map(float, x[self.n_alpha:]))),
+                                   self.cost(x), eqs, ineqs, False, message, int(sum(p.njev for p in phases.values())),
+                                   self.evaluations, float(sum(p.seconds for p in phases.values())))
         result.success = bool(feasible) and not result.violated(tolerance)
         return result

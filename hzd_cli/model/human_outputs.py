@@ -60,6 +60,17 @@ class HumanOutputs:
         r = fn.value(self.t, params) - self.y[name]
         return float(self.weight[name] * r @ r)
 
+    def residuals(self, functions: dict[str, WalkingFunction], params: dict[str, np.ndarray]) -> np.ndarray:
+        """Cost_HD as a sum of squares: sqrt(beta_i) (y_i^d(t_k) - y_i^H[k]) for the outputs in
+        ``params`` in their order, shape (n_outputs K,); ``cost`` is its squared norm."""
+        return np.concatenate([np.sqrt(self.weight[n]) * (functions[n].value(self.t, params[n]) - self.y[n])
+                               for n in params])
+
+    def residual_jacobian(self, functions: dict[str, WalkingFunction], params: dict[str, np.ndarray]) -> np.ndarray:
+        """d residuals / d(params of each output, in order), block diagonal, shape (n_outputs K, sum n_params)."""
+        from scipy.linalg import block_diag
+        return block_diag(*[np.sqrt(self.weight[n]) * functions[n].gradient(self.t, params[n]) for n in params])
+
     def cost(self, functions: dict[str, WalkingFunction], params: dict[str, np.ndarray]) -> float:
         """Cost_HD of Ames (11) over the outputs in ``params``."""
         return sum(self.output_cost(n, functions[n], params[n]) for n in params)

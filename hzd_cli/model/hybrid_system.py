@@ -134,6 +134,7 @@ class HybridSystem:
         if spec.impact:
             nxt = self.domains[self.next_index(i)]
             held = tuple(swap_role(c) if spec.relabel else c for c in nxt.contacts)
+            held += tuple(c for c in spec.holds if c not in held)
             impact = plastic_impact(self.robot, q, v, held)
             v = impact.v_plus
         if spec.relabel:

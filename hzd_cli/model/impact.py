@@ -17,6 +17,13 @@ from hzd_cli.model.contact_dynamics import contact_constraints, normal_index
 from hzd_cli.model.robot_kinematics import RobotKinematics
 
 
+#: Tensile normal impulse a held contact may take, relative to the impact's largest normal
+#: impulse: a contact the impact barely holds (AMBER2's trailing toe at the heel strike, measured
+#: -1.2e-3 N s against 4.7 N s at the heel, nearly insensitive to the gait's parameters) is at the
+#: boundary between held and released, where both give the same post-impact state to that order.
+IMPULSE_TOLERANCE = 1e-3
+
+
 @dataclass(frozen=True)
 class ImpactResult:
     """Post-impact velocity (nv,), the impulse (k,) [N s] (loop closures first, then the
@@ -30,6 +37,12 @@ class ImpactResult:
     def normal_impulse(self, role: str) -> float:
         """Vertical impulse on a contact [N s] (positive: the ground pushes up, compressive)."""
         return float(self.impulse[self.rows[role]][self.normal[role]])
+
+    def compressive_margin(self, role: str) -> float:
+        """The normal impulse on a contact plus IMPULSE_TOLERANCE times the impact's largest one
+        [N s]: negative where the ground pulls, beyond that tolerance."""
+        largest = max(abs(self.normal_impulse(r)) for r in self.rows)
+        return self.normal_impulse(role) + IMPULSE_TOLERANCE * largest
 
 
 def plastic_impact(robot, q: np.ndarray, v_minus: np.ndarray, contacts: tuple[str, ...]) -> ImpactResult:

@@ -152,36 +152,51 @@ def violation(problem: ConstrainedProblem, x: np.ndarray) -> float:
     return max(float(np.max(np.abs(eq), initial=0.0)), float(-np.min(ineq, initial=0.0)))
 
 
-def restore_feasibility(problem: ConstrainedProblem, x0: np.ndarray, jacobians: DifferenceJacobians, *,
-                        label: str, bounds: list[tuple[float, float]] | None = None, max_evaluations: int = 60,
-                        anchor: float = 1e-6):
-    """Phase one: a trust-region least-squares solve of the constraints alone.
+class ParameterSubset:
+    """A problem in beta viewed as one in the entries ``free`` of beta, the others held at ``base``
+    (e.g. the parameters the desired outputs are linear in, Zhao (26)'s a1, a3, a5, a7).
 
-    Minimizes |eq(x)|^2 + |min(0, ineq(x))|^2 + anchor |(x - x0) / s|^2 (s = max(|x0|, 0.1)):
-    the point nearest the start (the human fit) that meets the constraints. SLSQP's full
-    steps from an infeasible start leave the region where the robot walks at all; a trust
-    region shrinks instead. Returns scipy's OptimizeResult and the wall-clock time [s].
+    Args:
+        problem: Has ``equalities(x)`` and ``inequalities(x)``.
+        base: The full beta the held entries come from (n,).
+        free: Indices of the free entries (k,).
     """
-    from scipy.optimize import least_squares
-    t0 = time.perf_counter()
-    scale = np.maximum(np.abs(x0), 0.1)
-    weight = np.sqrt(anchor) / scale
 
-    def residual(x: np.ndarray) -> np.ndarray:
-        return np.concatenate([problem.equalities(x), np.minimum(problem.inequalities(x), 0.0), weight * (x - x0)])
+    def __init__(self, problem, base: np.ndarray, free: np.ndarray) -> None:
+        self.problem, self.base, self.free = problem, np.asarray(base, float).copy(), np.asarray(free, int)
 
-    def jacobian(x: np.ndarray) -> np.ndarray:
-        Je, Ji = jacobians.both(x)
-        active = (problem.inequalities(x) < 0.0)[:, None]
-        progress(f"{label}: restoring feasibility, constraint violation {violation(problem, x):.2e}, "
-                 f"{time.perf_counter() - t0:.0f} s")
-        return np.vstack([Je, Ji * active, np.diag(weight)])
+    def full(self, z: np.ndarray) -> np.ndarray:
+        x = self.base.copy()
+        x[self.free] = z
+        return x
 
-    lower, upper = (np.array(b) for b in zip(*bounds)) if bounds else (-np.inf, np.inf)
-    with np.errstate(all="ignore"):
-        sol = least_squares(residual, x0, jac=jacobian, bounds=(lower, upper), method="trf", x_scale="jac",
-                            max_nfev=max_evaluations, xtol=1e-12, ftol=1e-14, gtol=1e-14)
-    return sol, time.perf_counter() - t0
+    def equalities(self, z: np.ndarray) -> np.ndarray:
+        return self.problem.equalities(self.full(z))
+
+    def inequalities(self, z: np.ndarray) -> np.ndarray:
+        return self.problem.inequalities(self.full(z))
+
+
+def restore_feasibility(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, workers: int = 1,
+                        step: float = 1e-6, bounds: list[tuple[float, float]] | None = None,
+                        free: np.ndarray | None = None, max_evaluations: int = 200, tolerance: float = 1e-8,
+                        objective=None, weight: float = 0.0):
+    """Levenberg-Marquardt on the constraints (:func:`hzd_cli.model.feasibility.solve_feasibility`)
+    in the entries ``free`` of beta (default: all), with forward-difference Jacobians on ``workers``
+    processes; with ``objective`` = (r(x), dr/dx(x)) and ``weight`` the quadratic penalty
+    weight |r|^2 joins the merit. Returns scipy's OptimizeResult with x the full beta."""
+    from hzd_cli.model.feasibility import solve_feasibility
+    free = np.arange(x0.size) if free is None else np.asarray(free, int)
+    sub = ParameterSubset(problem, x0, free)
+    lower, upper = (np.array(b)[free] for b in zip(*bounds)) if bounds else (None, None)
+    sub_objective = None if objective is None else (lambda z: objective[0](sub.full(z)),
+                                                     lambda z: objective[1](sub.full(z))[:, free])
+    with DifferenceJacobians(sub, step, workers) as jacobians:
+        sol = solve_feasibility(lambda z: (sub.equalities(z), sub.inequalities(z)), jacobians.both, x0[free],
+                                lower=lower, upper=upper, tolerance=tolerance, max_evaluations=max_evaluations,
+                                label=label, objective=sub_objective, weight=weight)
+    sol.x = sub.full(sol.x)
+    return sol
 
 
 def solve_slsqp(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, max_iterations: int = 100,

@@ -97,6 +97,9 @@ class DomainSpec:
         guard: ('height', point role) or ('normal_force', contact role).
         impact: Contact roles established by the impact on the outgoing edge (empty: smooth).
         relabel: Whether the outgoing edge swaps stance and swing.
+        holds: Contacts of this domain that the impact holds too and the next domain releases
+            (they leave the ground with zero velocity; e.g. AMBER2's trailing toe at the toe
+            strike, which a released plastic impact would push into the ground).
         outputs: Position outputs this domain controls (Zhao (30): the rows of H_v it takes),
             or None for all of the gait's.
     """
@@ -108,6 +111,7 @@ class DomainSpec:
     impact: tuple[str, ...]
     relabel: bool
     outputs: tuple[str, ...] | None = None
+    holds: tuple[str, ...] = ()
 
 
 @dataclass
@@ -309,11 +313,17 @@ def _domain(r: _Reader, variant: str, index: int, raw: Any, contacts: dict[str, 
         raise RobotModelError(f"guard names unknown {('point' if kind == 'height' else 'contact')} '{target}'",
                               file=r.path, name=key)
     reset = raw["reset"]
-    if not isinstance(reset, dict) or set(reset) - {"impact", "relabel"}:
-        raise RobotModelError("reset must be {impact: [CONTACT...], relabel: BOOL}", file=r.path, name=key)
+    if not isinstance(reset, dict) or set(reset) - {"impact", "relabel", "holds"}:
+        raise RobotModelError("reset must be {impact: [CONTACT...], holds: [CONTACT...], relabel: BOOL}",
+                              file=r.path, name=key)
     impact = tuple(reset.get("impact", []))
     for c in impact:
         if c not in contacts:
             raise RobotModelError(f"impact contact '{c}' is not defined under 'contacts'", file=r.path, name=key)
+    holds = tuple(reset.get("holds", []))
+    for c in holds:
+        if c not in raw["contacts"] or not impact:
+            raise RobotModelError(f"reset holds '{c}': it must be a contact of this domain, on an edge with an impact",
+                                  file=r.path, name=key)
     return DomainSpec(str(raw["name"]), tuple(raw["contacts"]), tuple(raw["actuators"]), (kind, str(target)),
-                      impact, bool(reset.get("relabel", False)), None if outputs is None else tuple(outputs))
+                      impact, bool(reset.get("relabel", False)), None if outputs is None else tuple(outputs), holds)

@@ -106,8 +106,11 @@ class Simulator:
         self.unilateral = unilateral
         self._violations: list[SimulationError] = []
 
-    def flow(self, i: int, x0: np.ndarray, t0: float, tau_start: float, step: int, record: bool = True) -> Segment:
-        """Integrate domain i from x0 until its guard; returns the segment (last state on the guard)."""
+    def flow(self, i: int, x0: np.ndarray, t0: float, tau_start: float, step: int, record: bool = True,
+             fractions: np.ndarray | None = None) -> Segment:
+        """Integrate domain i from x0 until its guard; returns the segment (last state on the guard),
+        sampled at ``samples_per_second`` or, with ``fractions`` (from 0 to 1), at those fractions
+        of the domain's duration (samples that move continuously with the state)."""
         loop = self.loop
         n = loop.n
         kin0 = RobotKinematics(loop.robot, x0[:n], x0[n:])
@@ -140,7 +143,7 @@ class Simulator:
         x_end = sol.y_events[0][0]
         if record:
             count = max(2, int(np.ceil((t_end - t0) * self.rate)) + 1)
-            ts = np.linspace(t0, t_end, count)
+            ts = t0 + (t_end - t0) * np.asarray(fractions) if fractions is not None else np.linspace(t0, t_end, count)
             xs = sol.sol(ts).T
             xs[-1] = x_end
         else:
@@ -193,7 +196,7 @@ class Simulator:
         q, v, impact = self.loop.system.reset(i, x[:n], x[n:])
         if check and impact is not None:
             for role in impact.rows:
-                if impact.normal_impulse(role) < 0:
+                if impact.compressive_margin(role) < 0:
                     self._violation(SimulationError(f"the impact on '{role}' pulls on the ground (normal impulse "
                                                     f"{impact.normal_impulse(role):.3g} N s)", step=step, time=time,
                                                     domain=self.loop.system.domains[i].name, reason="impulse"))

@@ -69,12 +69,16 @@ class OptimizeConfig:
     epsilon: float = setting(20.0, "Controller gain eps [1/s] stored with the gait for simulate and stability.")
     velocity_output: str = setting("p_hip_lin", "Multi-domain cycles: the velocity-modulating output (Zhao (41)).")
     sigma: float = setting(0.1, "Multi-domain: bound on the output-rate jump of a minor impact, Zhao (RC6) [rad/s].")
-    h_max: float = setting(0.02, "Multi-domain: peak of the swing-foot clearance quadratic, Zhao (RC9-10) [m].")
-    min_step_length: float = setting(0.25, "Multi-domain: MIN_steplength of Zhao (RC11) [m].")
-    max_iterations: int = setting(200, "Multi-domain: SLSQP iteration limit.")
-    restore_evaluations: int = setting(150, "Multi-domain: evaluation limit of the feasibility restoration that "
-                                       "precedes SLSQP.")
+    h_max: float = setting(0.01, "Multi-domain: peak of the swing-foot clearance quadratic, Zhao (RC9-10) [m].")
+    min_step_length: float = setting(0.2, "Multi-domain: MIN_steplength of Zhao (RC11), stance toe to swing heel "
+                                     "at the strike [m].")
+    max_iterations: int = setting(100, "Multi-domain: evaluation limit of the cost phase (the cost (57) with the "
+                                  "constraints as a penalty; 0 skips it and returns the restored gait).")
+    restore_evaluations: int = setting(300, "Multi-domain: evaluation limit of each restoration of the constraints "
+                                       "(before and after the cost phase).")
     workers: int = setting(2, "Multi-domain: processes for the difference Jacobians.")
+    start: Path | None = setting(None, "Multi-domain: a gait of the same cycle to start from (an optimize artifact "
+                                 "or gait YAML, e.g. a previous solution) instead of the human fit.", metavar="GAIT")
     output: Path | None = setting(None, "Artifact to write [default: out/<subject>.<outputs>.optimize.h5].",
                                   short="-o", metavar="FILE")
 

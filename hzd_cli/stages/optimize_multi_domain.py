@@ -23,7 +23,7 @@ import yaml
 from hzd_cli.config.schema import as_dict
 from hzd_cli.errors import ConfigError, InfeasibleError
 from hzd_cli.io.artifact import write_artifact
-from hzd_cli.io.gait_file import GaitSpec
+from hzd_cli.io.gait_file import GaitSpec, load_gait
 from hzd_cli.io.subject_csv import Subject
 from hzd_cli.model.gait import Gait
 from hzd_cli.model.human_inspired_optimization import HIOProblem, HIOSettings
@@ -64,7 +64,7 @@ class MultiDomainOptimizeResult:
         r = self.result
         lines = [f"{self.subject_name}: multi-domain '{self.spec.actuation}' on '{self.spec.robot.robot}', cost "
                  f"{r.cost:.4f}, {'converged' if r.success else 'NOT converged: ' + r.message}; {r.iterations} "
-                 f"SLSQP iterations, {r.evaluations} evaluations, {r.seconds:.1f} s"]
+                 f"Jacobians, {r.evaluations} evaluations, {r.seconds:.1f} s"]
         lines.append(f"{'output':<12}{'correlation':>12}")
         lines += [f"{n:<12}{c:12.4f}" for n, c in self.correlations.items()]
         lines.append("equalities (largest |residual|):")
@@ -130,9 +130,17 @@ def run_multi_domain(config, choice: RobotChoice, system: HybridSystem, subject:
     settings = HIOSettings(sigma=config.sigma, h_max=config.h_max, min_step_length=config.min_step_length,
                            max_step_time=config.max_step_time or 2.0 * data.duration, epsilon=config.epsilon)
     problem = HIOProblem(system, data, start, settings)
-    result = problem.solve(problem.start_vector(start, p0, shares[0], data.duration, shares[1]),
+    if config.start is not None:
+        warm = load_gait(config.start)
+        if warm.initial_state is None:
+            raise ConfigError("the start gait has no initial_state (its state on the last guard)", key="start",
+                              file=config.start)
+        x0 = problem.start_from_gait(warm.gait, warm.initial_state)
+    else:
+        x0 = problem.start_vector(start, p0, shares[0], data.duration, shares[1])
+    result = problem.solve(x0,
                            max_iterations=config.max_iterations, tolerance=MULTI_DOMAIN_TOL, workers=config.workers,
-                           restore_evaluations=config.restore_evaluations)
+                           restore_evaluations=config.restore_evaluations, zhao_first=config.start is None)
     if not result.success:
         violated = result.violated(MULTI_DOMAIN_TOL)
         listing = "; ".join(f"{k} (by {v:.3g})" for k, v in sorted(violated.items(), key=lambda kv: -kv[1])[:4])

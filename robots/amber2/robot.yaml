@@ -64,7 +64,9 @@ hybrid:                      # Zhao Fig. 3 / Ex. 3: v+ -> v^i -> v- -> (heel str
       actuators: [stance_hip, swing_hip, stance_knee, swing_knee, stance_ankle, swing_ankle]
       outputs: [theta_sa, theta_sk, theta_tor, theta_nsf]          # H_v+ = rows 1, 2, 5, 6 of H_v- (Ex. 9)
       guard: {height: stance_toe}                # the stance toe reaches the ground
-      reset: {impact: [stance_toe_vertical]}     # minor impact (toe strike), no relabelling
+      # minor impact (toe strike), no relabelling; it also holds the trailing toe, which v^i
+      # releases: released in the impact, it would be pushed into the ground
+      reset: {impact: [stance_toe_vertical], holds: [swing_toe]}
     - name: intermediate     # v^i: stance foot flat (heel + toe); 9 - 3 = 6: fully actuated
       contacts: [stance_heel, stance_toe_vertical]
       actuators: [stance_hip, swing_hip, stance_knee, swing_knee, stance_ankle, swing_ankle]

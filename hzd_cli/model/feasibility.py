@@ -1,0 +1,146 @@
+"""Levenberg-Marquardt on a system of equality and inequality constraints.
+
+Finds x with e(x) = 0 and g(x) >= 0 near a start by minimizing the violation
+
+    m(x) = |e(x)|^2 + |min(0, g(x))|^2,
+
+each step from the linearized problem, with *all* inequality rows in it:
+
+    d = argmin |e + J_e d|^2 + |min(0, g + J_g d)|^2 + lambda |D d|^2      (1)
+
+(D: the column norms of the Jacobian, as MINPACK's scaling). Solving (1) by a
+semismooth Newton iteration on its active set costs nothing next to one Jacobian of
+the gait constructions. A least-squares solver that linearizes only the rows violated
+at the current point (scipy's ``least_squares`` on min(0, g)) steps across the
+satisfied ones and zig-zags: measured on AMBER2's HIO problem, 250 evaluations left a
+violation of 1.5e-2. The damping lambda follows the ratio of the actual to the
+predicted decrease of m (Nocedal & Wright, Alg. 4.1 with the Marquardt update).
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Callable
+
+import numpy as np
+from scipy.optimize import OptimizeResult
+
+from hzd_cli.io.progress import progress
+
+#: Semismooth Newton iterations of the subproblem (1) (its active set settles in a few).
+SUBPROBLEM_ITERATIONS = 40
+
+
+def linearized_step(e: np.ndarray, Je: np.ndarray, g: np.ndarray, Jg: np.ndarray, damping: np.ndarray) -> np.ndarray:
+    """The minimizer d (n,) of (1) for the diagonal damping lambda D^2 given as ``damping`` (n,).
+
+    Args:
+        e, Je: Equality residuals (m_e,) and their Jacobian (m_e, n).
+        g, Jg: Inequality values (m_g,) (>= 0 holds) and their Jacobian (m_g, n).
+    """
+    d = np.zeros(Je.shape[1])
+    active = g < 0.0
+    for _ in range(SUBPROBLEM_ITERATIONS):
+        A = np.vstack([Je, Jg[active]])
+        r = np.concatenate([e, g[active]])
+        d_new = np.linalg.solve(A.T @ A + np.diag(damping), -A.T @ r)
+        new_active = g + Jg @ d_new < 0.0
+        d = d_new
+        if np.array_equal(new_active, active):
+            break
+        active = new_active
+    return d
+
+
+def model_violation(e: np.ndarray, Je: np.ndarray, g: np.ndarray, Jg: np.ndarray, d: np.ndarray) -> float:
+    """The violation of the linearized constraints after the step d (the model of m in (1))."""
+    return float(np.sum((e + Je @ d) ** 2) + np.sum(np.minimum(0.0, g + Jg @ d) ** 2))
+
+
+def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
+                      jacobians: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], x0: np.ndarray, *,
+                      lower: np.ndarray | None = None, upper: np.ndarray | None = None, tolerance: float = 1e-8,
+                      max_evaluations: int = 200, label: str = "feasibility",
+                      objective: tuple[Callable[[np.ndarray], np.ndarray], Callable[[np.ndarray], np.ndarray]] | None
+                      = None, weight: float = 0.0, ftol: float = 1e-9) -> OptimizeResult:
+    """Levenberg-Marquardt on (e(x) = 0, g(x) >= 0) from x0, inside the box [lower, upper].
+
+    With ``objective`` = (r, dr/dx) and ``weight`` w > 0 the merit becomes the quadratic
+    penalty w |r(x)|^2 + m(x) (a least-squares cost, e.g. Cost_HD of (57), kept small while
+    the constraints are restored; its minimizer violates them by O(w)); the iteration then
+    stops when an accepted step lowers the merit by less than ``ftol`` relative.
+
+    Args:
+        constraints: x -> (e (m_e,), g (m_g,)).
+        jacobians: x -> (J_e (m_e, n), J_g (m_g, n)).
+        x0: Start (n,).
+        lower, upper: Box (n,) (the box rows join g).
+        tolerance: Stop when max(|e|, -g) <= tolerance (without objective).
+        max_evaluations: Limit on constraint evaluations (a Jacobian counts one).
+
+    Returns:
+        scipy's OptimizeResult with x, success, message, nfev (evaluations), njev, violation, seconds.
+    """
+    n = x0.size
+    lo = np.full(n, -np.inf) if lower is None else np.asarray(lower, float)
+    hi = np.full(n, np.inf) if upper is None else np.asarray(upper, float)
+    finite_lo, finite_hi = np.isfinite(lo), np.isfinite(hi)
+    root_w = np.sqrt(weight) if objective is not None else 0.0
+
+    def evaluate(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(objective rows and equalities, inequalities with the box rows)."""
+        e, g = constraints(x)
+        rows = np.concatenate([root_w * objective[0](x), e]) if root_w else e
+        return rows, np.concatenate([g, (x - lo)[finite_lo], (hi - x)[finite_hi]])
+
+    def merit(rows: np.ndarray, g: np.ndarray) -> float:
+        return float(rows @ rows + np.sum(np.minimum(0.0, g) ** 2))
+
+    def worst(rows: np.ndarray, g: np.ndarray) -> float:
+        e = rows[rows.size - n_eq:]
+        return max(float(np.max(np.abs(e), initial=0.0)), float(-np.min(g, initial=0.0)))
+
+    t0 = time.perf_counter()
+    x = np.asarray(x0, float).copy()
+    rows, g = evaluate(x)
+    n_eq = rows.size - (objective[0](x).size if root_w else 0)
+    m, evaluations, njev, lam, scale = merit(rows, g), 1, 0, 1e-3, np.zeros(n)
+    eye = np.eye(n)
+    message = "evaluation limit reached"
+    while evaluations < max_evaluations:
+        if not root_w and worst(rows, g) <= tolerance:
+            message = f"constraints hold to {tolerance:g}"
+            break
+        Je, Jg = jacobians(x)
+        njev += 1
+        evaluations += 1
+        J_rows = np.vstack([root_w * objective[1](x), Je]) if root_w else Je
+        Jg_box = np.vstack([Jg, eye[finite_lo], -eye[finite_hi]])
+        scale = np.maximum(scale, np.sqrt(np.sum(J_rows ** 2, axis=0) + np.sum(Jg ** 2, axis=0)))
+        D2 = np.maximum(scale, 1e-8) ** 2
+        progress(f"{label}: violation {worst(rows, g):.2e}, merit {m:.3e}, damping {lam:.1e}, "
+                 f"{time.perf_counter() - t0:.0f} s")
+        accepted, m_before = False, m
+        while evaluations < max_evaluations and lam < 1e12:
+            d = linearized_step(rows, J_rows, g, Jg_box, lam * D2)
+            predicted = m - model_violation(rows, J_rows, g, Jg_box, d)
+            x_try = x + d
+            rows_try, g_try = evaluate(x_try)
+            evaluations += 1
+            m_try = merit(rows_try, g_try)
+            ratio = (m - m_try) / predicted if predicted > 0.0 else -1.0
+            if ratio > 1e-4:
+                x, rows, g, m = x_try, rows_try, g_try, m_try
+                lam = lam / 10.0 if ratio > 0.75 else lam
+                accepted = True
+                break
+            lam *= 4.0
+        if not accepted:
+            message = ("evaluation limit reached" if evaluations >= max_evaluations else
+                       "no step decreases the violation (a local minimum of it: locally infeasible)")
+            break
+        if root_w and m_before - m <= ftol * m_before:
+            message = f"the penalized cost changes by less than {ftol:g} relative"
+            break
+    return OptimizeResult(x=x, success=worst(rows, g) <= tolerance, message=message, nfev=evaluations, njev=njev,
+                          violation=worst(rows, g), seconds=time.perf_counter() - t0)

@@ -1,0 +1,70 @@
+"""The Levenberg-Marquardt solver of equality and inequality constraints
+(:mod:`hzd_cli.model.feasibility`) on problems with known solutions."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hzd_cli.model.feasibility import linearized_step, solve_feasibility
+
+
+def circle(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """x^2 + y^2 = 1 with y >= 0.6 and x >= 0.7: feasible only on the arc between (0.8, 0.6) and (0.7, 0.714)."""
+    return np.array([x @ x - 1.0]), np.array([x[1] - 0.6, x[0] - 0.7])
+
+
+def circle_jacobians(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    return 2.0 * x[None, :], np.array([[0.0, 1.0], [1.0, 0.0]])
+
+
+def test_linearized_step_solves_the_piecewise_quadratic():
+    """(1) for one equality and one inequality: the step minimizes |e + J d|^2 + |min(0, g + G d)|^2
+    (checked against a dense grid), whatever the active set at d = 0."""
+    e, Je = np.array([0.3]), np.array([[1.0, 2.0]])
+    g, Jg = np.array([0.2]), np.array([[1.0, -1.0]])          # satisfied at d = 0, violated along -Je
+    damping = np.full(2, 1e-3)
+    d = linearized_step(e, Je, g, Jg, damping)
+
+    def model(z: np.ndarray) -> np.ndarray:
+        return (e[0] + z @ Je[0]) ** 2 + np.minimum(0.0, g[0] + z @ Jg[0]) ** 2 + z ** 2 @ damping
+
+    axis = np.linspace(-1.0, 1.0, 801)
+    grid = np.stack(np.meshgrid(axis, axis), axis=-1).reshape(-1, 2)
+    assert model(d[None, :])[0] <= model(grid).min() + 1e-6
+    assert g[0] + Jg[0] @ d >= -1e-3          # the step does not cross the satisfied inequality
+
+
+@pytest.mark.parametrize("start", [(2.0, 2.0), (0.1, 1.5), (1.5, -0.5)])
+def test_reaches_the_feasible_arc_from_afar(start):
+    sol = solve_feasibility(circle, circle_jacobians, np.array(start), tolerance=1e-12, max_evaluations=100)
+    assert sol.success, sol.message
+    e, g = circle(sol.x)
+    assert abs(e[0]) <= 1e-12 and np.all(g >= -1e-12)
+
+
+def test_box_bounds_are_respected():
+    """The box joins the inequalities: with x <= 0.75 the solution is on the arc left of it."""
+    sol = solve_feasibility(circle, circle_jacobians, np.array([2.0, 2.0]), lower=np.array([-5.0, -5.0]),
+                            upper=np.array([0.75, 5.0]), tolerance=1e-12)
+    assert sol.success and sol.x[0] <= 0.75 + 1e-12 and sol.x[0] >= 0.7 - 1e-12
+
+
+def test_a_locally_infeasible_system_says_so():
+    """x^2 + 1 = 0 has no real root: the violation's minimum is at x = 0, and the solver stops there."""
+    sol = solve_feasibility(lambda x: (np.array([x[0] ** 2 + 1.0]), np.zeros(0)),
+                            lambda x: (np.array([[2.0 * x[0]]]), np.zeros((0, 1))), np.array([1.3]))
+    assert not sol.success
+    assert "locally infeasible" in sol.message or "limit" in sol.message
+    assert abs(sol.x[0]) < 1e-2 and sol.violation == pytest.approx(1.0, abs=1e-3)
+
+
+def test_penalty_then_projection_finds_the_constrained_minimum():
+    """min (x - 2)^2 + (y - 2)^2 on the arc: the minimizer of the penalty, projected back onto the
+    constraints, is the arc's point nearest (2, 2), (0.7071, 0.7071)."""
+    objective = (lambda x: x - 2.0, lambda x: np.eye(2))
+    first = solve_feasibility(circle, circle_jacobians, np.array([0.8, 0.6]), objective=objective, weight=1e-4,
+                              max_evaluations=200)
+    polished = solve_feasibility(circle, circle_jacobians, first.x, tolerance=1e-12)
+    assert polished.success
+    assert np.allclose(polished.x, [np.sqrt(0.5), np.sqrt(0.5)], atol=1e-3)
