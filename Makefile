@@ -28,13 +28,17 @@ bench: $(STAMP)
 clean:
 	rm -rf out .pytest_cache
 
-.PHONY: reproduce-ames2011 reproduce-jiang2012 reproduce-fast
+.PHONY: reproduce-ames2011 reproduce-jiang2012 reproduce-zhao2016 reproduce-fast
 reproduce-ames2011: $(STAMP)
 	$(BIN)/hzd reproduce ames2011 -o out/reproduce/ames2011
 
 reproduce-jiang2012: $(STAMP)
 	$(BIN)/hzd reproduce jiang2012 -o out/reproduce/jiang2012
 
+reproduce-zhao2016: $(STAMP)
+	$(BIN)/hzd reproduce zhao2016 -o out/reproduce/zhao2016
+
 reproduce-fast: $(STAMP)
 	$(BIN)/hzd reproduce ames2011 --fast
 	$(BIN)/hzd reproduce jiang2012 --fast
+	$(BIN)/hzd reproduce zhao2016 --fast

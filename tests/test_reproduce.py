@@ -22,3 +22,18 @@ def test_fast_reproduction_writes_a_report_with_the_papers_numbers(paper, tmp_pa
     else:
         assert summary["ranking"][0] == "Y6"                        # Jiang Table III: Y6 has the lowest cost
         assert "1.5300" in text
+
+
+def test_fast_zhao2016_reproduction_simulates_and_checks_amber2(tmp_path):
+    """AMBER2 from the shipped solution: constraints to 1e-6, three admissible steps, stable, the
+    correlations and figures of Fig. 11a-b; the SLIP gait beside it; the paper's eigenvalues quoted."""
+    result = CliRunner().invoke(hzd, ["reproduce", "zhao2016", "--fast", "-o", str(tmp_path), "--json"])
+    assert result.exit_code == 0, result.output
+    summary = json.loads(result.output)
+    assert summary["amber2_success"] and summary["amber2_error"] is None
+    assert 0.0 < summary["amber2_max_eigenvalue"] < 1.0
+    assert summary["amber2_correlations"]["p_hip_lin"] > 0.99
+    text = (tmp_path / "report.md").read_text()
+    assert "3.422e-09" in text and "0.7135" in text                  # Zhao Ex. 13 and Ex. 14
+    assert (tmp_path / "figures" / "amber2" / "simulate" / "simulate_outputs.png").stat().st_size > 10_000
+    assert (tmp_path / "amber2" / "amber2_gait.yaml").is_file()

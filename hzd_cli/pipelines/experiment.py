@@ -65,6 +65,12 @@ def run_experiment(subject: Path, out_dir: Path, *, combination: str = "Y1", act
         ("stability", lambda: run_stability(StabilityConfig(gait=exp.optimize.artifact,
                                                             output=out_dir / f"{label}.stability.h5"))),
     )
+    return run_stages(exp, stages)
+
+
+def run_stages(exp: Experiment, stages) -> Experiment:
+    """Run (stage name, thunk) pairs in order, storing each result on ``exp`` and its time; the
+    first that fails is recorded as ``exp.error`` and stops the rest."""
     for stage, work in stages:
         start = time.perf_counter()
         try:

@@ -1,7 +1,8 @@
 """The papers' published numbers that the reproductions put beside ours.
 
 Ames 2011: Table 1 (CWF fits), Table 2 (PHZD fits), Sect. 6 (max joint speed, times);
-Jiang et al.: Table II (fits of the mean subject), Table III (six output combinations).
+Jiang et al.: Table II (fits of the mean subject), Table III (six output combinations);
+Zhao et al.: the Poincare eigenvalues of Ex. 13 (AMBER2) and Ex. 14 (ATRIAS).
 Jiang's theta_hip is measured the other way round (their theta_hip = -ours): its CWF
 parameters a1, a3, a5 are negated by :func:`jiang_to_ames_hip` before comparison.
 """
@@ -59,6 +60,11 @@ JIANG_TABLE3 = {
     "Y5": (2.27, {"p_hip_lin": 0.9991, "m_nsl_lin": 0.9963, "theta_sk": 0.9809, "theta_nsk": 0.9991}),
     "Y6": (1.53, {"p_hip_lin": 0.9991, "theta_hip": 0.9972, "theta_sk": 0.9788, "theta_nsk": 0.9977}),
 }
+
+#: Zhao et al. 2016, Ex. 13: largest Poincare eigenvalue magnitude of AMBER2's gait ("0.3422e-8").
+ZHAO_AMBER2_MAX_EIGENVALUE = 0.3422e-8
+#: Zhao et al. 2016, Ex. 14: largest Poincare eigenvalue magnitude of ATRIAS's gait at eps = 100.
+ZHAO_ATRIAS_MAX_EIGENVALUE = 0.7135
 
 
 def jiang_to_ames_hip(params: list[float]) -> list[float]:

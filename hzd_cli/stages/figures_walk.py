@@ -153,15 +153,20 @@ def read_walk(path: Path) -> Walk:
         cycle = robot.description.hybrid[spec.actuation]
         names = tuple(spec.gait.outputs)
         coordinates = phase_coordinates(robot)
-        segments = [_segment(robot, cycle[int(g.attrs["domain"])], g, spec.gait.velocity_output, coordinates)
+        segments = [_segment(robot, cycle[int(g.attrs["domain"])], g, spec.gait, coordinates)
                     for _, g in sorted(h5["segments"].items())]
     return Walk(spec, robot, names, coordinates, segments)
 
 
-def _segment(robot: Robot, domain, g, velocity_output: str, coordinates: tuple[str, ...]) -> SegmentSamples:
+def _segment(robot: Robot, domain, g, gait, coordinates: tuple[str, ...]) -> SegmentSamples:
     q, v = g["q"][()], g["v"][()]
-    actual = g["actual"][()]
     kins = [RobotKinematics(robot, qi, vi) for qi, vi in zip(q, v)]
+    velocity_output = gait.velocity_output
+    if domain.outputs is None or tuple(domain.outputs) == tuple(gait.outputs):
+        actual, desired = g["actual"][()], g["actual"][()] - g["y2"][()]
+    else:       # a domain controlling some of the outputs (Zhao (30)): all of them, from the model
+        actual = np.array([[output(n)(k).value for n in gait.outputs] for k in kins])
+        desired = np.array([[gait.desired(n, tau)[0] for n in gait.outputs] for tau in g["tau"][()]])
     if coordinates == AMES_COORDINATES:
         jets = [[output(c)(k) for c in coordinates] for k in kins]
         angle = np.array([[j.value for j in row] for row in jets])
@@ -172,7 +177,7 @@ def _segment(robot: Robot, domain, g, velocity_output: str, coordinates: tuple[s
     u = g["u"][()]
     return SegmentSamples(
         step=int(g.attrs["step"]), domain=str(g.attrs["domain_name"]), t=g["t"][()], actual=actual,
-        desired=actual - g["y2"][()], velocity=np.array([output(velocity_output)(k).value for k in kins]),
+        desired=desired, velocity=np.array([output(velocity_output)(k).value for k in kins]),
         angle=angle, rate=rate, torque={name: u[:, i] for i, name in enumerate(domain.actuators)},
         normal=_normal_forces(robot, domain.contacts, g["wrench"][()]),
         points={role: np.array([[k.point(role)[0].value, k.point(role)[1].value] for k in kins])
