@@ -479,17 +479,6 @@ class HIOProblem:
                 {k: float(np.min(v)) for k, v in ev.inequalities.items() if v.size})
 
     # -- solve ------------------------------------------------------------------
-    def linear_indices(self) -> np.ndarray:
-        """Entries of beta the desired outputs are linear in (v_hip, each ECWF's a1, a3, a5, a7)
-        and the extra parameters: the restoration moves these first, as the frequencies and
-        decay rates make the constraints far more nonlinear."""
-        out, k = [0], 1
-        for name in self.template.outputs:
-            fn = self.template.function(name)
-            out += [k + j for j in range(fn.n_params) if j not in fn.nonlinear_index]
-            k += fn.n_params
-        return np.array(out + list(range(self.n_alpha, self.n_alpha + len(self.extra_names))))
-
     def solve(self, x0: np.ndarray, *, max_iterations: int = 60, tolerance: float = 1e-6, workers: int = 1,
               restore_evaluations: int = 200, cost_weight: float = COST_WEIGHT,
               zhao_first: bool = True) -> MultiDomainResult:
@@ -497,8 +486,9 @@ class HIOProblem:
         processes:
 
         1. the constraints of Zhao's construction (``exact = False``: points of PZ at xi_2 = v_hip,
-           v- on its zero dynamics) in the linear parameters (:meth:`linear_indices`), from the
-           start; robust far from a gait, where the closed loop may fall before the heel strike;
+           v- on its zero dynamics) from the start; robust far from a gait, where the closed loop
+           may fall before the heel strike (measured from the human fit: in the linear parameters
+           alone, a1, a3, a5, a7, it stopped at a local minimum of the violation);
         2. the constraints of the closed loop (``exact = True``) in all of beta from there;
         3. the cost (57) times ``cost_weight`` plus the constraint violation (a quadratic penalty),
            ``max_iterations`` evaluations: moves the gait back toward the human data;
@@ -518,8 +508,8 @@ class HIOProblem:
         phases: dict[str, OptimizeResult] = {}
         if zhao_first:
             phases["Zhao's construction"] = restore_feasibility(
-                self, x0, label=f"{label}, Zhao's construction", free=self.linear_indices(),
-                max_evaluations=restore_evaluations, tolerance=tolerance * 1e-2, **common)
+                self, x0, label=f"{label}, Zhao's construction", max_evaluations=restore_evaluations,
+                tolerance=tolerance * 1e-2, **common)
         x1 = phases["Zhao's construction"].x if zhao_first else x0
         self.exact = True
         candidates = []

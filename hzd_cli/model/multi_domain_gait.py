@@ -152,51 +152,18 @@ def violation(problem: ConstrainedProblem, x: np.ndarray) -> float:
     return max(float(np.max(np.abs(eq), initial=0.0)), float(-np.min(ineq, initial=0.0)))
 
 
-class ParameterSubset:
-    """A problem in beta viewed as one in the entries ``free`` of beta, the others held at ``base``
-    (e.g. the parameters the desired outputs are linear in, Zhao (26)'s a1, a3, a5, a7).
-
-    Args:
-        problem: Has ``equalities(x)`` and ``inequalities(x)``.
-        base: The full beta the held entries come from (n,).
-        free: Indices of the free entries (k,).
-    """
-
-    def __init__(self, problem, base: np.ndarray, free: np.ndarray) -> None:
-        self.problem, self.base, self.free = problem, np.asarray(base, float).copy(), np.asarray(free, int)
-
-    def full(self, z: np.ndarray) -> np.ndarray:
-        x = self.base.copy()
-        x[self.free] = z
-        return x
-
-    def equalities(self, z: np.ndarray) -> np.ndarray:
-        return self.problem.equalities(self.full(z))
-
-    def inequalities(self, z: np.ndarray) -> np.ndarray:
-        return self.problem.inequalities(self.full(z))
-
-
 def restore_feasibility(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, workers: int = 1,
                         step: float = 1e-6, bounds: list[tuple[float, float]] | None = None,
-                        free: np.ndarray | None = None, max_evaluations: int = 200, tolerance: float = 1e-8,
-                        objective=None, weight: float = 0.0):
+                        max_evaluations: int = 200, tolerance: float = 1e-8, objective=None, weight: float = 0.0):
     """Levenberg-Marquardt on the constraints (:func:`hzd_cli.model.feasibility.solve_feasibility`)
-    in the entries ``free`` of beta (default: all), with forward-difference Jacobians on ``workers``
-    processes; with ``objective`` = (r(x), dr/dx(x)) and ``weight`` the quadratic penalty
-    weight |r|^2 joins the merit. Returns scipy's OptimizeResult with x the full beta."""
+    with forward-difference Jacobians on ``workers`` processes; with ``objective`` = (r(x), dr/dx(x))
+    and ``weight`` the quadratic penalty weight |r|^2 joins the merit. Returns scipy's OptimizeResult."""
     from hzd_cli.model.feasibility import solve_feasibility
-    free = np.arange(x0.size) if free is None else np.asarray(free, int)
-    sub = ParameterSubset(problem, x0, free)
-    lower, upper = (np.array(b)[free] for b in zip(*bounds)) if bounds else (None, None)
-    sub_objective = None if objective is None else (lambda z: objective[0](sub.full(z)),
-                                                     lambda z: objective[1](sub.full(z))[:, free])
-    with DifferenceJacobians(sub, step, workers) as jacobians:
-        sol = solve_feasibility(lambda z: (sub.equalities(z), sub.inequalities(z)), jacobians.both, x0[free],
-                                lower=lower, upper=upper, tolerance=tolerance, max_evaluations=max_evaluations,
-                                label=label, objective=sub_objective, weight=weight)
-    sol.x = sub.full(sol.x)
-    return sol
+    lower, upper = (np.array(b) for b in zip(*bounds)) if bounds else (None, None)
+    with DifferenceJacobians(problem, step, workers) as jacobians:
+        return solve_feasibility(lambda x: (problem.equalities(x), problem.inequalities(x)), jacobians.both, x0,
+                                 lower=lower, upper=upper, tolerance=tolerance, max_evaluations=max_evaluations,
+                                 label=label, objective=objective, weight=weight)
 
 
 def solve_slsqp(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, max_iterations: int = 100,

@@ -74,7 +74,7 @@ class OptimizeConfig:
                                      "at the strike [m].")
     max_iterations: int = setting(100, "Multi-domain: evaluation limit of the cost phase (the cost (57) with the "
                                   "constraints as a penalty; 0 skips it and returns the restored gait).")
-    restore_evaluations: int = setting(300, "Multi-domain: evaluation limit of each restoration of the constraints "
+    restore_evaluations: int = setting(800, "Multi-domain: evaluation limit of each restoration of the constraints "
                                        "(before and after the cost phase).")
     workers: int = setting(2, "Multi-domain: processes for the difference Jacobians.")
     start: Path | None = setting(None, "Multi-domain: a gait of the same cycle to start from (an optimize artifact "
