@@ -1,10 +1,15 @@
 """Benchmark of the SLIP-inspired optimization of ATRIAS (Zhao Appendix B).
 
-Prints the wall time of the optimization from the kinematic SLIP-like start, the numbers of
-parameters and constraints, the evaluations (one simulated step each) and the time per
-evaluation.
+Runs :func:`optimize_slip_inspired` from the kinematic SLIP-like start (phase one: the
+trust-region Gauss-Newton/Broyden feasibility solve; then ``--iterations`` SLSQP iterations
+on the cost if phase one is feasible) and prints the wall time, the numbers of parameters
+and constraints, the evaluations (one simulated step each), the time per evaluation, the
+constraint violation by group and the largest residuals; saves beta* as .npy.
 
-    .venv/bin/python bench/bench_slip_inspired.py [--iterations N]
+    .venv/bin/python bench/bench_slip_inspired.py [--seconds S] [--iterations N] [--start BETA.npy] [--save OUT.npy]
+
+Rebuild the gait from a saved beta: ``SlipInspiredProblem(...).evaluate(beta)`` (``.gait``,
+``.x_minus``) with the problem built as below (the template gait is the kinematic start's).
 """
 
 from __future__ import annotations
@@ -22,7 +27,10 @@ from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--iterations", type=int, default=60)
+    parser.add_argument("--seconds", type=float, default=300.0, help="budget of phase one [s]")
+    parser.add_argument("--iterations", type=int, default=0, help="SLSQP iterations after a feasible phase one")
+    parser.add_argument("--start", default=None, help="continue from a saved beta (.npy)")
+    parser.add_argument("--save", default="/tmp/atrias/beta_bench.npy", help="where beta* is saved")
     args = parser.parse_args()
     system = HybridSystem(load_robot("atrias"), "multi_domain")
     slip = run_slip(SlipConfig(rate=100.0))
@@ -31,13 +39,18 @@ def main() -> None:
     start = so.kinematic_start(system, (tr.t, tr.x, tr.z, tr.liftoff_time), slip.gait.step_length)
     problem = so.SlipInspiredProblem(system, reference, slip.gait.model.touchdown_angle, start[0], epsilon=100.0,
                                      mu=0.8)
-    beta = problem.beta(*start)
+    beta = problem.beta(*start) if args.start is None else np.load(args.start)
     t0 = time.perf_counter()
     ev = problem._evaluate(beta)
     per_eval = time.perf_counter() - t0
-    result = so.optimize_slip_inspired(system, reference, slip.gait.model.touchdown_angle, start,
-                                       max_iterations=args.iterations)
-    print("start: the kinematic SLIP-like start")
+    result = so.optimize_slip_inspired(system, reference, slip.gait.model.touchdown_angle,
+                                       start if args.start is None else beta, template=start[0],
+                                       max_iterations=args.iterations, feasibility_seconds=args.seconds)
+    beta_star = np.concatenate([problem.template.with_vector(result.gait.vector()).vector(),
+                                [result.extras[f"theta_z[{k}]"] for k in so.ZD_POSITIONS],
+                                [result.extras[f"theta_z_dot[{k}]"] for k in so.ZD_RATES]])
+    np.save(args.save, beta_star)
+    print(f"start: {'the kinematic SLIP-like start' if args.start is None else args.start}")
     print(f"parameters: {beta.size}  equalities: {len(ev.eq_names)}  inequalities: {len(ev.ineq_names)}")
     print(f"one evaluation (one simulated step + forces): {per_eval:.3f} s")
     print(f"optimization: {result.seconds:.1f} s, {result.iterations} iterations, {result.evaluations} evaluations "
@@ -48,8 +61,10 @@ def main() -> None:
     print(f"v_hip {result.gait.v_hip:.4f} m/s, tau offset {result.gait.tau_offset:.4f} m, "
           f"step time {result.curves['step_t'][-1]:.4f} s (SLIP {tr.step_time:.4f} s)")
     print("max |eq| by group:", {g: f"{max(v for k, v in result.equalities.items() if k.startswith(g)):.1e}"
-                                 for g in ("SC1", "SC3", "SC4", "SC9", "periodic")})
-    _ = np.asarray(beta)
+                                 for g in ("SC1", "SC3", "SC4", "SC7", "SC9", "periodic")})
+    print("largest residuals:", {k: f"{v:.2e}" for k, v in sorted(result.violated(0.0).items(),
+                                                                  key=lambda kv: -kv[1])[:6]})
+    print(f"beta* saved to {args.save}")
 
 
 if __name__ == "__main__":
