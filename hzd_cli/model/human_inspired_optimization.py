@@ -79,7 +79,11 @@ MARGIN = 1e-3
 #: stance ankle's torque peaked between two of v-'s samples 0.13 % above the larger.
 TORQUE_MARGIN = 0.01
 #: Fractions of a domain (in hip position or time) where path constraints are sampled.
-FRACTIONS = {0: np.linspace(0.0, 1.0, 5), 1: np.linspace(0.0, 1.0, 7), 2: np.linspace(0.0, 1.0, 9)}
+FRACTIONS = {0: np.linspace(0.0, 1.0, 7), 1: np.linspace(0.0, 1.0, 25), 2: np.linspace(0.0, 1.0, 13)}
+#: Normal force kept at the path samples [100 N]. Measured on AMBER2's gait: the stance toe's force
+#: in v^i has a minimum of curvature ~3.4e4 N/s^2, so that it dipped to -1.7 N between 7 samples and
+#: to -0.7 N between 13 with this margin; between 25 the dip below the samples is ~0.7 N.
+FORCE_MARGIN = 0.05
 #: Constraint value where a point cannot be built (so that SLSQP backs off).
 INFEASIBLE_VALUE = 1.0
 #: Forward-difference step of the constraint Jacobians (relative to max(1, |beta_k|)).
@@ -350,7 +354,7 @@ class HIOProblem:
         tau_lift = (hip_p - p0) / gait.v_hip
         for i, states in enumerate(paths):
             ineq.update(self._path_constraints(loop, i, states, p0))
-        swing = paths[1][1:-1] + pre_states[1:-1]
+        swing = paths[1][1:] + pre_states[1:-1]          # the heel lift included: mid-swing
         ineq["(RC9-10) swing toe and heel above h_quad [m]"] = self._clearance(gait, swing, p0, tau_lift, tau_end)
         return HIOEvaluation(eq, ineq, x_minus, tau_end, {"end of v+": x_p, "end of v^i": x_vi,
                                                           "end of v-": pre_states[-1]})
@@ -412,20 +416,28 @@ class HIOProblem:
         return out
 
     def _path_constraints(self, loop: ClosedLoop, i: int, states: list[np.ndarray], p0: float) -> dict[str, np.ndarray]:
-        """(RC8) torques within bounds and compressive normal forces of the held contacts."""
+        """(RC8) torques within bounds and compressive normal forces of the held contacts at the
+        states of domain i; and the guard not reached before the last state (its height or its
+        contact's normal force positive), so that the simulated domain does not end early."""
         domain = loop.system.domains[i]
         limits = domain.limits * self.settings.torque_scale
-        torque, force = [], []
-        guard_contact = domain.spec.guard[1] if domain.spec.guard[0] == "normal_force" else None
-        for x in states:
+        torque, force, guard = [], [], []
+        kind, target = domain.spec.guard
+        for k, x in enumerate(states):
             ev = loop.evaluate(i, x, p0, None)
             torque.append(np.concatenate([(limits - ev.u) / limits, (limits + ev.u) / limits]) - TORQUE_MARGIN)
             for role in domain.contacts:
-                if role != guard_contact:
-                    rows = ev.dynamics.contact_rows[role]
-                    force.append(ev.wrench[rows][normal_index(self.robot, role)] / 100.0 - MARGIN)
+                rows = ev.dynamics.contact_rows[role]
+                value = ev.wrench[rows][normal_index(self.robot, role)] / 100.0 - FORCE_MARGIN
+                if role != target:
+                    force.append(value)
+                elif k < len(states) - 1:
+                    guard.append(value)
+            if kind == "height" and k < len(states) - 1:
+                guard.append(ev.kinematics.point(target)[1].value - MARGIN * 0.1)
         return {f"(RC8) torque within bounds in {domain.name} [fraction]": np.concatenate(torque),
-                f"normal forces compressive in {domain.name} [100 N]": np.asarray(force)}
+                f"normal forces compressive in {domain.name} [100 N]": np.asarray(force),
+                f"guard of {domain.name} not reached before its end ({kind} of {target})": np.asarray(guard)}
 
     def _clearance(self, gait: Gait, states: list[np.ndarray], p0: float, tau_lift: float,
                    tau_end: float) -> np.ndarray:
