@@ -309,3 +309,23 @@ def test_warm_started_optimize_writes_an_artifact_simulate_reads(tmp_path: Path)
     again = CliRunner().invoke(hzd, ["simulate", str(out), "--steps", "2", "-o", str(tmp_path / "s.h5")])
     assert again.exit_code == 0, again.output
     assert "admissible" in again.output
+
+
+@pytest.mark.parametrize("fmt", ["h5", "csv", "yaml"])
+def test_export_of_the_multi_domain_gait_is_its_closed_loop_step(fmt, tmp_path: Path):
+    """export-trajectory on AMBER2: one step through the three domains in order, labelled, ending at
+    x^- again (the designed step is the closed loop's), torques within the bounds; every format reads back."""
+    from hzd_cli.io.trajectory_file import read_trajectory
+    target = tmp_path / f"amber2.{fmt}"
+    result = CliRunner().invoke(hzd, ["export-trajectory", str(SHIPPED_GAIT), "--format", fmt, "-o", str(target)])
+    assert result.exit_code == 0, result.output
+    traj = read_trajectory(target)
+    assert traj.domain is not None and list(np.unique(traj.domain)) == [0, 1, 2]
+    assert np.all(np.diff(traj.domain) >= 0) and np.all(np.diff(traj.t) >= 0)
+    x_minus = load_gait(SHIPPED_GAIT).initial_state
+    n = amber2().robot.nq
+    assert np.max(np.abs(traj.q[-1][1:] - x_minus[1:n])) < 1e-6             # up to the frame's x origin
+    assert np.max(np.abs(traj.v[-1] - x_minus[n:])) < 1e-5
+    assert np.max(np.abs(traj.u)) <= 150.0
+    if fmt != "csv":
+        assert traj.domain_names == ["post_impact", "intermediate", "pre_impact"]

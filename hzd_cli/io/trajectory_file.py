@@ -10,6 +10,10 @@
 
 Trajectories are for a step with the ``stance`` side of the robot YAML on the ground; on the
 next step swap the coordinates listed in ``relabel`` (the relabelling of Ames (8)).
+
+A multi-domain gait adds each sample's domain: HDF5 ``domain`` (N,) and ``domain_names``, a
+last CSV column ``domain [index]``, YAML ``samples.domain`` and ``domains`` (names). At a domain
+switch the states before and after the reset are both samples, at the same t.
 """
 
 from __future__ import annotations
@@ -34,11 +38,13 @@ def unit_of(coordinate: str) -> tuple[str, str]:
 def csv_header(traj: JointTrajectory) -> list[str]:
     names = ["t [s]", "tau [s]"] + [f"{c} [{unit_of(c)[0]}]" for c in traj.coordinates]
     names += [f"{c}_vel [{unit_of(c)[1]}]" for c in traj.coordinates]
-    return names + [f"{a}_torque [N m]" for a in traj.actuators]
+    names += [f"{a}_torque [N m]" for a in traj.actuators]
+    return names + (["domain [index]"] if traj.domain is not None else [])
 
 
 def write_csv(path: Path, traj: JointTrajectory) -> None:
-    rows = np.column_stack([traj.t, traj.tau, traj.q, traj.v, traj.u])
+    columns = [traj.t, traj.tau, traj.q, traj.v, traj.u] + ([traj.domain] if traj.domain is not None else [])
+    rows = np.column_stack(columns)
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(csv_header(traj))
@@ -52,7 +58,9 @@ def as_mapping(traj: JointTrajectory, rate: float, relabel: list[list[str]]) -> 
             "samples": {"t": traj.t.tolist(), "tau": traj.tau.tolist(),
                         "positions": {c: traj.q[:, k].tolist() for k, c in enumerate(traj.coordinates)},
                         "velocities": {c: traj.v[:, k].tolist() for k, c in enumerate(traj.coordinates)},
-                        "torques": {a: traj.u[:, k].tolist() for k, a in enumerate(traj.actuators)}}}
+                        "torques": {a: traj.u[:, k].tolist() for k, a in enumerate(traj.actuators)},
+                        **({"domain": traj.domain.tolist()} if traj.domain is not None else {})},
+            **({"domains": traj.domain_names} if traj.domain is not None else {})}
 
 
 def write_yaml(path: Path, traj: JointTrajectory, rate: float, relabel: list[list[str]]) -> None:
@@ -64,9 +72,11 @@ def read_trajectory(path: Path | str) -> JointTrajectory:
     p = Path(path)
     if p.suffix in (".h5", ".hdf5"):
         with read_artifact(p, "trajectory") as h5:
+            domain = h5["domain"][()] if "domain" in h5 else None
             return JointTrajectory(h5["t"][()], h5["tau"][()], h5["q"][()], h5["v"][()], h5["u"][()],
                                    read_strings(h5["coordinates"]), read_strings(h5["actuators"]),
-                                   float(h5.attrs["step_time"]), str(h5.attrs["method"]))
+                                   float(h5.attrs["step_time"]), str(h5.attrs["method"]), domain,
+                                   read_strings(h5["domain_names"]) if domain is not None else [])
     if p.suffix in (".yaml", ".yml"):
         data = yaml.safe_load(p.read_text())
         s = data["samples"]
@@ -75,7 +85,9 @@ def read_trajectory(path: Path | str) -> JointTrajectory:
                                np.array([s["positions"][c] for c in coords]).T,
                                np.array([s["velocities"][c] for c in coords]).T,
                                np.array([s["torques"][a] for a in acts]).T.reshape(len(s["t"]), len(acts)),
-                               coords, acts, float(data["step_time"]), str(data["method"]))
+                               coords, acts, float(data["step_time"]), str(data["method"]),
+                               np.array(s["domain"], dtype=int) if "domain" in s else None,
+                               list(data.get("domains", [])))
     if p.suffix == ".csv":
         return _read_csv(p)
     raise InputDataError("unknown trajectory format (use .h5, .csv or .yaml)", file=p)
@@ -86,9 +98,10 @@ def _read_csv(p: Path) -> JointTrajectory:
         rows = list(csv.reader(handle))
     header = [h.split(" [")[0] for h in rows[0]]
     data = np.array(rows[1:], dtype=float)
-    coords = [h for h in header[2:] if not h.endswith(("_vel", "_torque"))]
+    coords = [h for h in header[2:] if not h.endswith(("_vel", "_torque")) and h != "domain"]
     acts = [h[:-len("_torque")] for h in header if h.endswith("_torque")]
     n = len(coords)
+    domain = data[:, header.index("domain")].astype(int) if "domain" in header else None
     return JointTrajectory(data[:, 0], data[:, 1], data[:, 2:2 + n], data[:, 2 + n:2 + 2 * n],
                            data[:, 2 + 2 * n:2 + 2 * n + len(acts)], coords, acts, float(data[-1, 0]),
-                           "read from CSV")
+                           "read from CSV", domain)

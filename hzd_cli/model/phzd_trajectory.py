@@ -40,6 +40,9 @@ class JointTrajectory:
         u: Feed-forward inputs (N, m) [N m].
         coordinates: Coordinate names (nq,); actuators: actuator names (m,).
         step_time: Duration of the step [s]; method: ``reconstruction (43)+(53)`` or ``integration``.
+        domain: Index of each sample's domain in the cycle (N,), for multi-domain gaits, else None;
+            domain_names: their names in the cycle's order. At a domain switch both the state before
+            and the state after the reset are samples (at the same t).
     """
 
     t: np.ndarray
@@ -51,6 +54,8 @@ class JointTrajectory:
     actuators: list[str]
     step_time: float
     method: str
+    domain: np.ndarray | None = None
+    domain_names: list[str] = field(default_factory=list)
     _spline: CubicSpline | None = field(default=None, repr=False, compare=False)
 
     def at_tau(self, tau: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -115,3 +120,19 @@ def integrate_step(loop: ClosedLoop, x_minus: np.ndarray, rate: float) -> JointT
     return JointTrajectory(t, np.array([e.outputs.tau.value for e in evals]), x[:, :n], x[:, n:],
                            np.array([e.u for e in evals]), list(loop.robot.coordinates),
                            list(loop.system.domains[0].actuators), step_time, "integration")
+
+
+def integrate_cycle(loop: ClosedLoop, x_minus: np.ndarray, rate: float) -> JointTrajectory:
+    """One step of a multi-domain gait's closed loop from its state before the major impact, every
+    domain sampled at ``rate`` (its designed step is the closed loop's, Zhao Appendix A as posed
+    by :mod:`hzd_cli.model.human_inspired_optimization`); every domain uses the same actuators."""
+    sim = Simulator(loop, Tolerances(1e-11, 1e-11), samples_per_second=rate)
+    segments = sim.run(x_minus, 1, record=True).segments
+    n, t0 = loop.n, segments[0].t[0]
+    evals = [(seg.domain, loop.evaluate(seg.domain, xk, seg.tau_start, None)) for seg in segments for xk in seg.x]
+    x = np.concatenate([seg.x for seg in segments])
+    t = np.concatenate([seg.t for seg in segments]) - t0
+    return JointTrajectory(t, np.array([e.outputs.tau.value for _, e in evals]), x[:, :n], x[:, n:],
+                           np.array([e.u for _, e in evals]), list(loop.robot.coordinates),
+                           list(loop.system.domains[0].actuators), float(t[-1]), "integration",
+                           np.array([i for i, _ in evals]), [d.name for d in loop.system.domains])

@@ -22,7 +22,7 @@ from hzd_cli.io.artifact import write_artifact
 from hzd_cli.io.gait_file import GaitSpec, closed_loop_of, load_gait, start_state
 from hzd_cli.io.trajectory_file import write_csv, write_yaml
 from hzd_cli.model.outputs import output
-from hzd_cli.model.phzd_trajectory import JointTrajectory, reconstruct_step
+from hzd_cli.model.phzd_trajectory import JointTrajectory, integrate_cycle, reconstruct_step
 from hzd_cli.model.robot_kinematics import RobotKinematics
 
 
@@ -60,19 +60,23 @@ class ExportResult:
         t = self.trajectory
         lines = [f"{len(t.t)} samples over a {t.step_time:.4f} s step ({t.method}); joints: "
                  f"{', '.join(c for c in t.coordinates if not c.startswith('base_'))}",
-                 f"outputs reproduced to {self.max_output_error:.1e} at the samples",
+                 (f"outputs reproduced to {self.max_output_error:.1e} at the samples" if t.domain is None else
+                  f"domains {', '.join(t.domain_names)}; outputs within {self.max_output_error:.1e} of their desired "
+                  "values at the samples (the closed loop's transients after the impacts)"),
                  "next step: swap " + ", ".join(" <-> ".join(pair) for pair in self.relabel)]
         return "\n".join(lines + [f"{k}: {v}" for k, v in self.files.items()])
 
 
 def output_error(loop, traj: JointTrajectory) -> float:
-    """Largest |y_a2(q_k) - y_d2(tau_k)| and |tau(q_k) - tau_k| over the samples."""
+    """Largest |y_a2(q_k) - y_d2(tau_k)| (of the outputs the sample's domain controls) and
+    |tau(q_k) - tau_k| over the samples."""
     worst = 0.0
-    for q, tau in zip(traj.q, traj.tau):
+    domains = traj.domain if traj.domain is not None else np.zeros(len(traj.t), dtype=int)
+    for q, tau, i in zip(traj.q, traj.tau, domains):
         kin = RobotKinematics(loop.robot, q, np.zeros(loop.robot.nv))
         tau_q = (output(loop.gait.velocity_output)(kin).value - loop.gait.tau_offset) / loop.gait.v_hip
         worst = max(worst, abs(tau_q - tau))
-        for name in loop.gait.outputs:
+        for name in loop.gait.outputs_of(int(i)):
             worst = max(worst, abs(output(name)(kin).value - loop.gait.desired(name, float(tau))[0]))
     return float(worst)
 
@@ -83,10 +87,12 @@ def run_export(config: ExportConfig) -> ExportResult:
         raise ConfigError("must be positive", key="rate")
     spec = load_gait(config.gait)
     loop = closed_loop_of(spec)
-    if len(loop.system) != 1:
-        raise ConfigError(f"the gait's cycle '{spec.actuation}' has {len(loop.system)} domains; export handles "
-                          "single-domain gaits", key="gait")
-    traj = reconstruct_step(loop, start_state(spec, loop), config.rate)
+    if len({tuple(d.actuators) for d in loop.system.domains}) > 1:
+        raise ConfigError(f"the domains of cycle '{spec.actuation}' use different actuators; a trajectory has one "
+                          "torque column per actuator", key="gait", file=config.gait)
+    x_minus = start_state(spec, loop)
+    traj = reconstruct_step(loop, x_minus, config.rate) if len(loop.system) == 1 else integrate_cycle(
+        loop, x_minus, config.rate)
     relabel = [list(pair) for pair in loop.robot.description.relabel_swap]
     target = config.output or Path("out") / f"{Path(config.gait).stem}.trajectory.{config.format}"
     artifact = target if config.format == "h5" else target.with_suffix(".h5")
@@ -96,6 +102,9 @@ def run_export(config: ExportConfig) -> ExportResult:
             h5.create_dataset(key, data=getattr(traj, key))
         h5.create_dataset("coordinates", data=traj.coordinates, dtype=h5py.string_dtype())
         h5.create_dataset("actuators", data=traj.actuators, dtype=h5py.string_dtype())
+        if traj.domain is not None:
+            h5.create_dataset("domain", data=traj.domain)
+            h5.create_dataset("domain_names", data=traj.domain_names, dtype=h5py.string_dtype())
         h5.attrs.update({"step_time": traj.step_time, "rate": config.rate, "method": traj.method,
                          "relabel_yaml": yaml.safe_dump(relabel), "max_output_error": error,
                          "gait_yaml": yaml.safe_dump(spec.to_dict(), sort_keys=False)})
