@@ -25,7 +25,8 @@ Each evaluation follows one step from x^-:
   of the closed loop, whose stability the Poincare map then decides; Zhao leaves this to the
   simulation);
 * along the way: (RC8) |u| within the actuators' bounds, the normal forces and impulses
-  compressive (from the states the impacts leave to the domains' ends), (RC9-10) swing toe and
+  compressive and the friction cones (Zhao (15)) (from the states the impacts leave to the
+  domains' ends), (RC9-10) swing toe and
   heel above h_quad = 4 h_max s (1 - s) (s: fraction of the swing's tau).
 
 Two ways to compute the domains' states (:attr:`HIOProblem.exact`):
@@ -59,12 +60,13 @@ from scipy.optimize import OptimizeResult
 
 from hzd_cli.errors import HzdError, InfeasibleError
 from hzd_cli.model.closed_loop import ClosedLoop
-from hzd_cli.model.contact_dynamics import contact_constraints, normal_index
+from hzd_cli.model.contact_dynamics import contact_constraints
 from hzd_cli.model.controller import output_state
 from hzd_cli.model.gait import Gait
 from hzd_cli.model.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.hybrid_system import HybridSystem
 from hzd_cli.model.multi_domain_gait import MultiDomainResult, restore_feasibility, violation
+from hzd_cli.model.robot_description import CONTACT_TYPES
 from hzd_cli.model.robot_kinematics import RobotKinematics
 from hzd_cli.model.output_transient import OutputTransient
 from hzd_cli.model.pivot_zero_dynamics import PivotZeroDynamics
@@ -421,22 +423,28 @@ class HIOProblem:
         contact's normal force positive), so that the simulated domain does not end early."""
         domain = loop.system.domains[i]
         limits = domain.limits * self.settings.torque_scale
-        torque, force, guard = [], [], []
+        torque, force, guard, friction = [], [], [], []
         kind, target = domain.spec.guard
         for k, x in enumerate(states):
             ev = loop.evaluate(i, x, p0, None)
             torque.append(np.concatenate([(limits - ev.u) / limits, (limits + ev.u) / limits]) - TORQUE_MARGIN)
             for role in domain.contacts:
-                rows = ev.dynamics.contact_rows[role]
-                value = ev.wrench[rows][normal_index(self.robot, role)] / 100.0 - FORCE_MARGIN
+                components = CONTACT_TYPES[self.robot.description.contacts[role].type]
+                wrench = ev.wrench[ev.dynamics.contact_rows[role]]
+                normal = wrench[components.index("z")]
+                value = normal / 100.0 - FORCE_MARGIN
                 if role != target:
                     force.append(value)
                 elif k < len(states) - 1:
                     guard.append(value)
+                if "x" in components and role != target:     # Zhao (15): |F_x| <= mu F_z
+                    mu, tangential = self.robot.description.contacts[role].friction, wrench[components.index("x")]
+                    friction += [(mu * normal - tangential) / 100.0, (mu * normal + tangential) / 100.0]
             if kind == "height" and k < len(states) - 1:
                 guard.append(ev.kinematics.point(target)[1].value - MARGIN * 0.1)
         return {f"(RC8) torque within bounds in {domain.name} [fraction]": np.concatenate(torque),
                 f"normal forces compressive in {domain.name} [100 N]": np.asarray(force),
+                f"friction cone in {domain.name}: mu F_z -+ F_x [100 N]": np.asarray(friction),
                 f"guard of {domain.name} not reached before its end ({kind} of {target})": np.asarray(guard)}
 
     def _clearance(self, gait: Gait, states: list[np.ndarray], p0: float, tau_lift: float,
