@@ -284,28 +284,9 @@ class HIOProblem:
         post, inter, pre = self.system.domains
         eq: dict[str, np.ndarray] = {}
         ineq: dict[str, np.ndarray] = {}
-        # the heel strike from x^- (on the guard by an equality); in Zhao's construction from the end of
-        # v-'s zero dynamics at x^-'s hip position, so that x^- enters only by it and the periodicity
-        x_minus = self.state_minus(x[self.n_alpha + 3:])
-        if not self._exact:
-            x_minus = self._pre_impact(loop, gait, p0, None, p_vi, x_minus)[-1]
-        kin_minus = RobotKinematics(self.robot, x_minus[:n], x_minus[n:])
-        eq["heel on the ground at the strike [m]"] = np.array([kin_minus.point(pre.spec.guard[1])[1].value])
-        q_plus, v_plus, impact = self.system.reset(2, x_minus[:n], x_minus[n:])
+        x_minus, q_plus, v_plus, after, tau_end = self._heel_strike(x, loop, gait, p0, p_vi, eq, ineq)
         kin_plus = RobotKinematics(self.robot, q_plus, v_plus)
-        after = output_state(kin_plus, gait, gait.outputs_of(0), p0)
-        eq["(RC2) y2 of v+ after the heel strike"] = np.array([y.value for y in after.y2])
-        eq["(RC3) d y2 of v+ after the heel strike"] = np.array([y.rate for y in after.y2])
         hip_plus = velocity_output_value(self.robot, gait, q_plus)
-        eq["tau offset p0 = y_sa(theta+) [m]"] = np.array([hip_plus - p0])
-        ineq["(RC4) heel descends at the strike [m/s]"] = np.array([-kin_minus.point(pre.spec.guard[1])[1].rate
-                                                                    - MARGIN])
-        ineq["heel-strike impulses compressive [N s]"] = np.array([impact.compressive_margin(r) for r in impact.rows])
-        strike = kin_minus.point(pre.spec.guard[1])[0].value
-        stance = kin_minus.point(self.robot.description.contacts[pre.contacts[0]].point)[0].value
-        ineq["(RC11) step length - MIN_steplength [m]"] = np.array([strike - stance - s.min_step_length])
-        tau_end = (velocity_output_value(self.robot, gait, x_minus[:n]) - p0) / gait.v_hip
-        ineq["tau at the strike <= max step time [s]"] = np.array([s.max_step_time - tau_end])
         # end of v+: the closed loop's state at xi_1 = alpha_phip^v+ (its outputs' transient from the
         # impact, :mod:`output_transient`), trailing toe where the impact put it; on the guard by an equality
         trailing = post.contacts[1]
@@ -360,6 +341,33 @@ class HIOProblem:
         ineq["(RC9-10) swing toe and heel above h_quad [m]"] = self._clearance(gait, swing, p0, tau_lift, tau_end)
         return HIOEvaluation(eq, ineq, x_minus, tau_end, {"end of v+": x_p, "end of v^i": x_vi,
                                                           "end of v-": pre_states[-1]})
+
+    def _heel_strike(self, x: np.ndarray, loop: ClosedLoop, gait: Gait, p0: float, p_vi: float,
+                     eq: dict[str, np.ndarray], ineq: dict[str, np.ndarray]):
+        """The heel strike from x^- (on the guard by an equality; in Zhao's construction from the end
+        of v-'s zero dynamics at x^-'s hip position, so that x^- enters only by it and the
+        periodicity) and its constraints. Returns x^-, (q+, v+), the outputs of v+ there and tau at
+        the strike."""
+        s, n, pre = self.settings, self.robot.nq, self.system.domains[2]
+        x_minus = self.state_minus(x[self.n_alpha + 3:])
+        if not self._exact:
+            x_minus = self._pre_impact(loop, gait, p0, None, p_vi, x_minus)[-1]
+        kin_minus = RobotKinematics(self.robot, x_minus[:n], x_minus[n:])
+        eq["heel on the ground at the strike [m]"] = np.array([kin_minus.point(pre.spec.guard[1])[1].value])
+        q_plus, v_plus, impact = self.system.reset(2, x_minus[:n], x_minus[n:])
+        after = output_state(RobotKinematics(self.robot, q_plus, v_plus), gait, gait.outputs_of(0), p0)
+        eq["(RC2) y2 of v+ after the heel strike"] = np.array([y.value for y in after.y2])
+        eq["(RC3) d y2 of v+ after the heel strike"] = np.array([y.rate for y in after.y2])
+        eq["tau offset p0 = y_sa(theta+) [m]"] = np.array([velocity_output_value(self.robot, gait, q_plus) - p0])
+        ineq["(RC4) heel descends at the strike [m/s]"] = np.array([-kin_minus.point(pre.spec.guard[1])[1].rate
+                                                                    - MARGIN])
+        ineq["heel-strike impulses compressive [N s]"] = np.array([impact.compressive_margin(r) for r in impact.rows])
+        strike = kin_minus.point(pre.spec.guard[1])[0].value
+        stance = kin_minus.point(self.robot.description.contacts[pre.contacts[0]].point)[0].value
+        ineq["(RC11) step length - MIN_steplength [m]"] = np.array([strike - stance - s.min_step_length])
+        tau_end = (velocity_output_value(self.robot, gait, x_minus[:n]) - p0) / gait.v_hip
+        ineq["tau at the strike <= max step time [s]"] = np.array([s.max_step_time - tau_end])
+        return x_minus, q_plus, v_plus, after, tau_end
 
     def _pre_impact(self, loop: ClosedLoop, gait: Gait, p0: float, x_vi: np.ndarray, p_vi: float,
                     x_minus: np.ndarray) -> list[np.ndarray]:
