@@ -52,9 +52,19 @@ def linearized_step(e: np.ndarray, Je: np.ndarray, g: np.ndarray, Jg: np.ndarray
     return d
 
 
+def largest_violation(e: np.ndarray, g: np.ndarray) -> float:
+    """max(|e|, -g, 0): the largest equality residual or inequality violation."""
+    return max(float(np.max(np.abs(e), initial=0.0)), float(-np.min(g, initial=0.0)))
+
+
+def squared_violation(e: np.ndarray, g: np.ndarray) -> float:
+    """m = |e|^2 + |min(0, g)|^2."""
+    return float(e @ e + np.sum(np.minimum(0.0, g) ** 2))
+
+
 def model_violation(e: np.ndarray, Je: np.ndarray, g: np.ndarray, Jg: np.ndarray, d: np.ndarray) -> float:
     """The violation of the linearized constraints after the step d (the model of m in (1))."""
-    return float(np.sum((e + Je @ d) ** 2) + np.sum(np.minimum(0.0, g + Jg @ d) ** 2))
+    return squared_violation(e + Je @ d, g + Jg @ d)
 
 
 def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
@@ -87,24 +97,19 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
     finite_lo, finite_hi = np.isfinite(lo), np.isfinite(hi)
     root_w = np.sqrt(weight) if objective is not None else 0.0
 
-    def evaluate(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(objective rows and equalities, inequalities with the box rows)."""
+    def evaluate(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+        """(objective rows and equalities, inequalities with the box rows, number of equalities)."""
         e, g = constraints(x)
         rows = np.concatenate([root_w * objective[0](x), e]) if root_w else e
-        return rows, np.concatenate([g, (x - lo)[finite_lo], (hi - x)[finite_hi]])
-
-    def merit(rows: np.ndarray, g: np.ndarray) -> float:
-        return float(rows @ rows + np.sum(np.minimum(0.0, g) ** 2))
+        return rows, np.concatenate([g, (x - lo)[finite_lo], (hi - x)[finite_hi]]), e.size
 
     def worst(rows: np.ndarray, g: np.ndarray) -> float:
-        e = rows[rows.size - n_eq:]
-        return max(float(np.max(np.abs(e), initial=0.0)), float(-np.min(g, initial=0.0)))
+        return largest_violation(rows[rows.size - n_eq:], g)
 
     t0 = time.perf_counter()
     x = np.asarray(x0, float).copy()
-    rows, g = evaluate(x)
-    n_eq = rows.size - (objective[0](x).size if root_w else 0)
-    m, evaluations, njev, lam, scale = merit(rows, g), 1, 0, 1e-3, np.zeros(n)
+    rows, g, n_eq = evaluate(x)
+    m, evaluations, njev, lam, scale = squared_violation(rows, g), 1, 0, 1e-3, np.zeros(n)
     eye = np.eye(n)
     message = "evaluation limit reached"
     while evaluations < max_evaluations:
@@ -125,9 +130,9 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
             d = linearized_step(rows, J_rows, g, Jg_box, lam * D2)
             predicted = m - model_violation(rows, J_rows, g, Jg_box, d)
             x_try = x + d
-            rows_try, g_try = evaluate(x_try)
+            rows_try, g_try, _ = evaluate(x_try)
             evaluations += 1
-            m_try = merit(rows_try, g_try)
+            m_try = squared_violation(rows_try, g_try)
             ratio = (m - m_try) / predicted if predicted > 0.0 else -1.0
             if ratio > 1e-4:
                 x, rows, g, m = x_try, rows_try, g_try, m_try

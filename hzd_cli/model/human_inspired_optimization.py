@@ -156,7 +156,6 @@ class HIOProblem:
         self.extra_names = ("p0 = y_sa(theta+) [m]", "alpha_phip^vi [m]", "alpha_phip^v+ [m]",
                             *[f"x^- {coords[k]}" for k in self.reduced], *[f"x^- {coords[k]}_dot" for k in self.reduced])
         self.pivot = PivotZeroDynamics(system, 2)
-        self.simulator = Simulator(ClosedLoop(system, self.template, settings.epsilon), TOLERANCES)
         self.names = (template.velocity_output,) + template.outputs
         self._guesses: dict[str, np.ndarray] = {}
         self._cache: OrderedDict[bytes, HIOEvaluation | None] = OrderedDict()
@@ -204,14 +203,10 @@ class HIOProblem:
         """beta from a gait, the hip offset and the human shares of the step before heel lift and foot flat;
         x^- from Zhao's construction: the point of PZ_v- at the heel lift (alpha_phip^vi) swept on the
         zero dynamics of v- to the human step's end (raises InfeasibleError naming the domain)."""
-        gait = start.with_tau_offset(p0)
         p_vi = p0 + start.v_hip * fraction_vi * duration
-        x_pz = self.points.point(1, gait, p0, SurfaceConditions(hip=p_vi, speed=gait.v_hip),
-                                 self.points.seed(self.system.domains[1].contacts[0]))
-        x_lift = self.points.point(2, gait, p0, SurfaceConditions(hip=p_vi, speed=gait.v_hip), x_pz[:self.robot.nq])
-        sweep = self.pivot.sweep(gait, p0, x_lift[:self.robot.nq], 1.0, p0 + start.v_hip * duration, FRACTIONS[2])
+        sweep = self._zero_dynamics_sweep(start.with_tau_offset(p0), p0, p_vi, p0 + start.v_hip * duration)
         return np.concatenate([start.vector(), [p0, p_vi, p0 + start.v_hip * fraction_plus * duration],
-                               self.reduced_state(sweep.x_end)])
+                               self.reduced_state(sweep[-1])])
 
     def start_from_gait(self, gait: Gait, x_minus: np.ndarray) -> np.ndarray:
         """beta from a multi-domain gait of this cycle (a warm start, e.g. a previous solution): its
@@ -284,15 +279,19 @@ class HIOProblem:
         post, inter, pre = self.system.domains
         eq: dict[str, np.ndarray] = {}
         ineq: dict[str, np.ndarray] = {}
-        x_minus, q_plus, v_plus, after, tau_end = self._heel_strike(x, loop, gait, p0, p_vi, eq, ineq)
-        kin_plus = RobotKinematics(self.robot, q_plus, v_plus)
-        hip_plus = velocity_output_value(self.robot, gait, q_plus)
+        # x^-; in Zhao's construction the end of v-'s zero dynamics at x^-'s hip position, so that
+        # x^- enters only by it and the periodicity
+        x_minus = self.state_minus(x[self.n_alpha + 3:])
+        sweep = None if self._exact else self._zero_dynamics_sweep(
+            gait, p0, p_vi, velocity_output_value(self.robot, gait, x_minus[:n]))
+        x_minus = x_minus if sweep is None else sweep[-1]
+        q_plus, v_plus, kin_plus, after, hip_plus, tau_end = self._heel_strike(x_minus, gait, p0, eq, ineq)
         # end of v+: the closed loop's state at xi_1 = alpha_phip^v+ (its outputs' transient from the
         # impact, :mod:`output_transient`), trailing toe where the impact put it; on the guard by an equality
         trailing = post.contacts[1]
         toe_x = kin_plus.point(self.robot.description.contacts[trailing].point)[0].value
         origin = kin_plus.point(self.robot.description.contacts[post.contacts[0]].point)[0].value
-        transient_plus = self._transient(loop, gait, after, hip_plus)
+        transient_plus = self._transient(loop, 0, gait, after, hip_plus)
         extra_plus = ((trailing, toe_x - origin),)
         x_p = self._point("plus", 0, gait, p0, self._transient_conditions(transient_plus, p_plus, extra_plus,
                                                                           post.name), q_plus)
@@ -317,14 +316,15 @@ class HIOProblem:
         lift = float(toe_z.J @ start_vi.xdot[self.robot.nv:] + toe_z.drift)
         ineq["trailing toe lifts after the toe strike: its upward acceleration [m/s^2]"] = np.array([lift - MARGIN])
         # end of v^i: the closed loop's state at xi_1 = alpha_phip^vi; (RC1), and theta_sa on PZ_v- there
-        transient_vi = self._transient(loop, gait, start_vi.outputs, hip_p)
+        transient_vi = self._transient(loop, 1, gait, start_vi.outputs, hip_p)
         guess = self._guesses.get("vi_end", q_i)
         x_vi = self._point("vi_end", 1, gait, p0, self._transient_conditions(transient_vi, p_vi, (), inter.name), guess)
         eq["(RC1) heel normal force at the end of v^i [N]"] = np.array([loop.guard(1, x_vi, p0, None) / 100.0])
         eq["heel lift on PZ of v-: outputs v- adds to v^i, and their rates"] = self._added_outputs(
             gait, p0, x_vi, 1, 2)
         # (56): v- from there to the heel strike, which must be x^-
-        pre_states = self._pre_impact(loop, gait, p0, x_vi, p_vi, x_minus) if self._exact else self._sweep
+        pre_states = sweep if sweep is not None else list(Simulator(loop, TOLERANCES).flow(
+            2, x_vi, 0.0, p0, 0, record=True, fractions=FRACTIONS[2]).x)
         eq["periodicity: the step ends at x^- (coordinates [rad], rates [rad/s])"] = (
             self.reduced_state(pre_states[-1]) - x[self.n_alpha + 3:])
         # path constraints along the three domains: the closed loop's states (v+, v^i in closed form,
@@ -342,23 +342,20 @@ class HIOProblem:
         return HIOEvaluation(eq, ineq, x_minus, tau_end, {"end of v+": x_p, "end of v^i": x_vi,
                                                           "end of v-": pre_states[-1]})
 
-    def _heel_strike(self, x: np.ndarray, loop: ClosedLoop, gait: Gait, p0: float, p_vi: float,
-                     eq: dict[str, np.ndarray], ineq: dict[str, np.ndarray]):
-        """The heel strike from x^- (on the guard by an equality; in Zhao's construction from the end
-        of v-'s zero dynamics at x^-'s hip position, so that x^- enters only by it and the
-        periodicity) and its constraints. Returns x^-, (q+, v+), the outputs of v+ there and tau at
-        the strike."""
+    def _heel_strike(self, x_minus: np.ndarray, gait: Gait, p0: float, eq: dict[str, np.ndarray],
+                     ineq: dict[str, np.ndarray]):
+        """The heel strike from x^- (on the guard by an equality) and its constraints. Returns
+        (q+, v+), their kinematics, the outputs of v+ there, xi_1 there and tau at the strike."""
         s, n, pre = self.settings, self.robot.nq, self.system.domains[2]
-        x_minus = self.state_minus(x[self.n_alpha + 3:])
-        if not self._exact:
-            x_minus = self._pre_impact(loop, gait, p0, None, p_vi, x_minus)[-1]
         kin_minus = RobotKinematics(self.robot, x_minus[:n], x_minus[n:])
         eq["heel on the ground at the strike [m]"] = np.array([kin_minus.point(pre.spec.guard[1])[1].value])
         q_plus, v_plus, impact = self.system.reset(2, x_minus[:n], x_minus[n:])
-        after = output_state(RobotKinematics(self.robot, q_plus, v_plus), gait, gait.outputs_of(0), p0)
+        kin_plus = RobotKinematics(self.robot, q_plus, v_plus)
+        after = output_state(kin_plus, gait, gait.outputs_of(0), p0)
+        hip_plus = velocity_output_value(self.robot, gait, q_plus)
         eq["(RC2) y2 of v+ after the heel strike"] = np.array([y.value for y in after.y2])
         eq["(RC3) d y2 of v+ after the heel strike"] = np.array([y.rate for y in after.y2])
-        eq["tau offset p0 = y_sa(theta+) [m]"] = np.array([velocity_output_value(self.robot, gait, q_plus) - p0])
+        eq["tau offset p0 = y_sa(theta+) [m]"] = np.array([hip_plus - p0])
         ineq["(RC4) heel descends at the strike [m/s]"] = np.array([-kin_minus.point(pre.spec.guard[1])[1].rate
                                                                     - MARGIN])
         ineq["heel-strike impulses compressive [N s]"] = np.array([impact.compressive_margin(r) for r in impact.rows])
@@ -367,26 +364,21 @@ class HIOProblem:
         ineq["(RC11) step length - MIN_steplength [m]"] = np.array([strike - stance - s.min_step_length])
         tau_end = (velocity_output_value(self.robot, gait, x_minus[:n]) - p0) / gait.v_hip
         ineq["tau at the strike <= max step time [s]"] = np.array([s.max_step_time - tau_end])
-        return x_minus, q_plus, v_plus, after, tau_end
+        return q_plus, v_plus, kin_plus, after, hip_plus, tau_end
 
-    def _pre_impact(self, loop: ClosedLoop, gait: Gait, p0: float, x_vi: np.ndarray, p_vi: float,
-                    x_minus: np.ndarray) -> list[np.ndarray]:
-        """States along v- at FRACTIONS[2] of it, from the heel lift to the heel strike: the closed loop
-        integrated from x_vi (exact), or the zero dynamics of v- in closed form from its point of PZ_v-
-        at alpha_phip^vi to the hip position of x^- (Zhao's construction)."""
-        if self._exact:
-            self.simulator.loop = loop
-            return list(self.simulator.flow(2, x_vi, 0.0, p0, 0, record=True, fractions=FRACTIONS[2]).x)
+    def _zero_dynamics_sweep(self, gait: Gait, p0: float, p_vi: float, hip_end: float) -> list[np.ndarray]:
+        """Zhao's construction of v-: states at FRACTIONS[2] of it on its zero dynamics, in closed form,
+        from its point of PZ_v- at xi_1 = alpha_phip^vi, xi_2 = v_hip to xi_1 = hip_end (the last is
+        on no guard by itself); InfeasibleError naming the domain if they stop before."""
         n = self.robot.nq
         cond = SurfaceConditions(hip=p_vi, speed=gait.v_hip)
         x_pz = self._point("vi", 1, gait, p0, cond, self.system.domains[1].contacts[0])
         x_lift = self._point("lift", 2, gait, p0, cond, x_pz[:n])
-        sweep = self.pivot.sweep(gait, p0, x_lift[:n], 1.0, velocity_output_value(self.robot, gait, x_minus[:n]),
-                                 FRACTIONS[2])
+        sweep = self.pivot.sweep(gait, p0, x_lift[:n], 1.0, hip_end, FRACTIONS[2])
         if sweep.zeta_min <= 0.0:
             raise InfeasibleError("the zero dynamics of v- stop before the heel strike", domain=self.domain_names[2])
-        self._sweep = list(sweep.states)
-        return self._sweep
+        return list(sweep.states)
+
     def _added_outputs(self, gait: Gait, p0: float, x: np.ndarray, before: int, after: int) -> np.ndarray:
         """y2 and d y2 at x of the outputs domain ``after`` controls and domain ``before`` does not."""
         n = self.robot.nq
@@ -394,10 +386,10 @@ class HIOProblem:
         added = [k for k, name in enumerate(gait.outputs_of(after)) if name not in gait.outputs_of(before)]
         return np.array([state.y2[k].value for k in added] + [state.y2[k].rate for k in added])
 
-    def _transient(self, loop: ClosedLoop, gait: Gait, entry, hip: float) -> OutputTransient:
-        """The outputs' closed-form evolution in a fully or over-actuated domain from its entry state
+    def _transient(self, loop: ClosedLoop, i: int, gait: Gait, entry, hip: float) -> OutputTransient:
+        """The outputs' closed-form evolution in fully or over-actuated domain i from its entry state
         (``entry``: its OutputState, whose xi_1 is ``hip``)."""
-        controller = loop.controllers[0]
+        controller = loop.controllers[i]
         return OutputTransient(hip, float(entry.velocity.rate - gait.v_hip), np.array([y.value for y in entry.y2]),
                                np.array([y.rate for y in entry.y2]), gait.v_hip, controller.y1_gain,
                                controller.epsilon)

@@ -55,16 +55,19 @@ class HumanOutputs:
         """t^H[K], the duration of the step [s]."""
         return float(self.t[-1])
 
+    def error(self, name: str, fn: WalkingFunction, params: np.ndarray) -> np.ndarray:
+        """y_i^d(t_k) - y_i^H[k] of one output, shape (K,)."""
+        return fn.value(self.t, params) - self.y[name]
+
     def output_cost(self, name: str, fn: WalkingFunction, params: np.ndarray) -> float:
         """beta_i sum_k (y_i^d - y_i^H)^2 for one output."""
-        r = fn.value(self.t, params) - self.y[name]
+        r = self.error(name, fn, params)
         return float(self.weight[name] * r @ r)
 
     def residuals(self, functions: dict[str, WalkingFunction], params: dict[str, np.ndarray]) -> np.ndarray:
         """Cost_HD as a sum of squares: sqrt(beta_i) (y_i^d(t_k) - y_i^H[k]) for the outputs in
         ``params`` in their order, shape (n_outputs K,); ``cost`` is its squared norm."""
-        return np.concatenate([np.sqrt(self.weight[n]) * (functions[n].value(self.t, params[n]) - self.y[n])
-                               for n in params])
+        return np.concatenate([np.sqrt(self.weight[n]) * self.error(n, functions[n], params[n]) for n in params])
 
     def residual_jacobian(self, functions: dict[str, WalkingFunction], params: dict[str, np.ndarray]) -> np.ndarray:
         """d residuals / d(params of each output, in order), block diagonal, shape (n_outputs K, sum n_params)."""
@@ -77,7 +80,7 @@ class HumanOutputs:
 
     def cost_gradient(self, name: str, fn: WalkingFunction, params: np.ndarray) -> np.ndarray:
         """d/dalpha_i of one output's cost term, shape (n_params,)."""
-        r = fn.value(self.t, params) - self.y[name]
+        r = self.error(name, fn, params)
         return 2.0 * self.weight[name] * (fn.gradient(self.t, params).T @ r)
 
     def correlation(self, name: str, fn: WalkingFunction, params: np.ndarray) -> float:

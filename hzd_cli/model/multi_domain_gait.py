@@ -19,6 +19,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from hzd_cli.io.progress import progress
+from hzd_cli.model.feasibility import largest_violation, solve_feasibility
 from hzd_cli.model.gait import Gait
 
 
@@ -148,8 +149,7 @@ class ConstrainedProblem(Protocol):
 
 def violation(problem: ConstrainedProblem, x: np.ndarray) -> float:
     """Largest equality residual or inequality violation at x."""
-    eq, ineq = problem.equalities(x), problem.inequalities(x)
-    return max(float(np.max(np.abs(eq), initial=0.0)), float(-np.min(ineq, initial=0.0)))
+    return largest_violation(problem.equalities(x), problem.inequalities(x))
 
 
 def restore_feasibility(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, workers: int = 1,
@@ -158,7 +158,6 @@ def restore_feasibility(problem: ConstrainedProblem, x0: np.ndarray, *, label: s
     """Levenberg-Marquardt on the constraints (:func:`hzd_cli.model.feasibility.solve_feasibility`)
     with forward-difference Jacobians on ``workers`` processes; with ``objective`` = (r(x), dr/dx(x))
     and ``weight`` the quadratic penalty weight |r|^2 joins the merit. Returns scipy's OptimizeResult."""
-    from hzd_cli.model.feasibility import solve_feasibility
     lower, upper = (np.array(b) for b in zip(*bounds)) if bounds else (None, None)
     with DifferenceJacobians(problem, step, workers) as jacobians:
         return solve_feasibility(lambda x: (problem.equalities(x), problem.inequalities(x)), jacobians.both, x0,
@@ -179,10 +178,8 @@ def solve_slsqp(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, max_
 
     def report(xk: np.ndarray) -> None:
         count[0] += 1
-        eq, ineq = problem.equalities(xk), problem.inequalities(xk)
-        violation = max(float(np.max(np.abs(eq), initial=0.0)), float(-np.min(ineq, initial=0.0)))
-        progress(f"{label}: iteration {count[0]}, cost {problem.cost(xk):.5g}, constraint violation {violation:.2e}, "
-                 f"{time.perf_counter() - t0:.0f} s")
+        progress(f"{label}: iteration {count[0]}, cost {problem.cost(xk):.5g}, constraint violation "
+                 f"{violation(problem, xk):.2e}, {time.perf_counter() - t0:.0f} s")
 
     eq = {"type": "eq", "fun": problem.equalities}
     ineq = {"type": "ineq", "fun": problem.inequalities}

@@ -139,6 +139,7 @@ from hzd_cli.model.controller import output_state
 from hzd_cli.model.function_fit import fit_function
 from hzd_cli.model.gait import Gait
 from hzd_cli.model.hybrid_system import HybridSystem
+from hzd_cli.model.feasibility import largest_violation
 from hzd_cli.model.multi_domain_gait import DifferenceJacobians, MultiDomainResult, solve_slsqp
 from hzd_cli.model.robot_kinematics import RobotKinematics
 from hzd_cli.model.simulator import Segment, Simulator, Tolerances
@@ -634,7 +635,7 @@ def restore_feasibility_broyden(problem: "SlipInspiredProblem", x0: np.ndarray, 
 
     def violation_of(f: np.ndarray) -> float:
         f = f / w
-        return max(float(np.max(np.abs(f[:n_eq]))), float(-min(np.min(f[n_eq:]), 0.0)))
+        return largest_violation(f[:n_eq], f[n_eq:])
 
     def done(f: np.ndarray) -> bool:
         return float(np.max(np.abs(f[:n_eq] / w[:n_eq]))) <= tol and float(np.min(f[n_eq:])) >= 0.0
