@@ -124,7 +124,6 @@ class HIOEvaluation:
     equalities: dict[str, np.ndarray]
     inequalities: dict[str, np.ndarray]
     x_minus: np.ndarray
-    tau_end: float
     states: dict[str, np.ndarray]
 
 
@@ -339,7 +338,7 @@ class HIOProblem:
             ineq.update(self._path_constraints(loop, i, states, p0))
         swing = paths[1][1:] + pre_states[1:-1]          # the heel lift included: mid-swing
         ineq["(RC9-10) swing toe and heel above h_quad [m]"] = self._clearance(gait, swing, p0, tau_lift, tau_end)
-        return HIOEvaluation(eq, ineq, x_minus, tau_end, {"end of v+": x_p, "end of v^i": x_vi,
+        return HIOEvaluation(eq, ineq, x_minus, {"end of v+": x_p, "end of v^i": x_vi,
                                                           "end of v-": pre_states[-1]})
 
     def _heel_strike(self, x_minus: np.ndarray, gait: Gait, p0: float, eq: dict[str, np.ndarray],
