@@ -329,3 +329,32 @@ def test_export_of_the_multi_domain_gait_is_its_closed_loop_step(fmt, tmp_path: 
     assert np.max(np.abs(traj.u)) <= 150.0
     if fmt != "csv":
         assert traj.domain_names == ["post_impact", "intermediate", "pre_impact"]
+
+
+def test_pd_tracking_of_the_exported_multi_domain_step_walks(tmp_path: Path):
+    """simulate --controller pd on AMBER2: Zhao's (54) with feed-forward in each domain, on that
+    domain's part of the exported step, walks the gait again (same steps, admissible, errors ~0),
+    although the heel's force vanishes a little after its nominal phase (the reference goes on)."""
+    traj = tmp_path / "amber2.h5"
+    assert CliRunner().invoke(hzd, ["export-trajectory", str(SHIPPED_GAIT), "-o", str(traj)]).exit_code == 0
+    result = CliRunner().invoke(hzd, ["simulate", str(SHIPPED_GAIT), "--controller", "pd", "--trajectory", str(traj),
+                                      "--steps", "2", "-o", str(tmp_path / "pd.h5"), "--json"])
+    assert result.exit_code == 0, result.output
+    m = json.loads(result.output)
+    assert m["steps"] == 2 and m["contact_violations"] == 0 and m["min_normal_force"] > 4.0
+    assert max(m["tracking_rms"].values()) < 1e-6
+
+
+def test_pd_tracking_refuses_a_trajectory_of_another_cycle(tmp_path: Path):
+    """A single-domain trajectory cannot drive a three-domain gait: one error naming the file, no artifact."""
+    traj = tmp_path / "amber2.yaml"
+    assert CliRunner().invoke(hzd, ["export-trajectory", str(SHIPPED_GAIT), "--format", "yaml",
+                                    "-o", str(traj)]).exit_code == 0
+    data = yaml.safe_load(traj.read_text())
+    data["domains"] = ["a", "b", "c"]
+    traj.write_text(yaml.safe_dump(data))
+    out = tmp_path / "pd.h5"
+    result = CliRunner().invoke(hzd, ["simulate", str(SHIPPED_GAIT), "--controller", "pd", "--trajectory", str(traj),
+                                      "-o", str(out)])
+    assert result.exit_code != 0 and str(traj) in result.output and "domains" in result.output
+    assert not out.exists()

@@ -101,11 +101,11 @@ class SimulateResult:
 
     def _tracking_rms(self) -> dict[str, float] | None:
         """With PD tracking: rms over all samples of each actuated coordinate's error [rad]."""
-        controller = self.loop.controllers[0]
-        if not isinstance(controller, PDTracking):
+        if not isinstance(self.loop.controllers[0], PDTracking):
             return None
         n, errors = self.loop.n, []
         for seg in self.trajectory.segments:
+            controller = self.loop.controllers[seg.domain]
             for x, tau in zip(seg.x, seg.samples["tau"]):
                 errors.append(controller.errors(RobotKinematics(self.loop.robot, x[:n], x[n:]), float(tau))[0])
         rms = np.sqrt(np.mean(np.square(errors), axis=0))
@@ -201,17 +201,26 @@ def perturbed(loop: ClosedLoop, x: np.ndarray, perturbations: list[str]) -> np.n
 
 
 def pd_loop(loop: ClosedLoop, config: SimulateConfig) -> ClosedLoop:
-    """The gait's hybrid system under PD tracking of an exported trajectory."""
+    """The gait's hybrid system under PD tracking of an exported trajectory: in each domain of
+    the cycle the law (54) on that domain's part of the trajectory."""
     if config.trajectory is None:
         raise ConfigError("--controller pd needs --trajectory TRAJ (write one with hzd export-trajectory)",
                           key="trajectory")
     traj = read_trajectory(config.trajectory)
-    domain = loop.system.domains[0]
-    if len(loop.system) != 1 or list(domain.actuators) != traj.actuators or traj.coordinates != loop.robot.coordinates:
-        raise InputDataError("the trajectory was exported for other actuators or coordinates than this gait's",
-                             file=config.trajectory, hint="export it from the same gait")
-    pd = PDTracking(traj, domain.B, config.kp, config.kd, config.feedforward)
-    return ClosedLoop(loop.system, loop.gait, loop.epsilon, controllers=[pd])
+    domains = loop.system.domains
+    names = [d.name for d in domains]
+    same = (traj.coordinates == loop.robot.coordinates
+            and all(list(d.actuators) == traj.actuators for d in domains)
+            and (traj.domain_names == names if len(domains) > 1 else traj.domain is None or len(traj.domain_names) <= 1))
+    if not same:
+        raise InputDataError("the trajectory was exported for other actuators, coordinates or domains than this "
+                             "gait's", file=config.trajectory, hint="export it from the same gait")
+    try:
+        parts = [traj.of_domain(i) for i in range(len(domains))]
+    except ValueError as error:
+        raise InputDataError(str(error), file=config.trajectory, hint="export it again at a higher --rate") from None
+    controllers = [PDTracking(part, d.B, config.kp, config.kd, config.feedforward) for part, d in zip(parts, domains)]
+    return ClosedLoop(loop.system, loop.gait, loop.epsilon, controllers=controllers)
 
 
 def run_simulate(config: SimulateConfig) -> SimulateResult:
