@@ -91,3 +91,15 @@ def test_generated_robot_needs_parameters():
 def test_unknown_robot_name():
     with pytest.raises(RobotModelError, match="shipped robots"):
         load_robot("wall-e")
+
+
+@pytest.mark.parametrize("key, value, words", [("reference", "pendulum", "unknown reference 'pendulum'"),
+                                               ("start", "no_such_gait.yaml", "does not exist")])
+def test_reference_and_start_are_checked(tmp_path, key, value, words):
+    """The optimization's reference (human or slip) and the shipped start gait: errors name file and key."""
+    def edit(d):
+        d[key] = value
+    path = robot_files(tmp_path, edit)
+    with pytest.raises(RobotModelError, match=words) as info:
+        load_robot(path)
+    assert key in str(info.value) and str(path) in str(info.value)

@@ -39,7 +39,9 @@ from hzd_cli.model.closed_loop import ClosedLoop
 from hzd_cli.model.gait import Gait
 from hzd_cli.model.hybrid_system import HybridSystem
 from hzd_cli.model.phzd import PHZDConstraints
-from hzd_cli.model.robot_library import RobotChoice
+from hzd_cli.model.outputs import declare_robot_outputs
+from hzd_cli.model.robot_description import load_robot_description
+from hzd_cli.model.robot_library import RobotChoice, robot_yaml_path
 
 GAIT_KEYS = {"robot", "subject", "params", "placement", "actuation", "epsilon", "y1_gain", "velocity_output", "v_hip",
              "outputs", "initial_state", "tau_offset"}
@@ -97,9 +99,10 @@ class GaitSpec:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any], source: Path | None = None) -> "GaitSpec":
-        gait = _gait(data, source or Path("<artifact>"))
+        robot = RobotChoice.from_dict(data["robot_choice"])
+        gait = _gait(data, source or Path("<artifact>"), robot)
         state = data.get("initial_state")
-        return cls(RobotChoice.from_dict(data["robot_choice"]), str(data["actuation"]), gait, float(data["epsilon"]),
+        return cls(robot, str(data["actuation"]), gait, float(data["epsilon"]),
                    data.get("y1_gain"), None if state is None else np.asarray(state, dtype=float),
                    Path(data["subject"]) if data.get("subject") else None, source)
 
@@ -128,7 +131,7 @@ def _gait_yaml(p: Path) -> GaitSpec:
                                     str(data.get("placement", "ames")))
     except HzdError as error:
         raise ConfigError(str(error), file=p, key="robot") from error
-    gait = _gait(data, p)
+    gait = _gait(data, p, robot)
     state = data.get("initial_state")
     x0 = None
     if state is not None:
@@ -140,7 +143,9 @@ def _gait_yaml(p: Path) -> GaitSpec:
                     None if y1 is None else float(y1), x0, subject, p)
 
 
-def _gait(data: dict[str, Any], p: Path) -> Gait:
+def _gait(data: dict[str, Any], p: Path, robot: RobotChoice) -> Gait:
+    """The gait's walking functions; its outputs may be built-in ones or the robot's declared ones."""
+    declare_robot_outputs(load_robot_description(robot_yaml_path(robot.robot)).outputs)
     outputs = data.get("outputs")
     if not isinstance(outputs, dict) or not outputs:
         raise ConfigError("a gait needs 'outputs': name -> {function, params}", file=p, key="outputs")

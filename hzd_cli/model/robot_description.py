@@ -138,6 +138,8 @@ class RobotDescription:
     springs: list[SpringSpec] = field(default_factory=list)
     closures: list[ClosureSpec] = field(default_factory=list)
     outputs: dict[str, dict[str, float]] = field(default_factory=dict)
+    reference: str = "human"
+    start: Path | None = None
 
     @property
     def directory(self) -> Path:
@@ -145,7 +147,11 @@ class RobotDescription:
 
 
 TOP_KEYS = {"name", "description", "urdf", "base", "sides", "points", "segments", "feet", "lengths", "contacts",
-            "actuators", "relabel", "guard_seed", "hybrid", "lock", "springs", "closures", "outputs"}
+            "actuators", "relabel", "guard_seed", "hybrid", "lock", "springs", "closures", "outputs", "reference",
+            "start"}
+#: What ``hzd optimize`` fits a robot's gait to: human data (Ames (20), Zhao (52)) or a SLIP
+#: walking gait (Zhao (63)).
+REFERENCES = ("human", "slip")
 
 
 def load_robot_description(path: Path | str) -> RobotDescription:
@@ -194,9 +200,19 @@ def load_robot_description(path: Path | str) -> RobotDescription:
     lock = [r.sub(j) for j in raw.get("lock", [])]
     springs = [_spring(r, i, s) for i, s in enumerate(raw.get("springs", []))]
     closures = [_closure(r, i, c) for i, c in enumerate(raw.get("closures", []))]
+    reference = str(raw.get("reference", "human"))
+    if reference not in REFERENCES:
+        raise RobotModelError(f"unknown reference '{reference}'; use one of {', '.join(REFERENCES)}", file=p,
+                              name="reference")
+    start = None
+    if raw.get("start") is not None:
+        start = p.parent / str(raw["start"])
+        if not start.is_file():
+            raise RobotModelError(f"the start gait '{raw['start']}' does not exist beside the YAML", file=p,
+                                  name="start")
     return RobotDescription(p, r.get("name", str), str(raw.get("description", "")), r.get("urdf", dict), base, sides,
                             points, segments, feet, lengths, contacts, actuators, swap, negate, seed, hybrid, lock,
-                            springs, closures, joint_outputs)
+                            springs, closures, joint_outputs, reference, start)
 
 
 def _joint_output(r: _Reader, key: str, raw: dict[str, Any]) -> dict[str, float]:
