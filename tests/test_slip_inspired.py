@@ -3,9 +3,16 @@ named constraints SC1-SC9 and periodicity, and a short solver run (fast settings
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
+import h5py
 import numpy as np
 import pytest
+from click.testing import CliRunner
 
+from hzd_cli.cli.main import hzd
+from hzd_cli.io.gait_file import load_gait
 from hzd_cli.model import slip_inspired_optimization as so
 from hzd_cli.model.closed_loop import ClosedLoop
 from hzd_cli.model.contact_dynamics import contact_constraints
@@ -57,25 +64,38 @@ def test_pre_impact_point_lies_on_guard_and_surface(setup):
     assert abs(post.tau.value) < 1e-12
 
 
-def test_named_constraints_and_periodicity_match_a_simulated_step(setup):
+def test_named_constraints_and_periodicity_match_simulated_steps(setup):
     robot, system, _, start, problem = setup
     beta = problem.beta(*start)
     ev = problem.evaluate(beta)
     assert ev.error == ""
     for name in ("SC1_guard", "SC3_y2[theta_msl]", "SC4_dy2[theta_mnsk]", "SC9_touchdown_angle",
-                 "periodic_q[base_pitch]", "periodic_v[{swing}_shin]"):
+                 "periodic_q[base_pitch][step 1]", f"periodic_v[{{swing}}_shin][step {so.STEPS}]"):
         assert name in ev.eq_names
     for prefix in ("SC2", "SC5", "SC6", "SC7", "SC8"):
         assert any(n.startswith(prefix) for n in ev.ineq_names)
     assert ev.eq.shape == (len(ev.eq_names),) and ev.ineq.shape == (len(ev.ineq_names),)
-    # periodicity = the state one Simulator step later, minus theta_z^-, theta_z_dot^-
-    traj = Simulator(ClosedLoop(system, ev.gait, 100.0), so.TOLERANCES).run(ev.x_minus, 1, record=False,
+    # periodicity: z_k - z_{k-1} over the Simulator's steps from x^-, z_0 = (theta_z^-, theta_z_dot^-)
+    traj = Simulator(ClosedLoop(system, ev.gait, 100.0), so.TOLERANCES).run(ev.x_minus, so.STEPS, record=False,
                                                                               check=False)
-    end, n = traj.step_ends[0], robot.nq
-    k = ev.eq_names.index("periodic_q[base_pitch]")
-    expect = np.concatenate([end[:n][problem.zd_q] - ev.x_minus[:n][problem.zd_q],
-                             end[n:][problem.zd_v] - ev.x_minus[n:][problem.zd_v]])
-    assert np.allclose(ev.eq[k:k + 9], expect, atol=1e-6)
+    n = robot.nq
+    z = [np.concatenate([x[:n][problem.zd_q], x[n:][problem.zd_v]]) for x in [ev.x_minus, *traj.step_ends]]
+    weight = np.concatenate([np.ones(4), np.full(5, so.RATE_WEIGHT)])
+    k = ev.eq_names.index("periodic_q[base_pitch][step 1]")
+    expect = np.concatenate([(b - a) * weight for a, b in zip(z, z[1:])])
+    assert np.allclose(ev.eq[k:k + 9 * so.STEPS], expect, atol=1e-6)
+
+
+def test_zhaos_constraint_set_has_no_periodicity_rows(setup):
+    """steps = 0 is (63) as Zhao poses it: SC1-SC9 only, the same rows otherwise."""
+    _, system, _, start, problem = setup
+    zhao = so.SlipInspiredProblem(system, (problem.t_ref, problem.x_ref, problem.z_ref), problem.touchdown,
+                                  start[0], epsilon=100.0, mu=0.8, steps=0)
+    beta = problem.beta(*start)
+    full, bare = problem.evaluate(beta), zhao.evaluate(beta)
+    assert not any(n.startswith("periodic") for n in bare.eq_names)
+    keep = [i for i, n in enumerate(full.eq_names) if not n.startswith("periodic")]
+    assert np.allclose(bare.eq, full.eq[keep]) and np.allclose(bare.ineq, full.ineq)
 
 
 def test_touchdown_angle_definition(setup):
@@ -117,54 +137,57 @@ def test_single_support_runs_to_the_strike_when_the_foot_dips_at_lift_off(setup)
     assert min(v for k, v in ineq.items() if k.startswith("SC8_swing_foot_height_early")) < 0.0
 
 
-class _Circle:
-    """x0^2 + x1^2 = 1, x0 = x1, x2 >= 0.5 (a stand-in for the problem's interface)."""
-
-    class _Ev:
-        gait = object()
-
-    def equalities(self, x):
-        return np.array([x[0] ** 2 + x[1] ** 2 - 1.0, x[0] - x[1]])
-
-    def inequalities(self, x):
-        return np.array([x[2] - 0.5])
-
-    def evaluate(self, x):
-        return self._Ev()
-
-
-def test_curvature_scales_measure_where_the_linearization_holds():
-    fun = lambda x: np.array([x[0], x[1] + 100.0 * x[1] ** 2])           # noqa: E731
-    x = np.zeros(2)
-    J, scales = so.curvature_scales(fun, x, fun(x), np.ones(2))
-    assert np.allclose(J, np.eye(2), atol=1e-4)
-    assert scales[0] == pytest.approx(1.0)                    # linear: clipped to its base scale
-    assert scales[1] == pytest.approx(1.0 / 200.0, rel=2e-3)  # |J| / |f''| (forward differences)
-
-
-def test_broyden_feasibility_restoration_meets_the_constraints():
-    problem = _Circle()
-    res = so.restore_feasibility_broyden(problem, np.array([2.0, 0.3, 0.0]), tol=1e-10, margin=1e-3)
-    assert res.feasible
-    assert np.allclose(res.x[:2], np.sqrt(0.5), atol=1e-9) and res.x[2] >= 0.5
-    assert res.jacobians >= 1 and res.evaluations >= 3 * 2 + 1
-
-
 @pytest.fixture(scope="module")
 def short_run(setup):
-    """optimize_slip_inspired with no time for phase one beyond its first Jacobian (fast settings)."""
+    """optimize_slip_inspired with two evaluations per phase (fast settings): not solved, but
+    every constraint is named in the result."""
     _, system, slip, start, problem = setup
     ev0 = problem.evaluate(problem.beta(*start))
     tr = slip.trajectory
     res = so.optimize_slip_inspired(system, (tr.t, tr.x, tr.z), slip.gait.model.touchdown_angle, start,
-                                    feasibility_seconds=0.0, tolerances=Tolerances(1e-6, 1e-6, 1.5))
+                                    restore_evaluations=2, steps=1, tolerances=Tolerances(1e-6, 1e-6, 1.5))
     return ev0, res
 
 
 def test_short_run_returns_a_named_result(short_run):
     ev0, res = short_run
-    assert set(ev0.eq_names) == set(res.equalities) and set(ev0.ineq_names) == set(res.inequalities)
+    one_step = {n for n in ev0.eq_names if "[step" not in n or n.endswith("[step 1]")}     # the run's steps=1
+    assert one_step == set(res.equalities) and set(ev0.ineq_names) == set(res.inequalities)
     assert {"t", "com_x_robot", "com_z_robot", "com_x_slip", "com_z_slip"} <= set(res.curves)
     assert res.gait.tau_offset is not None and res.x_minus.shape == (38,)
-    assert res.evaluations >= 2 * 38  # the curvature scales: two evaluations per parameter
-    assert not res.success and "NOT feasible" in res.message
+    assert res.iterations == 2 and res.evaluations >= 2
+    assert not res.success and "SC1-SC9: evaluation limit reached" in res.message
+
+
+SHIPPED = Path(__file__).resolve().parents[1] / "robots" / "atrias" / "gait_slip.yaml"
+
+
+def test_warm_started_optimize_on_atrias_writes_a_gait_simulate_walks(tmp_path):
+    """hzd optimize --robot atrias (reference: slip, no subject) starts from the robot's shipped gait
+    (its YAML's start:): every row to 1e-6 at once, an artifact without human data whose gait
+    simulate walks (its outputs are the robot's declared ones, read back in a fresh load)."""
+    out = tmp_path / "atrias.optimize.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "atrias", "--epsilon", "100", "--max-iterations", "0",
+                                      "--workers", "1", "-o", str(out), "--json"])
+    assert result.exit_code == 0, result.output
+    summary = json.loads(result.output)
+    assert summary["success"] and summary["max_equality"] < 1e-6 and summary["worst_inequality"] >= -1e-8
+    assert summary["subject"] == "slip" and (tmp_path / "atrias.optimize.slip.h5").is_file()
+    with h5py.File(out) as h5:
+        assert "human" not in h5 and "curves/com_x_slip" in h5
+        assert any(k.endswith(f"[step {so.STEPS}]") for k in h5["constraints/equalities"].attrs)
+    spec = load_gait(out)
+    assert spec.gait.outputs == so.OUTPUTS and spec.initial_state.shape == (38,)
+    assert np.max(np.abs(spec.initial_state - load_gait(SHIPPED).initial_state)) < 1e-6
+    again = CliRunner().invoke(hzd, ["simulate", str(out), "--steps", "2", "-o", str(tmp_path / "s.h5"), "--json"])
+    assert again.exit_code == 0, again.output
+    m = json.loads(again.output)
+    assert m["steps"] == 2 and m["contact_violations"] == 0
+
+
+def test_optimize_without_a_subject_names_the_option(tmp_path):
+    """A robot fitted to human data needs --subject: one error naming it, no artifact."""
+    out = tmp_path / "x.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "amber2", "-o", str(out)])
+    assert result.exit_code != 0 and "subject" in result.output
+    assert not out.exists()

@@ -33,25 +33,32 @@ the zero dynamics, Zhao (38)) from Delta(x^-) through double support and single 
 has risen :data:`CLEARANCE` above the ground and is ``flow`` from there):
 
 * equalities: SC1 guard height at x^-; SC3 y2 and SC4 dy2 of double support at the
-  post-impact state (4 + 4); SC9 touch-down angle = alpha_TD; **periodicity**: theta_z
-  and theta_z_dot at the end of single support equal theta_z^-, theta_z_dot^- (4 + 5);
-  and **SC7 at lift-off**: the trailing foot's tangential force / m g = 0 where its normal
-  force reaches 0 (the double-support guard). Zhao leaves periodicity to a posterior
-  Poincare check, but SC1-SC9 alone do not make beta a gait: the step that starts at
-  Delta(x^-) need not end at x^-. With it, x^- is a fixed point of the Poincare map
-  restricted to PZ (and, PZ being invariant by SC3/SC4, of the full map). SC7 at lift-off
+  post-impact state (4 + 4); SC9 touch-down angle = alpha_TD; **periodicity over
+  ``steps`` steps** (:data:`STEPS`): z_k - z_{k-1} = 0 for k = 1..steps, where z =
+  (theta_z, theta_z_dot) (4 + 5, the rates weighted by :data:`RATE_WEIGHT`), z_0 is beta's
+  and z_k the state at the end of the k-th step of the closed loop from x^-; and **SC7 at
+  lift-off**: the trailing foot's tangential force / m g = 0 where its normal force reaches
+  0 (the double-support guard). Zhao leaves periodicity to a posterior Poincare check, but
+  SC1-SC9 alone do not make beta a gait: the step that starts at Delta(x^-) need not end at
+  x^- (measured: at a solution of SC1-SC9 alone the step ended 0.18 rad and 5.1 rad/s away
+  and Newton on the Poincare map diverged from there). With it, x^- is a fixed point of the
+  Poincare map restricted to PZ (and, PZ being invariant by SC3/SC4, of the full map). At a
+  fixed point the rows of steps 2.. vanish with those of step 1; away from it they make
+  the solver converge (see Solver). SC7 at lift-off
   is the limit of the friction cone |F_x| <= mu F_z at the guard; without it the released
   tangential force makes the inputs jump at lift-off (measured at the kinematic start:
   F_x = -0.71 m g, input jumps up to 20 N m, swing-foot acceleration -148 m/s^2) and the
   foot dips below the ground (1 mm) before it rises, so that the Simulator, whose strike
   guard is armed from the start, ends single support after 1e-8 s;
-* inequalities (margins, >= 0 where satisfied; forces divided by the weight m g): SC2
+* inequalities (margins, >= 0 where satisfied; forces divided by the weight m g, SC5-SC7
+  with a margin of :data:`FORCE_MARGIN`): SC2
   transversality (-dh/dt at x^-); SC5 trailing-foot normal force in double support (not at
   its guard, where it vanishes); SC6 stance normal force in single support and (needed for
   admissibility) in double support; SC7 friction mu F_z -+ F_x of every held foot; SC8
   swing-foot height inside single support [m x 10], also at :data:`EARLY_FRACTIONS` just
-  after lift-off [mm] (the foot must rise, not dip); plus the normal impulse of the trailing
-  foot at the impact in :data:`IMPULSE_UNIT` (the plastic impact holds it: it must push),
+  after lift-off [mm] (the foot must rise, not dip); plus the trailing foot's impulse at the
+  impact as :class:`Simulator` checks it (``compressive_margin``, in :data:`IMPULSE_UNIT`; the
+  plastic impact holds it: it must push),
   the step length (strike ahead of the stance foot) and both domains lasting a positive
   time. Forces are sampled at fixed fractions of each domain's duration
   (:data:`FRACTIONS`), interpolated from the recorded samples by cubic splines, so the
@@ -69,60 +76,28 @@ torso at its pre-impact pitch theta_z^-[0] and the stance foot at the origin (Zh
 approximation: motor angles approximate link angles; t^S is used as tau). The optimizer
 minimizes it times :data:`COST_SCALE`.
 
-Solver (:func:`optimize_slip_inspired`): phase one finds a feasible beta from the constraints
-alone (:func:`feasibility_rounds` of :func:`restore_feasibility_broyden`: trust-region
-Gauss-Newton on (eq, min(ineq - margin, 0)) in parameters scaled by where each one's
-linearization holds (:func:`curvature_scales`), Broyden updates between forward-difference
-Jacobians, second-order corrections, rounds alternating the weight of the rate rows); then,
-optionally, SLSQP on the cost from the feasible point inside a box of those scales.
+Solver (:func:`optimize_slip_inspired`): Levenberg-Marquardt on the constraints
+(:func:`hzd_cli.model.multi_domain_gait.restore_feasibility`, the solver of AMBER2's HIO
+problem), first on SC1-SC9 alone from the start, then with the periodicity rows, then
+optionally the cost (59) as a penalty and the constraints again. Forward differences need
+FD_STEP = 1e-7: the undamped springs (swing-leg mode ~120 rad/s, body bounce ~27 rad/s) make
+the end state of a step strongly curved in the knee constants and in theta_z_dot^-.
 
-Why not SLSQP from the start (measured): SLSQP's full steps leave the region where the
-step is linear (see below) and its first iterates raise the violation 3.1 -> 11 -> 20 -> 36;
-40 iterations (653 s) ended at max |eq| 4.6. The map beta -> step is smooth but strongly
-nonlinear and ill-conditioned:
-
-* the springs are undamped and the legs' links light (swing-leg mode ~120 rad/s, body
-  bounce ~27 rad/s), so the end state depends on theta_z^- and on the knee constants a7
-  with curvatures up to 2e6 (the linearization of a7 of either knee holds over 4e-4 rad,
-  of theta_z_dot^- over ~1 rad/s: :func:`curvature_scales`);
-* near a solution the residual lies along 3-6 directions of singular values 3e-3..4e-2 of
-  the scaled Jacobian against a largest of 1.5e3 (row combinations of the torso-pitch and
-  leg periodicity with SC3 y2 and SC9), so the Gauss-Newton step is 1-4 scaled units long
-  while the model holds over ~0.05: the iteration crawls (~1 % per step) along a curved
-  valley. Continuation r(x) = (1 - t) r(x0) (tried, not kept) fails from the kinematic
-  start (with its ~20 violated force samples the active system is over-determined) and in
-  the valley its Newton corrections converged only for increments of t below ~1e-3;
-* forward differences need FD_STEP = 1e-7: at 1e-5 (as before) the Jacobian is wrong along
-  those weak directions (a step predicted to remove 1 % of the residual added 100 %);
-* linear interpolation of the recorded forces made the margins jump with the sample grid;
-  cubic splines remove that.
-
-Status (measured on this 2-core machine, one process, eps = 100; one evaluation 0.45-0.7 s,
-a Jacobian ~20 s):
-* kinematic start (:func:`kinematic_start`): max |eq| 4.8 (periodic rates up to 4.8 rad/s,
-  SC4 1.1 rad/s, SC7 at lift-off 0.71 m g) and 20 force and height samples violated (the
-  stance foot pulls on the ground mid-step, -0.71 m g; the trailing foot dips 1 mm);
-* ``.venv/bin/python bench/bench_slip_inspired.py --seconds 300`` (this default path,
-  :func:`feasibility_rounds`): 300 s, 77 steps, 13 Jacobians, 605 evaluations, max |eq|
-  9.4e-3 (torso-pitch periodicity; leg periodicity 7.8e-3, SC3 4.0e-3, SC9 1.4e-3, rates
-  <= 3e-3), every inequality >= 9e-5. NOT feasible;
-* best point, from that kind of run continued in rounds of 240-320 s (unweighted 300 s
-  from the start to 1.55e-2, then rate weights 0.05, 1, 0.05, 1, 1: 30 min in all): max |eq|
-  4.5e-4 (periodic stance thigh 4.5e-4, pitch 3.4e-4, SC9 1.4e-4, SC3 <= 5.7e-5, rates
-  <= 2.3e-5), every inequality >= 1e-4; it walks 10 steps in :class:`Simulator` with the
-  admissibility checks (steps of 0.367-0.373 s; the first step's end matches the problem's
-  periodicity residual, by the 10th the zero-dynamics state is 2e-2 rad and 1.6 rad/s away:
-  not a fixed point, and the step map's entries reach ~700 rad/s per rad), but it is not
-  feasible to 1e-6;
-* the earlier SLSQP from the kinematic start: 40 iterations, 653 s, max |eq| 4.6.
-
-No feasible beta has been found yet: convergence is linear and slow in the valley above
-(each 300 s round roughly halves the violation near 1e-3).
+Why periodicity over several steps (measured, eps = 100): the step map restricted to PZ has,
+at the solutions found, a real eigenvalue near 1 (0.988) and a complex pair of magnitude
+1.37 (the swing leg's link rates against its motors). With the rows of one step, the
+solver trades SC3, SC9 and periodicity along near-null directions of (DP - I) (its smallest
+singular value 6.6e-5): 300 s of Levenberg-Marquardt from a solution of SC1-SC9 left 3.5e-2,
+30 min of a trust-region Broyden solver (an earlier version of this module) left 4.5e-4.
+Over four steps an offset in the pair's directions grows by 1.37^k and the rows tell them
+apart: from the Broyden solver's best point, 7 Jacobians (423 s, 2 workers) met every
+row to 1e-8.
 """
 
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -132,15 +107,13 @@ from scipy.integrate import solve_ivp
 from scipy.interpolate import CubicSpline
 
 from hzd_cli.errors import HzdError, SimulationError
-from hzd_cli.io.progress import progress
 from hzd_cli.model.closed_loop import ClosedLoop
 from hzd_cli.model.contact_dynamics import contact_constraints, normal_index
 from hzd_cli.model.controller import output_state
 from hzd_cli.model.function_fit import fit_function
 from hzd_cli.model.gait import Gait
 from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.feasibility import largest_violation
-from hzd_cli.model.multi_domain_gait import DifferenceJacobians, MultiDomainResult, solve_slsqp
+from hzd_cli.model.multi_domain_gait import MultiDomainResult, restore_feasibility, violation
 from hzd_cli.model.robot_kinematics import RobotKinematics
 from hzd_cli.model.simulator import Segment, Simulator, Tolerances
 from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints, velocity_output_value
@@ -151,8 +124,10 @@ OUTPUTS = ("theta_msl", "theta_mnsl", "theta_msk", "theta_mnsk")
 #: The zero-dynamics coordinates theta_z^- and rates theta_z_dot^- (module docstring).
 ZD_POSITIONS = ("base_pitch", "{stance}_thigh", "{stance}_shin", "{swing}_thigh")
 ZD_RATES = ZD_POSITIONS + ("{swing}_shin",)
-#: Fractions of each domain's duration where forces and heights are constrained.
-FRACTIONS = np.linspace(0.0, 1.0, 13)[1:-1]
+#: Fractions of each domain's duration where forces and heights are constrained (23 interior
+#: points: the forces oscillate with the springs, ~120 rad/s, a 52 ms period; with 11 points a
+#: 10-step simulation of a solution found the stance foot at |F_x|/F_z = 0.808 > mu between them).
+FRACTIONS = np.linspace(0.0, 1.0, 25)[1:-1]
 #: Extra early fractions of single support where the swing-foot height is constrained (SC8): the
 #: foot must rise from lift-off, not dip first.
 EARLY_FRACTIONS = np.array([0.005, 0.01, 0.02, 0.04])
@@ -171,9 +146,15 @@ FD_STEP = 1e-7
 #: links (measured ~1e-5 N s against ~0.4 N s on the landing foot); its sign still decides
 #: admissibility (Simulator rejects a pulling impact), so the margin is counted in this unit.
 IMPULSE_UNIT = 1e-5
-#: Weight of the rate rows [rad/s] against the position rows in the weighted rounds of phase one
-#: (:func:`feasibility_rounds`): about 1 / (the springs' lowest frequency, ~20 rad/s).
+#: Weight [s] of the periodicity rows in rad/s against those in rad: about 1 / (the springs'
+#: lowest frequency, ~20 rad/s).
 RATE_WEIGHT = 0.05
+#: Steps over which periodicity is asked (module docstring: one step's rows leave the solver
+#: crawling, as the step map has an eigenvalue near 1).
+STEPS = 4
+#: Margin of the force and friction rows (SC5-SC7) [m g] (0.01 m g = 5.7 N): between the
+#: samples a force may dip below its sampled values.
+FORCE_MARGIN = 0.01
 #: Factor on the cost (59) [1/m^2] inside the solver.
 COST_SCALE = 10.0
 #: Margin value used for every constraint when the step cannot be simulated.
@@ -250,12 +231,13 @@ class SlipInspiredProblem:
     """
 
     def __init__(self, system: HybridSystem, reference: tuple[np.ndarray, np.ndarray, np.ndarray], touchdown: float,
-                 template: Gait, *, epsilon: float, mu: float, tolerances: Tolerances = TOLERANCES) -> None:
+                 template: Gait, *, epsilon: float, mu: float, tolerances: Tolerances = TOLERANCES,
+                 steps: int = STEPS) -> None:
         self.system, self.robot = system, system.robot
         self.t_ref, self.x_ref, self.z_ref = (np.asarray(a, dtype=float) for a in reference)
         self.touchdown = float(touchdown)
         self.template = system.gait_for(template.with_tau_offset(None))
-        self.epsilon, self.mu, self.tol = float(epsilon), float(mu), tolerances
+        self.epsilon, self.mu, self.tol, self.steps = float(epsilon), float(mu), tolerances, int(steps)
         self.n_alpha = self.template.vector().size
         self.zd_q, self.zd_v = _resolve(self.robot, ZD_POSITIONS), _resolve(self.robot, ZD_RATES)
         self.points = SurfacePoints(system)
@@ -376,9 +358,10 @@ class SlipInspiredProblem:
 
     def _names(self) -> tuple[list[str], list[str]]:
         eq = (["SC1_guard"] + [f"SC3_y2[{n}]" for n in OUTPUTS] + [f"SC4_dy2[{n}]" for n in OUTPUTS]
-              + ["SC9_touchdown_angle"] + [f"periodic_q[{n}]" for n in ZD_POSITIONS]
-              + [f"periodic_v[{n}]" for n in ZD_RATES])
-        eq += ["SC7_liftoff_tangential_force"]
+              + ["SC9_touchdown_angle", "SC7_liftoff_tangential_force"])
+        for k in range(1, self.steps + 1):
+            eq += [f"periodic_q[{n}][step {k}]" for n in ZD_POSITIONS]
+            eq += [f"periodic_v[{n}][step {k}]" for n in ZD_RATES]
         ineq = ["SC2_transversality", "impact_impulse_trailing_foot", "step_length", "double_support_time",
                 "single_support_time"]
         for k in range(FRACTIONS.size):
@@ -387,6 +370,10 @@ class SlipInspiredProblem:
             ineq += [f"SC7_friction_{c}[{k}]" for c in ("ds_stance_fwd", "ds_stance_back", "ds_trailing_fwd",
                                                          "ds_trailing_back", "stance_fwd", "stance_back")]
         ineq += [f"SC8_swing_foot_height_early[{f:g}]" for f in EARLY_FRACTIONS]
+        for end in ("start", "end"):
+            for domain in ("ds", "ss"):
+                ineq += [f"SC6_stance_normal_force_{domain}[{end}]", f"SC7_friction_{domain}_stance_fwd[{end}]",
+                         f"SC7_friction_{domain}_stance_back[{end}]"]
         return eq, ineq
 
     def _constraints(self, gait: Gait, x_minus: np.ndarray, beta: np.ndarray):
@@ -404,26 +391,45 @@ class SlipInspiredProblem:
         liftoff = loop.evaluate(0, double.x[-1], gait.tau_offset, None)
         tangential = liftoff.wrench[liftoff.dynamics.contact_rows["swing_foot"]][0] / self.weight
         single = self.single_support(sim, double.x[-1], float(double.t[-1]), gait.tau_offset)
-        end = single.x[-1]
         eq = np.concatenate([[swing_z.value], [y.value for y in post.y2], [y.rate for y in post.y2],
-                             [touchdown_angle(robot, x_minus[:n]) - self.touchdown],
-                             end[:n][self.zd_q] - qz, end[n:][self.zd_v] - vz, [tangential]])
+                             [touchdown_angle(robot, x_minus[:n]) - self.touchdown, tangential],
+                             self._periodicity(sim, single.x[-1], np.concatenate([qz, vz]))])
         ds = self._forces(loop, double, ("stance_foot", "swing_foot"))
         ss = self._forces(loop, single, ("stance_foot",))
         z_swing = np.array([robot.point_position(x[:n], "swing_ankle")[1] for x in single.x])
         heights = self._interp(single, z_swing)
         strike = robot.point_position(x_minus[:n], "swing_ankle")[0] - robot.point_position(x_minus[:n],
                                                                                               "stance_ankle")[0]
-        ineq = [-swing_z.rate, impact.normal_impulse("stance_foot") / IMPULSE_UNIT, strike,
+        ineq = [-swing_z.rate, impact.compressive_margin("stance_foot") / IMPULSE_UNIT, strike,
                 double.t[-1] - double.t[0], single.t[-1] - single.t[0]]
         mu = self.mu
-        for k in range(FRACTIONS.size):
+        for k in range(1, FRACTIONS.size + 1):
             (fx_s, fz_s), (fx_t, fz_t) = ds["stance_foot"][k], ds["swing_foot"][k]
             fx, fz = ss["stance_foot"][k]
-            ineq += [fz_t, fz_s, fz, heights[k] * 10.0,
-                     mu * fz_s - fx_s, mu * fz_s + fx_s, mu * fz_t - fx_t, mu * fz_t + fx_t, mu * fz - fx, mu * fz + fx]
+            forces = [fz_t, fz_s, fz]
+            cones = [mu * fz_s - fx_s, mu * fz_s + fx_s, mu * fz_t - fx_t, mu * fz_t + fx_t, mu * fz - fx, mu * fz + fx]
+            ineq += [f - FORCE_MARGIN for f in forces] + [heights[k - 1] * 10.0] + [c - FORCE_MARGIN for c in cones]
         ineq += list(self._interp(single, z_swing, EARLY_FRACTIONS) * 1000.0)
+        for k in (0, -1):           # the stance foot at both ends of each domain (the guards' instants)
+            for fx, fz in (ds["stance_foot"][k], ss["stance_foot"][k]):
+                ineq += [fz - FORCE_MARGIN, mu * fz - fx - FORCE_MARGIN, mu * fz + fx - FORCE_MARGIN]
         return eq, np.asarray(ineq, dtype=float), (double, single)
+
+    def _periodicity(self, sim: Simulator, end: np.ndarray, z0: np.ndarray) -> np.ndarray:
+        """Rows z_k - z_{k-1}, k = 1..steps (9 each; the rates times :data:`RATE_WEIGHT`), where
+        z_0 = (theta_z^-, theta_z_dot^-) of beta, z_1 that of ``end`` (the end of the designed step,
+        (2 nv,)) and z_2.. those of further steps of the closed loop (:meth:`Simulator.run`,
+        admissibility unchecked: the designed step's constraints and ``hzd simulate`` check it)."""
+        n = self.robot.nq
+        if self.steps == 0:
+            return np.zeros(0)
+        ends = [end] + (sim.run(end, self.steps - 1, record=False, check=False).step_ends if self.steps > 1 else [])
+        rows, weight = [], np.concatenate([np.ones(len(self.zd_q)), np.full(len(self.zd_v), RATE_WEIGHT)])
+        for x in ends:
+            z = np.concatenate([x[:n][self.zd_q], x[n:][self.zd_v]])
+            rows.append((z - z0) * weight)
+            z0 = z
+        return np.concatenate(rows)
 
     def single_support(self, sim: Simulator, x0: np.ndarray, t0: float, tau_start: float) -> Segment:
         """The single-support flow from lift-off x0 (2 nv,) at t0 [s] to foot strike.
@@ -473,27 +479,37 @@ class SlipInspiredProblem:
         return CubicSpline(s[keep], values[keep])(fractions)
 
     def _forces(self, loop: ClosedLoop, seg: Segment, roles: tuple[str, ...]) -> dict[str, np.ndarray]:
-        """Contact role -> (F_x, F_z) / (m g) at :data:`FRACTIONS` of the segment, (len, 2)."""
+        """Contact role -> (F_x, F_z) / (m g) at the segment's start, :data:`FRACTIONS` of it and
+        its end, (len + 2, 2)."""
         rec = {r: [] for r in roles}
         for x in seg.x:
             ev = loop.evaluate(seg.domain, x, seg.tau_start, None)
             for r in roles:
                 f = ev.wrench[ev.dynamics.contact_rows[r]]
                 rec[r].append((f[0], f[normal_index(self.robot, r)]))
-        return {r: np.stack([self._interp(seg, np.array(v)[:, c] / self.weight) for c in (0, 1)], axis=1)
+        fractions = np.concatenate([[0.0], FRACTIONS, [1.0]])
+        return {r: np.stack([self._interp(seg, np.array(v)[:, c] / self.weight, fractions) for c in (0, 1)], axis=1)
                 for r, v in rec.items()}
 
     # -- solver interface ------------------------------------------------------
     def cost(self, beta: np.ndarray) -> float:
+        """COST_SCALE Cost_SLIP (59)."""
         return COST_SCALE * self.slip_cost(beta)
 
-    def cost_gradient(self, beta: np.ndarray) -> np.ndarray:
-        f0, g = self.cost(beta), np.zeros(beta.size)
-        for j in range(self.n_alpha + 1):  # the cost depends on alpha and the pitch only
+    def cost_residuals(self, beta: np.ndarray) -> np.ndarray:
+        """sqrt(COST_SCALE) (x^S - x_com, z^S - z_com) (2 K,): |r|^2 = COST_SCALE Cost_SLIP (59)."""
+        gait, qz, _ = self.split(beta)
+        com = self.com_curve(gait, float(qz[0]), self.t_ref)
+        return math.sqrt(COST_SCALE) * np.concatenate([self.x_ref - com[:, 0], self.z_ref - com[:, 1]])
+
+    def cost_residual_jacobian(self, beta: np.ndarray) -> np.ndarray:
+        """d r / d beta (2 K, n) by forward differences: r depends on alpha and the pitch only."""
+        r0, J = self.cost_residuals(beta), np.zeros((2 * self.t_ref.size, beta.size))
+        for j in range(self.n_alpha + 1):
             e = np.zeros(beta.size)
-            e[j] = 1e-7
-            g[j] = (self.cost(beta + e) - f0) / 1e-7
-        return g
+            e[j] = 1e-7 * max(1.0, abs(beta[j]))
+            J[:, j] = (self.cost_residuals(beta + e) - r0) / e[j]
+        return J
 
     def equalities(self, beta: np.ndarray) -> np.ndarray:
         return self.evaluate(beta).eq
@@ -502,258 +518,21 @@ class SlipInspiredProblem:
         return self.evaluate(beta).ineq
 
 
-@dataclass
-class FeasibilityResult:
-    """Outcome of :func:`restore_feasibility_broyden`.
-
-    Attributes:
-        x: The last accepted iterate (n,).
-        feasible: max |eq| <= tol and every inequality >= 0 at x.
-        violation: max(max |eq|, -min ineq) at x.
-        iterations: Trial steps; jacobians: full difference Jacobians; evaluations: constraint
-            evaluations (one simulated step each); seconds: wall-clock time [s].
-        history: (seconds, violation) after every accepted step.
-        scale: The parameter scales of the trust region (n,).
-    """
-
-    x: np.ndarray
-    feasible: bool
-    violation: float
-    iterations: int
-    jacobians: int
-    evaluations: int
-    seconds: float
-    history: list[tuple[float, float]]
-    scale: np.ndarray
-
-
-def _difference_jacobian(fun, x: np.ndarray, f0: np.ndarray, step: float) -> tuple[np.ndarray, int]:
-    """Forward-difference Jacobian (m, n) of fun at x, h_k = step max(1, |x_k|); returns it and n
-    (the evaluations spent)."""
-    columns = []
-    for k in range(x.size):
-        h = step * max(1.0, abs(x[k]))
-        xk = x.copy()
-        xk[k] += h
-        columns.append((fun(xk) - f0) / h)
-    return np.column_stack(columns), x.size
-
-
-def _trust_region_step(svd: tuple[np.ndarray, np.ndarray, np.ndarray], b: np.ndarray, radius: float) -> np.ndarray:
-    """argmin |b + A dz| over |dz| <= radius (minimum norm), from the thin SVD (U, s, V^T) of A.
-
-    The Gauss-Newton (pseudo-inverse) step where it fits, else the Levenberg-Marquardt step
-    -V s / (s^2 + lam) U^T b with lam found by bisection so that |dz| = radius."""
-    U, sig, Vt = svd
-    keep = sig > 1e-10 * sig[0]
-    U, sig, Vt = U[:, keep], sig[keep], Vt[keep]
-    c = U.T @ b
-    dz = -Vt.T @ (c / sig)
-    if np.linalg.norm(dz) > radius:
-        lo, hi = 0.0, float(sig[0] * np.linalg.norm(c) / radius)
-        for _ in range(60):
-            lam = 0.5 * (lo + hi)
-            dz = -Vt.T @ (sig * c / (sig ** 2 + lam))
-            lo, hi = (lam, hi) if np.linalg.norm(dz) > radius else (lo, lam)
-    return dz
-
-
-def curvature_scales(fun, x: np.ndarray, f0: np.ndarray, base: np.ndarray, relative: float = 1e-4,
-                     step: float = FD_STEP) -> tuple[np.ndarray, np.ndarray]:
-    """Forward-difference Jacobian (m, n) of fun at x and the scale of each parameter over which
-    its linearization holds (2 n evaluations).
-
-    J_k = (f(x + h1 e_k) - f(x)) / h1 with h1 = step max(1, |x_k|) (:data:`FD_STEP`); with
-    h2 = relative base_k the curvature c_k = 2 |f(x + h2 e_k) - f(x) - h2 J_k| / h2^2 (2-norms
-    over the rows), and the scale |J_k| / c_k is the step along e_k at which the quadratic
-    term of the Taylor series equals the linear one, clipped to [1e-4 base_k, base_k]. For
-    ATRIAS these scales differ by four orders of magnitude: the knee constants a7 (the legs'
-    spring preload and the bounce it drives) are valid over 4e-4 rad, the rates of
-    theta_z_dot^- over 1 rad/s.
-    """
-    J, scales = np.empty((f0.size, x.size)), np.empty(x.size)
-    for k in range(x.size):
-        h1, h2 = step * max(1.0, abs(x[k])), relative * base[k]
-        e = np.zeros(x.size)
-        e[k] = h1
-        J[:, k] = (fun(x + e) - f0) / h1
-        e[k] = h2
-        curvature = 2.0 * float(np.linalg.norm(fun(x + e) - f0 - h2 * J[:, k])) / h2 ** 2
-        scales[k] = float(np.linalg.norm(J[:, k])) / max(curvature, 1e-300)
-    return J, np.clip(scales, 1e-4 * base, base)
-
-
-def restore_feasibility_broyden(problem: "SlipInspiredProblem", x0: np.ndarray, *, scale: np.ndarray | None = None,
-                                tol: float = 1e-7, margin: float = 1e-4, max_seconds: float = 300.0,
-                                radius: float = 0.3, refresh: int = 8, weights: np.ndarray | None = None,
-                                label: str = "slip-inspired", clock=None) -> FeasibilityResult:
-    """Phase one of (63): a trust-region Gauss-Newton solve of the constraints alone.
-
-    Residual r(x) = (eq(x), min(ineq(x) - margin, 0)): the equalities and the inequalities
-    violated or within ``margin`` of their bound (driven to the margin, so that the point
-    found keeps every inequality strictly satisfied). Each trial step minimizes the
-    linearized |r + J dx|^2 with |dx / scale|_2 <= radius (the exact trust-region step from
-    the SVD of the scaled Jacobian; for these under-determined systems the minimum-norm
-    Gauss-Newton step where it fits). J holds the Jacobian of all constraint rows; it is a
-    forward-difference Jacobian (n simulated steps) at the start and after ``refresh``
-    steps or two failed trial steps in a row, and is otherwise kept up to date by Broyden's
-    rank-one update from each trial (one simulated step). A rejected trial (actual / predicted
-    decrease of |r|^2 <= 0.1) gets one second-order correction: the part of r(x + dx) the
-    linear model did not predict is removed by a further step from the same SVD. The
-    simulated steps are so nonlinear (the undamped springs) that the trust region stays
-    small; Broyden's updates make those small steps cheap. Accepted steps are reported by
-    :func:`hzd_cli.io.progress.progress`.
-
-    Args:
-        problem: Has ``equalities(x)`` (m_e,) and ``inequalities(x)`` (m_i,), margins >= 0.
-        x0: Start (n,).
-        scale: Parameter scales (n,) of the trust region's norm (default: :func:`curvature_scales`
-            at x0, whose forward differences are then the first Jacobian).
-        tol: Target of max |eq| [the rows' units]; margin: target of the inequalities (>= margin).
-        max_seconds: Wall-clock budget [s].
-        radius: Initial trust radius in the scaled norm.
-        refresh: Broyden steps before a new difference Jacobian.
-        weights: Positive row weights (m_e + m_i,) of the residual (default 1); ``margin``
-            applies to the weighted rows, ``tol`` and the reported violation to the unweighted.
-        clock: Time source [s] (default ``time.perf_counter``).
-    """
-    import time
-    clock = clock or time.perf_counter
-    t0 = clock()
-    evaluations = [0]
-
-    n_eq = problem.equalities(x0).size
-    w = np.ones(n_eq + problem.inequalities(x0).size) if weights is None else np.asarray(weights, dtype=float)
-
-    def both(x: np.ndarray) -> np.ndarray:
-        """All constraint rows at x, weighted (the tolerances apply to the weighted rows)."""
-        evaluations[0] += 1
-        return w * np.concatenate([problem.equalities(x), problem.inequalities(x)])
-
-    def residual(f: np.ndarray) -> np.ndarray:
-        return np.concatenate([f[:n_eq], np.minimum(f[n_eq:] - margin, 0.0)])
-
-    def violation_of(f: np.ndarray) -> float:
-        f = f / w
-        return largest_violation(f[:n_eq], f[n_eq:])
-
-    def done(f: np.ndarray) -> bool:
-        return float(np.max(np.abs(f[:n_eq] / w[:n_eq]))) <= tol and float(np.min(f[n_eq:])) >= 0.0
-
-    x, f = np.asarray(x0, dtype=float).copy(), both(x0)
-    if scale is None:
-        J, scale = curvature_scales(both, x, f, np.maximum(np.abs(x), 0.1))
-    else:
-        J = _difference_jacobian(both, x, f, FD_STEP)[0]
-    jacobians, since_refresh, failures, iterations = 1, 0, 0, 0
-    history = [(clock() - t0, violation_of(f))]
-    while not done(f) and clock() - t0 < max_seconds:
-        iterations += 1
-        active = np.concatenate([np.ones(n_eq, dtype=bool), f[n_eq:] - margin < 0.0])
-        A, b = J[active] * scale, residual(f)[active]
-        svd = np.linalg.svd(A, full_matrices=False)
-        dz = _trust_region_step(svd, b, radius)
-        r = residual(f)
-        trials = [dz]
-        accepted = None
-        for attempt in range(2):                             # the step, then its second-order correction
-            dx = scale * dz
-            x_new = x + dx
-            f_new = both(x_new)
-            ok = problem.evaluate(x_new).gait is not None
-            if ok:                                           # Broyden's update of every row
-                J = J + np.outer(f_new - f - J @ dx, dz) / float(dz @ dz) / scale[None, :]
-            r_new = residual(f_new)
-            predicted = float(np.sum(b ** 2) - np.sum((b + A @ trials[0]) ** 2))
-            actual = float(np.sum(r ** 2) - np.sum(r_new ** 2))
-            rho = actual / predicted if predicted > 0.0 else -1.0
-            if ok and rho > 0.1:
-                accepted = (x_new, f_new, rho)
-                break
-            if not ok or attempt == 1:
-                break
-            # second-order correction: remove the part of r(x + dx) the linear model did not
-            # predict (the curvature of the well-determined rows) by one more step from x + dx
-            error = r_new[active] - (b + A @ trials[0])
-            dz = trials[0] + _trust_region_step(svd, error, radius)
-            trials.append(dz)
-        step = float(np.linalg.norm(trials[0]))
-        if accepted is not None:
-            x, f, rho = accepted
-            failures = 0
-            history.append((clock() - t0, violation_of(f)))
-            progress(f"{label}: feasibility step {iterations}, constraint violation {history[-1][1]:.2e}, "
-                     f"radius {radius:.3g}, {history[-1][0]:.0f} s")
-            if rho > 0.75 and step > 0.9 * radius:
-                radius *= 2.0
-        else:
-            failures += 1
-            radius = 0.3 * step
-        since_refresh += 1
-        if (since_refresh >= refresh or failures >= 2) and not done(f) and clock() - t0 < max_seconds:
-            J = _difference_jacobian(both, x, f, FD_STEP)[0]
-            jacobians, since_refresh, failures = jacobians + 1, 0, 0
-    return FeasibilityResult(x, done(f), violation_of(f), iterations, jacobians, evaluations[0], clock() - t0, history,
-                             scale)
-
-
-def rate_rows(problem: "SlipInspiredProblem") -> np.ndarray:
-    """Mask (m_e + m_i,) of the equality rows in [rad/s]: SC4 dy2 and the periodic rates."""
-    eq, ineq = problem._names()
-    return np.array([n.startswith(("SC4_", "periodic_v")) for n in eq] + [False] * len(ineq))
-
-
-def feasibility_rounds(problem: "SlipInspiredProblem", x0: np.ndarray, *, max_seconds: float = 300.0,
-                       round_seconds: float = 150.0, rate_weight: float = RATE_WEIGHT, tol: float = 1e-7,
-                       label: str = "slip-inspired") -> FeasibilityResult:
-    """Phase one of (63): :func:`restore_feasibility_broyden` in rounds of ``round_seconds``,
-    alternating the weight of the rate rows (:func:`rate_rows`) between ``rate_weight`` and 1.
-
-    The residual left where a single solve crawls is mostly in the positions (torso-pitch
-    and leg periodicity, SC3, SC9), along directions of small singular values; the rate rows
-    are the most nonlinear ones (the springs' 20-120 rad/s). With the rates weighted down
-    (rates of ~omega times the position errors cost as much as those), the steps move the
-    positions further before the rates' curvature rejects them; the next round at weight 1
-    brings the rates back (measured from a point at max |eq| 1.55e-2: a weighted round of
-    300 s took the position rows to 6e-3, the unweighted one after it every row to 1.6e-3;
-    unweighted rounds from a similar point stalled at 1.3e-2). The parameter scales of the
-    first round are kept.
-    """
-    import time
-    t0 = time.perf_counter()
-    rates = rate_rows(problem)
-    x, scale, total = np.asarray(x0, dtype=float), None, None
-    weighted = True
-    while True:
-        left = max_seconds - (time.perf_counter() - t0)
-        if left <= 0.0 and total is not None:
-            break
-        w = np.where(rates, rate_weight if weighted else 1.0, 1.0)
-        res = restore_feasibility_broyden(problem, x, scale=scale, tol=tol,
-                                          max_seconds=max(min(round_seconds, left), 0.0),
-                                          weights=w, label=label)
-        if total is None:
-            total = res
-        else:
-            total = FeasibilityResult(res.x, res.feasible, res.violation, total.iterations + res.iterations,
-                                      total.jacobians + res.jacobians, total.evaluations + res.evaluations, 0.0,
-                                      total.history + [(h[0] + total.seconds, h[1]) for h in res.history], res.scale)
-        total.seconds = time.perf_counter() - t0
-        x, scale, weighted = res.x, res.scale, not weighted
-        if res.feasible:
-            break
-    return total
-
-
 def optimize_slip_inspired(system: HybridSystem, reference: tuple[np.ndarray, np.ndarray, np.ndarray],
                            touchdown: float, start: tuple[Gait, np.ndarray] | np.ndarray, *, epsilon: float = 100.0,
-                           max_iterations: int = 0, mu: float = 0.8, tolerances: Tolerances = TOLERANCES,
-                           feasibility_seconds: float = 300.0, template: Gait | None = None,
+                           mu: float = 0.8, tolerances: Tolerances = TOLERANCES, steps: int = STEPS,
+                           template: Gait | None = None, workers: int = 1, restore_evaluations: int = 150,
+                           cost_evaluations: int = 0, cost_weight: float = 1.0,
                            label: str = "slip-inspired") -> MultiDomainResult:
-    """Solve (63) from ``start``: phase one :func:`restore_feasibility_broyden` (the constraints
-    alone), then, if it found a feasible beta and ``max_iterations`` > 0, SLSQP on the cost (59)
-    inside a box of the phase's parameter scales around it; SLSQP's end is kept only where it
-    is feasible and cheaper.
+    """Solve (63) from ``start`` by Levenberg-Marquardt phases (:func:`restore_feasibility`,
+    forward-difference Jacobians with :data:`FD_STEP` on ``workers`` processes):
+
+    1. Zhao's constraint set SC1-SC9 alone (no periodicity rows): from the kinematic start
+       further steps may not even be simulable;
+    2. with periodicity over one step, then over ``steps`` steps (measured: from a solution of
+       SC1-SC9 alone, 4-step rows stalled at 0.17);
+    3. if ``cost_evaluations`` > 0: the cost (59) times ``cost_weight`` plus the violation (a
+       quadratic penalty), then the constraints again; kept where they hold.
 
     Args:
         system: ATRIAS's ``multi_domain`` cycle.
@@ -762,44 +541,40 @@ def optimize_slip_inspired(system: HybridSystem, reference: tuple[np.ndarray, np
         start: (gait, x^-), e.g. :func:`kinematic_start`, or a beta (n,) with ``template`` (a gait
             with the four outputs) to continue from an earlier run.
         epsilon: Controller gain [1/s]; mu: friction coefficient of SC7.
-        max_iterations: SLSQP iterations after phase one (0: none).
-        feasibility_seconds: Wall-clock budget of phase one [s].
+        restore_evaluations: Evaluation limit of each constraint phase (a Jacobian counts one).
         label: Prefix of the progress lines (on a terminal's stderr).
     """
-    import time
     t_start = time.perf_counter()
-    if isinstance(start, np.ndarray):
-        if template is None:
-            raise HzdError("a beta start needs the template gait it was built on")
-        problem = SlipInspiredProblem(system, reference, touchdown, template, epsilon=epsilon, mu=mu,
-                                      tolerances=tolerances)
-        beta0 = np.asarray(start, dtype=float)
-    else:
-        gait0, x0 = start
-        problem = SlipInspiredProblem(system, reference, touchdown, gait0, epsilon=epsilon, mu=mu,
-                                      tolerances=tolerances)
-        beta0 = problem.beta(gait0, x0)
-    phase = feasibility_rounds(problem, beta0, max_seconds=feasibility_seconds, label=label)
-    beta, iterations = phase.x, phase.iterations
-    message = (f"phase one {'feasible' if phase.feasible else 'NOT feasible'} (constraint violation "
-               f"{phase.violation:.2e}) after {phase.iterations} steps, {phase.jacobians} Jacobians")
-    if phase.feasible and max_iterations > 0:
-        bounds = list(zip(beta - phase.scale, beta + phase.scale))
-        jacobians = DifferenceJacobians(problem, FD_STEP)
-        sol, _ = solve_slsqp(problem, beta, label=label, max_iterations=max_iterations,
-                             cost_gradient=problem.cost_gradient, ftol=1e-9, jacobians=jacobians, bounds=bounds)
-        iterations += int(sol.nit)
-        ev = problem.evaluate(sol.x)
-        better = (ev.gait is not None and float(np.max(np.abs(ev.eq))) <= 1e-7 and float(np.min(ev.ineq)) >= 0.0
-                  and ev.cost < problem.evaluate(beta).cost)
-        if better:
-            beta = sol.x
-        message += f"; SLSQP {sol.nit} iterations: {sol.message} ({'kept' if better else 'not kept'})"
-    return result_at(problem, beta, phase.feasible, message, iterations, time.perf_counter() - t_start)
+    gait0 = template if isinstance(start, np.ndarray) else start[0]
+    if gait0 is None:
+        raise HzdError("a beta start needs the template gait it was built on")
+    problems = {k: SlipInspiredProblem(system, reference, touchdown, gait0, epsilon=epsilon, mu=mu,
+                                       tolerances=tolerances, steps=k) for k in dict.fromkeys((0, 1, steps))}
+    full = problems[steps]
+    beta = np.asarray(start, dtype=float) if isinstance(start, np.ndarray) else full.beta(*start)
+    common = dict(workers=workers, step=FD_STEP, tolerance=1e-8)
+    phases = {}
+    for k, problem in problems.items():
+        name = "SC1-SC9" if k == 0 else f"periodic over {k} step{'s' if k > 1 else ''}"
+        phases[name] = restore_feasibility(problem, beta, label=f"{label}, {name}", max_evaluations=restore_evaluations,
+                                           **common)
+        beta = phases[name].x
+    if cost_evaluations > 0 and phases[name].success:
+        phases["cost"] = restore_feasibility(full, beta, label=f"{label}, cost (59)", max_evaluations=cost_evaluations,
+                                             objective=(full.cost_residuals, full.cost_residual_jacobian),
+                                             weight=cost_weight, **common)
+        phases["constraints again"] = again = restore_feasibility(
+            full, phases["cost"].x, label=f"{label}, constraints again", max_evaluations=restore_evaluations, **common)
+        if again.success:
+            beta = again.x
+    feasible = violation(full, beta) <= 1e-8
+    message = "; ".join(f"{name}: {p.message}" for name, p in phases.items())
+    return result_at(full, beta, feasible, message, int(sum(p.njev for p in phases.values())),
+                     time.perf_counter() - t_start, evaluations=sum(p.evaluations for p in problems.values()))
 
 
 def result_at(problem: SlipInspiredProblem, beta: np.ndarray, converged: bool, message: str, iterations: int,
-              seconds: float, tolerance: float = 1e-6) -> MultiDomainResult:
+              seconds: float, tolerance: float = 1e-6, evaluations: int | None = None) -> MultiDomainResult:
     """The :class:`MultiDomainResult` at beta (curves over the SLIP's times and the robot's step)."""
     ev = problem.evaluate(beta)
     if ev.gait is None:
@@ -810,7 +585,8 @@ def result_at(problem: SlipInspiredProblem, beta: np.ndarray, converged: bool, m
     com = problem.com_curve(ev.gait, float(qz[0]), problem.t_ref)
     n = problem.robot.nq
     step_t = np.concatenate([s.t for s in ev.segments])
-    step_com = np.array([center_of_mass(problem.robot, x[:n]) for s in ev.segments for x in s.x])
+    foot = problem.robot.point_position(ev.segments[0].x[0][:n], "stance_ankle")   # this step's stance foot
+    step_com = np.array([center_of_mass(problem.robot, x[:n]) - foot for s in ev.segments for x in s.x])
     extras = {f"theta_z[{k}]": float(v) for k, v in zip(ZD_POSITIONS, qz)}
     extras.update({f"theta_z_dot[{k}]": float(v) for k, v in zip(ZD_RATES, vz)})
     feasible = max(eqs.values()) < tolerance and min(ineqs.values()) >= -tolerance
@@ -818,7 +594,7 @@ def result_at(problem: SlipInspiredProblem, beta: np.ndarray, converged: bool, m
               "com_z_slip": problem.z_ref, "step_t": step_t, "step_com_x": step_com[:, 0],
               "step_com_z": step_com[:, 1]}
     return MultiDomainResult(ev.gait, ev.x_minus, extras, ev.cost, eqs, ineqs, converged and feasible, message,
-                             iterations, problem.evaluations, seconds, curves)
+                             iterations, problem.evaluations if evaluations is None else evaluations, seconds, curves)
 
 
 # -- starts ---------------------------------------------------------------------
