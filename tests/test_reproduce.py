@@ -37,3 +37,8 @@ def test_fast_zhao2016_reproduction_simulates_and_checks_amber2(tmp_path):
     assert "3.422e-09" in text and "0.7135" in text                  # Zhao Ex. 13 and Ex. 14
     assert (tmp_path / "figures" / "amber2" / "simulate" / "simulate_outputs.png").stat().st_size > 10_000
     assert (tmp_path / "amber2" / "amber2_gait.yaml").is_file()
+    # ATRIAS from its shipped gait: solved, three steps, eigenvalues, Fig. 11c (perturbed) and 11d (CoM)
+    assert summary["atrias_success"] and summary["atrias_steps"] == 3 and summary["atrias_max_eigenvalue"] > 0.0
+    figures = tmp_path / "figures" / "atrias"
+    assert (figures / "optimize" / "optimize_com_paths.png").stat().st_size > 10_000
+    assert (figures / "perturbed" / "simulate_outputs.png").stat().st_size > 10_000

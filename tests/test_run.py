@@ -118,9 +118,11 @@ def test_a_failing_stage_stops_the_run_with_its_message_and_keeps_the_stages_bef
     assert list(manifest["stages"]) == ["fit-human"]
 
 
-def test_the_zhao2016_amber2_config_runs_every_stage(tmp_path: Path):
-    """configs/zhao2016_amber2.yaml: the multi-domain gait from optimize (warm start) to export and figures."""
-    code, summary, err = hzd_run(REPO / "configs" / "zhao2016_amber2.yaml", "-o", tmp_path)
+@pytest.mark.parametrize("robot", ["amber2", "atrias"])
+def test_the_zhao2016_configs_run_every_stage(robot: str, tmp_path: Path):
+    """configs/zhao2016_<robot>.yaml: the multi-domain gait from optimize (warm start) to export and
+    figures; ATRIAS's optimize takes no subject (its reference is the SLIP)."""
+    code, summary, err = hzd_run(REPO / "configs" / f"zhao2016_{robot}.yaml", "-o", tmp_path)
     assert code == 0, err
     for name in ("optimize-phzd.h5", "simulate.h5", "stability.h5", "export-trajectory.csv",
                  "figures/simulate/simulate_outputs.png"):

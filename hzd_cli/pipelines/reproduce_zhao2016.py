@@ -1,20 +1,25 @@
 """Reproduction of Zhao, Horn, Reher, Paredes, Ames, "Multi-Contact Bipedal Robotic Locomotion"
-(2016): AMBER2's three-domain human-inspired gait (Appendix A, Ex. 13, Fig. 10 and 11a-b)
-and the SLIP walking gait that is ATRIAS's reference (Sect. II-B, Fig. 5), with the paper's
-numbers beside ours. Writes ``report.md``, the artifacts and the figures into one folder.
+(2016): AMBER2's three-domain human-inspired gait (Appendix A, Ex. 13, Fig. 10 and 11a-b),
+the SLIP walking gait that is ATRIAS's reference (Sect. II-B, Fig. 5) and ATRIAS's two-domain
+SLIP-inspired gait (Appendix B, Ex. 14, Fig. 11c-d), with the paper's numbers beside ours.
+Writes ``report.md``, the artifacts and the figures into one folder.
 
 The full run optimizes AMBER2 from the ECWF fit of the mean subject; the fast variant (the
 tests') starts from the shipped solution ``robots/amber2/gait_subject_mean.yaml``, so that
-its restoration returns at once, and simulates three steps instead of ten.
+its restoration returns at once, and simulates three steps instead of ten. ATRIAS starts from
+its shipped solution in both (its robot YAML's ``start:``).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import yaml
 
+from hzd_cli.errors import HzdError
 from hzd_cli.pipelines.experiment import Experiment, run_stages, write_figures
+from hzd_cli.stages.figures import FiguresConfig, run_figures
 from hzd_cli.pipelines.markdown import figure_list, table
 from hzd_cli.pipelines.paper_numbers import ZHAO_AMBER2_MAX_EIGENVALUE, ZHAO_ATRIAS_MAX_EIGENVALUE
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
@@ -27,6 +32,13 @@ MEAN_SUBJECT = REPO / "data" / "subject_mean.csv"
 AMBER2_START = REPO / "robots" / "amber2" / "gait_subject_mean.yaml"
 #: Controller gain of AMBER2's gait [1/s] (its post-impact correction of y1 must keep the heel pressed).
 AMBER2_EPSILON = 10.0
+#: Controller gain of ATRIAS's gait [1/s] (Zhao Ex. 14).
+ATRIAS_EPSILON = 100.0
+#: Perturbation of the start of Fig. 11c: the torso pitched and the stance thigh link turned [rad]
+#: (small: the gait is unstable, |lambda| 1.33; with 0.01 and 0.005 the swing foot scuffed at step 2).
+ATRIAS_PERTURBATION = ["base_pitch=0.003", "left_thigh=0.002"]
+#: Steps of the perturbed walk.
+ATRIAS_PERTURBED_STEPS = 3
 
 
 def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
@@ -49,19 +61,56 @@ def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
     return exp
 
 
+def atrias_experiment(out_dir: Path, fast: bool) -> tuple[Experiment, object | None]:
+    """optimize (SLIP-inspired) -> simulate -> stability for ATRIAS, and a simulation from a
+    perturbed start (Fig. 11c); a failing stage is recorded."""
+    exp = Experiment("atrias.slip", seconds={})
+    out_dir.mkdir(parents=True, exist_ok=True)
+    steps = 3 if fast else 10
+    stages = (
+        ("optimize", lambda: run_optimize(OptimizeConfig(
+            robot="atrias", epsilon=ATRIAS_EPSILON, max_iterations=0,
+            output=out_dir / "atrias.optimize.h5"))),
+        ("simulate", lambda: run_simulate(SimulateConfig(gait=exp.optimize.artifact, steps=steps,
+                                                         output=out_dir / "atrias.simulate.h5"))),
+        ("stability", lambda: run_stability(StabilityConfig(gait=exp.optimize.artifact,
+                                                            output=out_dir / "atrias.stability.h5"))),
+    )
+    run_stages(exp, stages)
+    perturbed = None
+    if exp.optimize is not None:
+        (out_dir / "atrias_gait.yaml").write_text(yaml.safe_dump(exp.optimize.spec.to_gait_yaml(), sort_keys=False))
+        try:
+            perturbed = run_simulate(SimulateConfig(gait=exp.optimize.artifact, steps=ATRIAS_PERTURBED_STEPS,
+                                                    perturb=ATRIAS_PERTURBATION, unilateral=False,
+                                                    output=out_dir / "atrias.perturbed.simulate.h5"))
+        except HzdError as error:
+            exp.error = exp.error or f"perturbed simulate: {error}"
+    return exp, perturbed
+
+
 def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tuple[str, dict]:
     """Run the experiments; return the Markdown report and a summary of the key numbers."""
     out_dir.mkdir(parents=True, exist_ok=True)
     amber = amber2_experiment(out_dir / "amber2", fast)
     figures = write_figures(amber, out_dir / "figures" / "amber2") if amber.optimize else []
     slip = run_slip(SlipConfig(output=out_dir / "atrias" / "slip.h5"))
+    atrias, perturbed = atrias_experiment(out_dir / "atrias", fast)
+    atrias_figures = write_figures(atrias, out_dir / "figures" / "atrias") if atrias.optimize else []
+    if perturbed is not None:
+        atrias_figures += run_figures(FiguresConfig(artifact=perturbed.artifact,
+                                                    output=out_dir / "figures" / "atrias" / "perturbed")).files
     sections = ["# Zhao et al. 2016 reproduced with hzd", _preamble(fast), amber2_section(amber),
                 "## AMBER2 figures (Fig. 10, 11a-b)\n\n" + figure_list(figures, out_dir), slip_section(slip),
-                ATRIAS_STATUS]
+                atrias_section(atrias, perturbed),
+                "## ATRIAS figures (Fig. 11c-d)\n\n" + figure_list(atrias_figures, out_dir)]
     summary = {"amber2_success": bool(amber.optimize and amber.optimize.result.success),
                "amber2_max_eigenvalue": amber.max_eigenvalue, "amber2_error": amber.error,
                "amber2_correlations": amber.optimize.correlations if amber.optimize else {},
-               "slip_max_eigenvalue": float(max(abs(slip.gait.eigenvalues)))}
+               "slip_max_eigenvalue": float(max(abs(slip.gait.eigenvalues))),
+               "atrias_success": bool(atrias.optimize and atrias.optimize.result.success),
+               "atrias_max_eigenvalue": atrias.max_eigenvalue, "atrias_error": atrias.error,
+               "atrias_steps": atrias.simulate.metrics()["steps"] if atrias.simulate else 0}
     return "\n\n".join(sections) + "\n", summary
 
 
@@ -98,7 +147,26 @@ def slip_section(slip) -> str:
             + slip.report().replace("\n", "\n\n"))
 
 
-ATRIAS_STATUS = ("## ATRIAS: SLIP-inspired optimization (Appendix B)\n\n"
-                 f"The paper's gait has largest Poincare eigenvalue magnitude {ZHAO_ATRIAS_MAX_EIGENVALUE} at "
-                 "eps = 100. hzd's SLIP-inspired problem (SC1-SC9, `hzd_cli/model/slip_inspired_optimization.py`) "
-                 "has not been solved yet, so there is no ATRIAS gait to simulate or compare here.")
+def atrias_section(exp: Experiment, perturbed) -> str:
+    if exp.optimize is None:
+        return f"## ATRIAS: SLIP-inspired optimization (Appendix B)\n\nFailed: {exp.error}"
+    r = exp.optimize.result
+    sim = exp.simulate.metrics() if exp.simulate else {}
+    pert = perturbed.metrics() if perturbed is not None else {}
+    com = r.curves
+    checks = [["largest equality residual (absolute)", r.max_equality, "below 1e-6 (the issue)"],
+              ["smallest inequality margin", r.worst_inequality, ">= 0"],
+              ["cost (59) [m^2]", r.cost, "-"],
+              ["time of the optimization [s] (from the shipped solution)", r.seconds, "-"],
+              ["simulated steps, all admissible", sim.get("steps"), "-"],
+              ["max Poincare eigenvalue magnitude (eps = 100)", exp.max_eigenvalue, ZHAO_ATRIAS_MAX_EIGENVALUE],
+              [f"perturbed start (Fig. 11c: {', '.join(ATRIAS_PERTURBATION)}): steps walked, largest abs(y2) [rad]",
+               f"{pert.get('steps', 0)}, {pert.get('max_abs_y2', float('nan')):.2e}", "-"],
+              ["largest distance of the CoM (kinematic, as in (59)) from the SLIP's over the step [m]",
+               float(np.max(np.hypot(com["com_x_robot"] - com["com_x_slip"], com["com_z_robot"] - com["com_z_slip"]))),
+               "-"]]
+    return ("## ATRIAS: SLIP-inspired optimization (Appendix B)\n\n"
+            "Zhao's problem (63) with periodicity over four steps as an equality (Zhao checks it afterwards), "
+            f"eps = {ATRIAS_EPSILON:g}, solved from the shipped solution `robots/atrias/gait_slip.yaml` in both "
+            "variants (from the kinematic start, `--from-scratch`, the solver does not converge: README).\n\n" + table(["quantity", "ours", "paper"], checks)
+            + (f"\n\nStopped: {exp.error}" if exp.error else ""))

@@ -298,7 +298,7 @@ def _stage_job(stage: Stage, data: dict[str, Any], file: Path, folder: Path, cha
     config = dataclasses.replace(config, **paths)
     artifact = Path(getattr(config, stage.artifact)).with_suffix(".h5")
     chain[stage.name] = artifact
-    if stage.subject:
+    if stage.subject and getattr(config, stage.subject) is not None:
         chain["subject"] = Path(getattr(config, stage.subject))
     files = list(dict.fromkeys([*paths.values(), artifact]))
     saved = {k: v for k, v in _plain(config).items() if k.replace("-", "_") not in {*passed, *written}}

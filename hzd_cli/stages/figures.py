@@ -32,7 +32,7 @@ from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.human_outputs import HumanOutputs
 from hzd_cli.stages.figures_outputs import angle_sd, plot_output_fits
-from hzd_cli.stages.figures_simulation import plot_phase_portraits, plot_torques_forces, plot_tracking
+from hzd_cli.stages.figures_simulation import plot_com_paths, plot_phase_portraits, plot_torques_forces, plot_tracking
 from hzd_cli.stages.figures_stick import Link, plot_stick_tiles, stick_links, write_gif
 from hzd_cli.stages.figures_walk import Walk, read_walk
 from hzd_cli.stages.figures_stability import plot_eigenvalues
@@ -101,6 +101,11 @@ def fit_figures(path: Path, folder: Path, config: FiguresConfig) -> list[Path]:
 def optimize_figures(path: Path, folder: Path, config: FiguresConfig) -> list[Path]:
     """The PHZD-constrained walking functions of an ``optimize`` artifact vs the human data."""
     with read_artifact(path, "optimize") as h5:
+        if "human" not in h5 and "curves/com_x_slip" in h5:
+            c = {k: h5[f"curves/{k}"][()] for k in ("step_com_x", "step_com_z", "com_x_slip", "com_z_slip")}
+            title = f"{path.name}: centre of mass over a step, robot and SLIP (Zhao Fig. 11d)"
+            return [plot_com_paths(folder / "optimize_com_paths.png", (c["step_com_x"], c["step_com_z"]),
+                                   (c["com_x_slip"], c["com_z_slip"]), title=title, dpi=config.dpi)]
         spec = GaitSpec.from_dict(yaml.safe_load(str(h5.attrs["gait_yaml"])), path)
         gait = spec.gait
         names = [gait.velocity_output, *gait.outputs]

@@ -130,3 +130,26 @@ def plot_torques_forces(path: Path, t: np.ndarray, torques: dict[str, np.ndarray
                         textcoords="offset points", fontsize=7, color="0.3", ha="left", va="bottom")
     fig.suptitle(title)
     return save(fig, path, dpi)
+
+
+@paper_style
+def plot_com_paths(path: Path, robot: tuple[np.ndarray, np.ndarray], slip: tuple[np.ndarray, np.ndarray], *,
+                   title: str, dpi: int = 150) -> Path:
+    """Write the robot's centre-of-mass path over its step against the SLIP's (Zhao Fig. 11d).
+
+    Args:
+        path: PNG file to write.
+        robot, slip: (x (N,), z (N,)) [m] of each path, stance foot at x = 0.
+        title: Figure title.
+        dpi: Resolution [dots per inch].
+    """
+    fig = new_figure(6.0, 3.6)
+    ax = panels(fig, 1, 1)[0]
+    ax.plot(slip[0], slip[1], "o", ms=3.2, mfc="none", mew=0.9, color=HUMAN, markevery=markevery(slip[0].size),
+            label="SLIP gait (reference)")
+    ax.plot(robot[0], robot[1], color=FIRST, lw=2.0, label="robot, simulated step")
+    ax.set_xlabel("horizontal CoM position from the stance foot [m]")
+    ax.set_ylabel("CoM height [m]")
+    ax.set_title(title)
+    ax.legend(loc="best")
+    return save(fig, path, dpi)

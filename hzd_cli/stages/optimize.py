@@ -35,6 +35,7 @@ from hzd_cli.model.phzd_optimization import OptimizationResult, PHZDProblem
 from hzd_cli.model.robot_library import RobotChoice
 from hzd_cli.stages.fit import FitResult, fit_subject
 from hzd_cli.stages.optimize_multi_domain import run_multi_domain
+from hzd_cli.stages.optimize_slip_inspired import run_slip_inspired
 
 #: Equality tolerance a solution must meet to be accepted (Theorem 1's (C1), (C2)).
 FEASIBILITY_TOL = 1e-8
@@ -44,8 +45,9 @@ FEASIBILITY_TOL = 1e-8
 class OptimizeConfig:
     """Options of ``hzd optimize``."""
 
-    subject: Path = setting(help="Subject file with the human data (and, for the kneed biped, the "
-                            "anthropometrics).", metavar="SUBJECT.csv")
+    subject: Path | None = setting(None, "Subject file with the human data (and, for the kneed biped, the "
+                                   "anthropometrics); not used by a robot whose reference is a SLIP gait "
+                                   "(ATRIAS).", metavar="SUBJECT.csv")
     robot: str = setting("kneed_biped", "Robot: a shipped name, a robot YAML or a URDF with its YAML.")
     params: str | None = setting(None, "Published kneed-biped parameters instead of the subject's "
                                  "(ames_s1..3, jiang_s1..9, jiang_mean).")
@@ -79,6 +81,8 @@ class OptimizeConfig:
     workers: int = setting(2, "Multi-domain: processes for the difference Jacobians.")
     start: Path | None = setting(None, "Multi-domain: a gait of the same cycle to start from (an optimize artifact "
                                  "or gait YAML, e.g. a previous solution) instead of the human fit.", metavar="GAIT")
+    from_scratch: bool = setting(False, "Multi-domain: ignore the robot's shipped start gait (robot YAML "
+                                 "'start:') and begin from the human fit or the kinematic SLIP-like start.")
     output: Path | None = setting(None, "Artifact to write [default: out/<subject>.<outputs>.optimize.h5].",
                                   short="-o", metavar="FILE")
 
@@ -173,11 +177,16 @@ def run_optimize(config: OptimizeConfig) -> OptimizeResult:
         raise ConfigError("the kneed biped needs four outputs (one velocity-modulating, three position)",
                           key="outputs", hint="use Y1..Y6")
     combination = next((k for k, v in COMBINATIONS.items() if v == names), ",".join(names))
-    subject = read_subject_csv(config.subject)
     choice = RobotChoice.resolve(config.robot, config.subject, config.params, config.placement)
     robot = choice.build()
     cycles = list(robot.description.hybrid)
     system = HybridSystem(robot, cycles[0] if config.actuation not in cycles and len(cycles) == 1 else config.actuation)
+    if robot.description.reference == "slip":
+        return run_slip_inspired(config, choice, system)
+    if config.subject is None:
+        raise ConfigError("is required: the gait is fitted to a subject's human data", key="subject",
+                          hint="pass --subject data/subject_mean.csv")
+    subject = read_subject_csv(config.subject)
     if len(system) > 1:
         return run_multi_domain(config, choice, system, subject)
     if len(system) != 1:

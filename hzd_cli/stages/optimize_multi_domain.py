@@ -119,6 +119,18 @@ def correlations_of(data: HumanOutputs, gait: Gait) -> dict[str, float]:
     return {n: data.correlation(n, functions[n], params[n]) for n in functions}
 
 
+def warm_start(config, system: HybridSystem) -> GaitSpec | None:
+    """The gait to start from: ``--start``, else the robot's shipped one (robot YAML ``start:``)
+    unless ``--from-scratch``, else None; it must hold its state on the last guard."""
+    path = config.start or (None if config.from_scratch else system.robot.description.start)
+    if path is None:
+        return None
+    warm = load_gait(path)
+    if warm.initial_state is None:
+        raise ConfigError("the start gait has no initial_state (its state on the last guard)", key="start", file=path)
+    return warm
+
+
 def run_multi_domain(config, choice: RobotChoice, system: HybridSystem, subject: Subject) -> MultiDomainOptimizeResult:
     """Solve the HIO problem for the human reference and write the artifact."""
     names = tuple(dict.fromkeys([config.velocity_output] + [n for d in system.domains for n in (d.spec.outputs or ())]))
@@ -130,17 +142,14 @@ def run_multi_domain(config, choice: RobotChoice, system: HybridSystem, subject:
     settings = HIOSettings(sigma=config.sigma, h_max=config.h_max, min_step_length=config.min_step_length,
                            max_step_time=config.max_step_time or 2.0 * data.duration, epsilon=config.epsilon)
     problem = HIOProblem(system, data, start, settings)
-    if config.start is not None:
-        warm = load_gait(config.start)
-        if warm.initial_state is None:
-            raise ConfigError("the start gait has no initial_state (its state on the last guard)", key="start",
-                              file=config.start)
+    warm = warm_start(config, system)
+    if warm is not None:
         x0 = problem.start_from_gait(warm.gait, warm.initial_state)
     else:
         x0 = problem.start_vector(start, p0, shares[0], data.duration, shares[1])
     result = problem.solve(x0,
                            max_iterations=config.max_iterations, tolerance=MULTI_DOMAIN_TOL, workers=config.workers,
-                           restore_evaluations=config.restore_evaluations, zhao_first=config.start is None)
+                           restore_evaluations=config.restore_evaluations, zhao_first=warm is None)
     if not result.success:
         violated = result.violated(MULTI_DOMAIN_TOL)
         listing = "; ".join(f"{k} (by {v:.3g})" for k, v in sorted(violated.items(), key=lambda kv: -kv[1])[:4])

@@ -7,6 +7,8 @@ description: >-
   0.5 m, shin 0.4 m, lower leg to the point foot 0.5 m) whose two upper links are driven
   through series springs (4118.3 N m/rad) by motors with a 50:1 gear.
 urdf: {file: atrias.urdf}
+reference: slip              # hzd optimize fits the gait to a SLIP walking gait (Zhao Appendix B), not to human data
+start: gait_slip.yaml        # hzd optimize starts from this solution unless --start or --from-scratch (README)
 base: [x, z, pitch]          # the torso: hip position and torso pitch (counter-clockwise, leaning back)
 sides: {stance: left, swing: right}
 points:

@@ -1,0 +1,60 @@
+"""``hzd optimize`` on a robot whose reference is a SLIP gait (``reference: slip``, ATRIAS):
+Zhao's SLIP-inspired optimization (63), Appendix B.
+
+The reference is the stable SLIP walking gait of ``hzd slip`` with its default parameters
+(ATRIAS's mass, leg stiffness and rest length), written beside the artifact; the start is
+:func:`~hzd_cli.model.slip_inspired_optimization.kinematic_start` (a SLIP-like motion of the
+legs with ECWF fits of the four motor outputs of Zhao Ex. 10) with ``--from-scratch``, else
+``--start GAIT`` or the robot's shipped gait (robot YAML ``start:``). The
+artifact is the multi-domain ``optimize`` artifact (:mod:`hzd_cli.stages.optimize_multi_domain`)
+without human data; its curves hold the robot's and the SLIP's centre-of-mass paths (Fig. 11d).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hzd_cli.config.schema import as_dict
+from hzd_cli.errors import ConfigError, InfeasibleError
+from hzd_cli.io.gait_file import GaitSpec
+from hzd_cli.model.hybrid_system import HybridSystem
+from hzd_cli.model.robot_library import RobotChoice
+from hzd_cli.model.slip_inspired_optimization import OUTPUTS, kinematic_start, optimize_slip_inspired
+from hzd_cli.stages.optimize_multi_domain import MULTI_DOMAIN_TOL, MultiDomainOptimizeResult, warm_start
+from hzd_cli.stages.slip_gait import SlipConfig, run_slip
+
+#: Sampling rate of the SLIP's CoM path for the cost (59) [Hz] (about 37 samples over a step).
+REFERENCE_RATE = 100.0
+
+
+def run_slip_inspired(config, choice: RobotChoice, system: HybridSystem) -> MultiDomainOptimizeResult:
+    """Solve (63) for the default SLIP gait and write the artifact (none if it is not solved)."""
+    missing = [d.name for d in system.domains if tuple(d.spec.outputs or ()) != OUTPUTS]
+    if missing:
+        raise ConfigError(f"domain '{missing[0]}' of cycle '{system.variant}' does not take the outputs "
+                          f"{', '.join(OUTPUTS)} of Zhao Ex. 10, which the SLIP-inspired optimization fits",
+                          key="actuation", hint="see robots/atrias/robot.yaml")
+    path = config.output or Path("out") / f"slip.{system.robot.name}.optimize.h5"
+    slip = run_slip(SlipConfig(rate=REFERENCE_RATE, output=path.with_suffix(".slip.h5")))
+    tr = slip.trajectory
+    warm = warm_start(config, system)
+    if warm is not None:
+        start = (system.gait_for(warm.gait), warm.initial_state)
+    else:
+        start = kinematic_start(system, (tr.t, tr.x, tr.z, tr.liftoff_time), slip.gait.step_length)
+    result = optimize_slip_inspired(system, (tr.t, tr.x, tr.z), slip.gait.model.touchdown_angle, start,
+                                    epsilon=config.epsilon, workers=config.workers,
+                                    restore_evaluations=config.restore_evaluations,
+                                    cost_evaluations=config.max_iterations)
+    if not result.success:
+        violated = result.violated(MULTI_DOMAIN_TOL)
+        listing = "; ".join(f"{k} (by {v:.3g})" for k, v in sorted(violated.items(), key=lambda kv: -kv[1])[:4])
+        raise InfeasibleError(f"the SLIP-inspired problem was not solved to {MULTI_DOMAIN_TOL:g} ({result.message}); "
+                              f"at the best point: {listing or 'solver did not converge'}",
+                              domain=system.domains[-1].name, residuals=violated,
+                              hint="raise --restore-evaluations, or start from a gait (--start)")
+    spec = GaitSpec(choice, system.variant, result.gait, config.epsilon, None, result.x_minus, None)
+    out = MultiDomainOptimizeResult(spec, result, None, "slip", {}, list(system.robot.coordinates))
+    out.write(path, as_dict(config), {"slip": path.with_suffix(".slip.h5")})
+    out.artifact = path
+    return out
