@@ -191,3 +191,18 @@ def test_optimize_without_a_subject_names_the_option(tmp_path):
     result = CliRunner().invoke(hzd, ["optimize", "--robot", "amber2", "-o", str(out)])
     assert result.exit_code != 0 and "subject" in result.output
     assert not out.exists()
+
+
+def test_cost_residuals_are_the_cost_59_and_their_jacobian_its_derivative(setup):
+    """|r|^2 = COST_SCALE Cost_SLIP (59); dr/dbeta against central differences, zero beyond alpha and the pitch."""
+    _, _, _, start, problem = setup
+    beta = problem.beta(*start)
+    r = problem.cost_residuals(beta)
+    assert r @ r == pytest.approx(so.COST_SCALE * problem.slip_cost(beta), rel=1e-12)
+    J = problem.cost_residual_jacobian(beta)
+    for j in (0, 3, problem.n_alpha - 1, problem.n_alpha):
+        e = np.zeros(beta.size)
+        e[j] = 1e-6
+        central = (problem.cost_residuals(beta + e) - problem.cost_residuals(beta - e)) / 2e-6
+        assert np.allclose(J[:, j], central, rtol=1e-4, atol=1e-6)
+    assert not J[:, problem.n_alpha + 1:].any()

@@ -529,8 +529,8 @@ def optimize_slip_inspired(system: HybridSystem, reference: tuple[np.ndarray, np
 
     1. Zhao's constraint set SC1-SC9 alone (no periodicity rows): from the kinematic start
        further steps may not even be simulable;
-    2. with periodicity over one step, then over ``steps`` steps (measured: from a solution of
-       SC1-SC9 alone, 4-step rows stalled at 0.17);
+    2. with periodicity over one step, then over ``steps`` steps (a scratch run: from a solution
+       of SC1-SC9 alone, the 4-step rows stalled at a violation of 0.17);
     3. if ``cost_evaluations`` > 0: the cost (59) times ``cost_weight`` plus the violation (a
        quadratic penalty), then the constraints again; kept where they hold.
 
