@@ -81,7 +81,8 @@ class OptimizeConfig:
                                        "(before and after the cost phase).")
     workers: int = setting(2, "Multi-domain: processes for the difference Jacobians.")
     start: Path | None = setting(None, "Multi-domain: a gait of the same cycle to start from (an optimize artifact "
-                                 "or gait YAML, e.g. a previous solution) instead of the human fit.", metavar="GAIT")
+                                 "or gait YAML, e.g. a previous solution) [default: the robot's shipped start gait "
+                                 "(robot YAML 'start:'), else the human fit].", metavar="GAIT")
     from_scratch: bool = setting(False, "Multi-domain: ignore the robot's shipped start gait (robot YAML "
                                  "'start:') and begin from the human fit or the kinematic SLIP-like start.")
     output: Path | None = setting(None, "Artifact to write [default: out/<subject>.<outputs>.optimize.h5].",
