@@ -71,9 +71,9 @@ class JointTrajectory:
                                self.domain[keep], self.domain_names)
 
     def at_tau(self, tau: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """q, v, u at a phase tau, by cubic splines (extended by their tangents beyond the samples): a tracking controller
-        integrated with an adaptive solver needs a smooth reference (linear interpolation puts a
-        kink at every sample, which the step-size control must resolve)."""
+        """q, v, u at a phase tau, by cubic splines, extended by their tangents beyond the samples:
+        a tracking controller integrated with an adaptive solver needs a smooth reference (linear
+        interpolation puts a kink at every sample, which the step-size control must resolve)."""
         if self._spline is None:
             self._spline = CubicSpline(self.tau, np.hstack([self.q, self.v, self.u]), axis=0)
         x = min(max(tau, self.tau[0]), self.tau[-1])

@@ -12,6 +12,7 @@ its shipped solution in both (its robot YAML's ``start:``).
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -41,45 +42,40 @@ ATRIAS_PERTURBATION = ["base_pitch=0.003", "left_thigh=0.002"]
 ATRIAS_PERTURBED_STEPS = 3
 
 
-def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
-    """optimize (HIO) -> simulate -> stability for AMBER2 on the mean subject; a failing stage is recorded."""
-    exp = Experiment("amber2.subject_mean", seconds={})
+def gait_experiment(name: str, out_dir: Path, optimize: OptimizeConfig, steps: int) -> Experiment:
+    """optimize -> simulate -> stability of one multi-domain gait, its gait also written as YAML;
+    a failing stage is recorded. Files are ``<robot>.<stage>.h5`` in out_dir."""
+    exp = Experiment(name, seconds={})
     out_dir.mkdir(parents=True, exist_ok=True)
+    robot = optimize.robot
     stages = (
-        ("optimize", lambda: run_optimize(OptimizeConfig(
-            subject=MEAN_SUBJECT, robot="amber2", epsilon=AMBER2_EPSILON, start=AMBER2_START if fast else None,
-            max_iterations=0 if fast else OptimizeConfig.max_iterations,
-            output=out_dir / "amber2.optimize.h5"))),
-        ("simulate", lambda: run_simulate(SimulateConfig(gait=exp.optimize.artifact, steps=3 if fast else 10,
-                                                         output=out_dir / "amber2.simulate.h5"))),
+        ("optimize", lambda: run_optimize(replace(optimize, output=out_dir / f"{robot}.optimize.h5"))),
+        ("simulate", lambda: run_simulate(SimulateConfig(gait=exp.optimize.artifact, steps=steps,
+                                                         output=out_dir / f"{robot}.simulate.h5"))),
         ("stability", lambda: run_stability(StabilityConfig(gait=exp.optimize.artifact,
-                                                            output=out_dir / "amber2.stability.h5"))),
+                                                            output=out_dir / f"{robot}.stability.h5"))),
     )
     run_stages(exp, stages)
     if exp.optimize is not None:
-        (out_dir / "amber2_gait.yaml").write_text(yaml.safe_dump(exp.optimize.spec.to_gait_yaml(), sort_keys=False))
+        (out_dir / f"{robot}_gait.yaml").write_text(yaml.safe_dump(exp.optimize.spec.to_gait_yaml(), sort_keys=False))
     return exp
 
 
+def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
+    """AMBER2's HIO gait on the mean subject: from the shipped solution (fast) or the human fit."""
+    config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", epsilon=AMBER2_EPSILON,
+                            start=AMBER2_START if fast else None,
+                            max_iterations=0 if fast else OptimizeConfig.max_iterations)
+    return gait_experiment("amber2.subject_mean", out_dir, config, 3 if fast else 10)
+
+
 def atrias_experiment(out_dir: Path, fast: bool) -> tuple[Experiment, object | None]:
-    """optimize (SLIP-inspired) -> simulate -> stability for ATRIAS, and a simulation from a
-    perturbed start (Fig. 11c); a failing stage is recorded."""
-    exp = Experiment("atrias.slip", seconds={})
-    out_dir.mkdir(parents=True, exist_ok=True)
-    steps = 3 if fast else 10
-    stages = (
-        ("optimize", lambda: run_optimize(OptimizeConfig(
-            robot="atrias", epsilon=ATRIAS_EPSILON, max_iterations=0,
-            output=out_dir / "atrias.optimize.h5"))),
-        ("simulate", lambda: run_simulate(SimulateConfig(gait=exp.optimize.artifact, steps=steps,
-                                                         output=out_dir / "atrias.simulate.h5"))),
-        ("stability", lambda: run_stability(StabilityConfig(gait=exp.optimize.artifact,
-                                                            output=out_dir / "atrias.stability.h5"))),
-    )
-    run_stages(exp, stages)
+    """ATRIAS's SLIP-inspired gait from its shipped solution, and a simulation from a perturbed
+    start (Fig. 11c); a failing stage is recorded."""
+    config = OptimizeConfig(robot="atrias", epsilon=ATRIAS_EPSILON, max_iterations=0)
+    exp = gait_experiment("atrias.slip", out_dir, config, 3 if fast else 10)
     perturbed = None
     if exp.optimize is not None:
-        (out_dir / "atrias_gait.yaml").write_text(yaml.safe_dump(exp.optimize.spec.to_gait_yaml(), sort_keys=False))
         try:
             perturbed = run_simulate(SimulateConfig(gait=exp.optimize.artifact, steps=ATRIAS_PERTURBED_STEPS,
                                                     perturb=ATRIAS_PERTURBATION, unilateral=False,
@@ -123,18 +119,24 @@ def _preamble(fast: bool) -> str:
             "defined.")
 
 
+def gait_checks(exp: Experiment, cost: str, start: str, eigenvalue: str, paper_eigenvalue: float) -> list[list]:
+    """The rows every gait's table has: constraints, cost, time, steps, the largest eigenvalue."""
+    r = exp.optimize.result
+    sim = exp.simulate.metrics() if exp.simulate else {}
+    return [["largest equality residual (absolute)", r.max_equality, "below 1e-6 (the issue)"],
+            ["smallest inequality margin", r.worst_inequality, ">= 0"],
+            [cost, r.cost, "-"],
+            [f"time of the optimization [s] ({start})", r.seconds, "-"],
+            ["simulated steps, all admissible", sim.get("steps"), "-"],
+            [eigenvalue, exp.max_eigenvalue, paper_eigenvalue]]
+
+
 def amber2_section(exp: Experiment) -> str:
     if exp.optimize is None:
         return f"## AMBER2: human-inspired optimization (Appendix A)\n\nFailed: {exp.error}"
-    r = exp.optimize.result
     rows = [[n, c] for n, c in exp.optimize.correlations.items()]
-    sim = exp.simulate.metrics() if exp.simulate else {}
-    checks = [["largest equality residual (absolute)", r.max_equality, "below 1e-6 (the issue)"],
-              ["smallest inequality margin", r.worst_inequality, ">= 0"],
-              ["cost (57)", r.cost, "-"],
-              ["time of the optimization [s] (fast variant: a warm start)", r.seconds, "-"],
-              ["simulated steps, all admissible", sim.get("steps"), "-"],
-              ["max Poincare eigenvalue magnitude", exp.max_eigenvalue, ZHAO_AMBER2_MAX_EIGENVALUE]]
+    checks = gait_checks(exp, "cost (57)", "fast variant: a warm start", "max Poincare eigenvalue magnitude",
+                         ZHAO_AMBER2_MAX_EIGENVALUE)
     return ("## AMBER2: human-inspired optimization (Appendix A)\n\n"
             + table(["quantity", "ours", "paper"], checks)
             + "\n\nCorrelation of each robot output with the human output over the step (Fig. 11a-b):\n\n"
@@ -150,17 +152,11 @@ def slip_section(slip) -> str:
 def atrias_section(exp: Experiment, perturbed) -> str:
     if exp.optimize is None:
         return f"## ATRIAS: SLIP-inspired optimization (Appendix B)\n\nFailed: {exp.error}"
-    r = exp.optimize.result
-    sim = exp.simulate.metrics() if exp.simulate else {}
     pert = perturbed.metrics() if perturbed is not None else {}
-    com = r.curves
-    checks = [["largest equality residual (absolute)", r.max_equality, "below 1e-6 (the issue)"],
-              ["smallest inequality margin", r.worst_inequality, ">= 0"],
-              ["cost (59) [m^2]", r.cost, "-"],
-              ["time of the optimization [s] (from the shipped solution)", r.seconds, "-"],
-              ["simulated steps, all admissible", sim.get("steps"), "-"],
-              ["max Poincare eigenvalue magnitude (eps = 100)", exp.max_eigenvalue, ZHAO_ATRIAS_MAX_EIGENVALUE],
-              [f"perturbed start (Fig. 11c: {', '.join(ATRIAS_PERTURBATION)}): steps walked, largest abs(y2) [rad]",
+    com = exp.optimize.result.curves
+    checks = gait_checks(exp, "cost (59) [m^2]", "from the shipped solution",
+                         f"max Poincare eigenvalue magnitude (eps = {ATRIAS_EPSILON:g})", ZHAO_ATRIAS_MAX_EIGENVALUE)
+    checks += [[f"perturbed start (Fig. 11c: {', '.join(ATRIAS_PERTURBATION)}): steps walked, largest abs(y2) [rad]",
                f"{pert.get('steps', 0)}, {pert.get('max_abs_y2', float('nan')):.2e}", "-"],
               ["largest distance of the CoM (kinematic, as in (59)) from the SLIP's over the step [m]",
                float(np.max(np.hypot(com["com_x_robot"] - com["com_x_slip"], com["com_z_robot"] - com["com_z_slip"]))),
@@ -168,5 +164,6 @@ def atrias_section(exp: Experiment, perturbed) -> str:
     return ("## ATRIAS: SLIP-inspired optimization (Appendix B)\n\n"
             "Zhao's problem (63) with periodicity over four steps as an equality (Zhao checks it afterwards), "
             f"eps = {ATRIAS_EPSILON:g}, solved from the shipped solution `robots/atrias/gait_slip.yaml` in both "
-            "variants (from the kinematic start, `--from-scratch`, the solver does not converge: README).\n\n" + table(["quantity", "ours", "paper"], checks)
+            "variants (from the kinematic start, `--from-scratch`, the solver does not converge: README).\n\n"
+            + table(["quantity", "ours", "paper"], checks)
             + (f"\n\nStopped: {exp.error}" if exp.error else ""))

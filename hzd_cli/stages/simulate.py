@@ -211,7 +211,7 @@ def pd_loop(loop: ClosedLoop, config: SimulateConfig) -> ClosedLoop:
     names = [d.name for d in domains]
     same = (traj.coordinates == loop.robot.coordinates
             and all(list(d.actuators) == traj.actuators for d in domains)
-            and (traj.domain_names == names if len(domains) > 1 else traj.domain is None or len(traj.domain_names) <= 1))
+            and (traj.domain_names == names if len(domains) > 1 else len(traj.domain_names) <= 1))
     if not same:
         raise InputDataError("the trajectory was exported for other actuators, coordinates or domains than this "
                              "gait's", file=config.trajectory, hint="export it from the same gait")
