@@ -327,16 +327,16 @@ def test_export_of_the_multi_domain_gait_is_its_closed_loop_step(fmt, tmp_path: 
     assert np.max(np.abs(traj.q[-1][1:] - x_minus[1:n])) < 1e-6             # up to the frame's x origin
     assert np.max(np.abs(traj.v[-1] - x_minus[n:])) < 1e-5
     assert np.max(np.abs(traj.u)) <= 150.0
-    if fmt != "csv":
-        assert traj.domain_names == ["post_impact", "intermediate", "pre_impact"]
+    assert traj.domain_names == ["post_impact", "intermediate", "pre_impact"]
 
 
 def test_pd_tracking_of_the_exported_multi_domain_step_walks(tmp_path: Path):
     """simulate --controller pd on AMBER2: Zhao's (54) with feed-forward in each domain, on that
     domain's part of the exported step, walks the gait again (same steps, admissible, errors ~0),
     although the heel's force vanishes a little after its nominal phase (the reference goes on)."""
-    traj = tmp_path / "amber2.h5"
-    assert CliRunner().invoke(hzd, ["export-trajectory", str(SHIPPED_GAIT), "-o", str(traj)]).exit_code == 0
+    traj = tmp_path / "amber2.csv"          # the CSV's header names the domains, as h5 and yaml do
+    assert CliRunner().invoke(hzd, ["export-trajectory", str(SHIPPED_GAIT), "--format", "csv",
+                                    "-o", str(traj)]).exit_code == 0
     result = CliRunner().invoke(hzd, ["simulate", str(SHIPPED_GAIT), "--controller", "pd", "--trajectory", str(traj),
                                       "--steps", "2", "-o", str(tmp_path / "pd.h5"), "--json"])
     assert result.exit_code == 0, result.output
