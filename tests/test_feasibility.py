@@ -68,3 +68,47 @@ def test_penalty_then_projection_finds_the_constrained_minimum():
     polished = solve_feasibility(circle, circle_jacobians, first.x, tolerance=1e-12)
     assert polished.success
     assert np.allclose(polished.x, [np.sqrt(0.5), np.sqrt(0.5)], atol=1e-3)
+
+
+def banana(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A curved system: 10 (y - x^2) = 0, 1 - x = 0 (Rosenbrock's residuals), root (1, 1), and z^3 + z = 2 (root 1)."""
+    return np.array([10.0 * (x[1] - x[0] ** 2), 1.0 - x[0], x[2] ** 3 + x[2] - 2.0]), np.array([x[1] + 5.0])
+
+
+def banana_jacobians(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    return (np.array([[-20.0 * x[0], 10.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 3.0 * x[2] ** 2 + 1.0]]),
+            np.array([[0.0, 1.0, 0.0]]))
+
+
+@pytest.mark.parametrize("refresh", [1, 3, 10])
+def test_broyden_updates_between_jacobians_reach_the_same_root(refresh):
+    """With ``refresh`` > 1 the Jacobian is reused with rank-one updates: the root is the same and
+    fewer Jacobians are taken than accepted steps."""
+    count = [0]
+
+    def jacobians(x):
+        count[0] += 1
+        return banana_jacobians(x)
+
+    sol = solve_feasibility(banana, jacobians, np.array([-1.2, 1.0, 3.0]), tolerance=1e-12, max_evaluations=400,
+                            refresh=refresh)
+    assert sol.success, sol.message
+    assert np.allclose(sol.x, [1.0, 1.0, 1.0], atol=1e-10)
+    assert sol.njev == count[0]
+    if refresh > 1:
+        plain = solve_feasibility(banana, banana_jacobians, np.array([-1.2, 1.0, 3.0]), tolerance=1e-12,
+                                  max_evaluations=400)
+        assert sol.njev < plain.njev
+
+
+def test_broyden_update_is_the_least_change_meeting_the_secant_condition():
+    """J+ d = c, and J+ - J is rank one along d (Nocedal & Wright (11.27))."""
+    from hzd_cli.model.feasibility import broyden_update
+    rng = np.random.default_rng(3)
+    J, d, c = rng.normal(size=(4, 3)), rng.normal(size=3), rng.normal(size=4)
+    J1 = broyden_update(J, d, c)
+    assert np.allclose(J1 @ d, c)
+    assert np.linalg.matrix_rank(J1 - J) == 1
+    w = rng.normal(size=3)
+    w -= (w @ d) / (d @ d) * d
+    assert np.allclose((J1 - J) @ w, 0.0)

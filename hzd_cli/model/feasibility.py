@@ -15,6 +15,13 @@ at the current point (scipy's ``least_squares`` on min(0, g)) steps across the
 satisfied ones and zig-zags: measured on AMBER2's HIO problem, 250 evaluations left a
 violation of 1.5e-2. The damping lambda follows the ratio of the actual to the
 predicted decrease of m (Nocedal & Wright, Alg. 4.1 with the Marquardt update).
+
+Where a Jacobian costs many evaluations (difference Jacobians of a simulated gait: one per
+parameter), ``refresh`` > 1 reuses it: after each accepted step d the Jacobians of e and g
+get Broyden's rank-one update J + (c - J d) d^T / |d|^2 with c the observed change of the
+rows (Nocedal & Wright (11.27)), and a new difference Jacobian is taken after ``refresh``
+accepted steps, or at once when a step from an updated Jacobian fails (before any extra
+damping: the model, not the step length, is then the likelier culprit).
 """
 
 from __future__ import annotations
@@ -52,6 +59,12 @@ def linearized_step(e: np.ndarray, Je: np.ndarray, g: np.ndarray, Jg: np.ndarray
     return d
 
 
+def broyden_update(J: np.ndarray, d: np.ndarray, change: np.ndarray) -> np.ndarray:
+    """Broyden's rank-one update (m, n) of J (m, n) after the step d (n,) that changed the rows by
+    ``change`` (m,): the least change of J for which J d = change."""
+    return J + np.outer(change - J @ d, d) / float(d @ d)
+
+
 def largest_violation(e: np.ndarray, g: np.ndarray) -> float:
     """max(|e|, -g, 0): the largest equality residual or inequality violation."""
     return max(float(np.max(np.abs(e), initial=0.0)), float(-np.min(g, initial=0.0)))
@@ -72,7 +85,7 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
                       lower: np.ndarray | None = None, upper: np.ndarray | None = None, tolerance: float = 1e-8,
                       max_evaluations: int = 200, label: str = "feasibility",
                       objective: tuple[Callable[[np.ndarray], np.ndarray], Callable[[np.ndarray], np.ndarray]] | None
-                      = None, weight: float = 0.0, ftol: float = 1e-9) -> OptimizeResult:
+                      = None, weight: float = 0.0, ftol: float = 1e-9, refresh: int = 1) -> OptimizeResult:
     """Levenberg-Marquardt on (e(x) = 0, g(x) >= 0) from x0, inside the box [lower, upper].
 
     With ``objective`` = (r, dr/dx) and ``weight`` w > 0 the merit becomes the quadratic
@@ -87,6 +100,8 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
         lower, upper: Box (n,) (the box rows join g).
         tolerance: Stop when max(|e|, -g) <= tolerance (without objective).
         max_evaluations: Limit on constraint evaluations (a Jacobian counts one).
+        refresh: Accepted steps per Jacobian from ``jacobians`` (1: plain Levenberg-Marquardt;
+            more: Broyden updates in between, module docstring).
 
     Returns:
         scipy's OptimizeResult with x, success, message, nfev (evaluations), njev, violation, seconds.
@@ -112,19 +127,24 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
     m, evaluations, njev, lam, scale = squared_violation(rows, g), 1, 0, 1e-3, np.zeros(n)
     eye = np.eye(n)
     message = "evaluation limit reached"
+    Je = Jg = None
+    age = refresh                       # accepted steps since the last difference Jacobian
     while evaluations < max_evaluations:
         if not root_w and worst(rows, g) <= tolerance:
             message = f"constraints hold to {tolerance:g}"
             break
-        Je, Jg = jacobians(x)
-        njev += 1
-        evaluations += 1
+        fresh = age >= refresh
+        if fresh:
+            Je, Jg = jacobians(x)
+            njev += 1
+            evaluations += 1
+            age = 0
         J_rows = np.vstack([root_w * objective[1](x), Je]) if root_w else Je
         Jg_box = np.vstack([Jg, eye[finite_lo], -eye[finite_hi]])
         scale = np.maximum(scale, np.sqrt(np.sum(J_rows ** 2, axis=0) + np.sum(Jg ** 2, axis=0)))
         D2 = np.maximum(scale, 1e-8) ** 2
         progress(f"{label}: violation {worst(rows, g):.2e}, merit {m:.3e}, damping {lam:.1e}, "
-                 f"{time.perf_counter() - t0:.0f} s")
+                 f"{'' if fresh else 'updated '}Jacobian {njev}, {time.perf_counter() - t0:.0f} s")
         accepted, m_before = False, m
         while evaluations < max_evaluations and lam < 1e12:
             d = linearized_step(rows, J_rows, g, Jg_box, lam * D2)
@@ -135,11 +155,19 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
             m_try = squared_violation(rows_try, g_try)
             ratio = (m - m_try) / predicted if predicted > 0.0 else -1.0
             if ratio > 1e-4:
+                if refresh > 1:
+                    Je = broyden_update(Je, d, rows_try[rows.size - n_eq:] - rows[rows.size - n_eq:])
+                    Jg = broyden_update(Jg, d, g_try[:Jg.shape[0]] - g[:Jg.shape[0]])
                 x, rows, g, m = x_try, rows_try, g_try, m_try
                 lam = lam / 10.0 if ratio > 0.75 else lam
-                accepted = True
+                accepted, age = True, age + 1
                 break
+            if not fresh:
+                break                   # an updated Jacobian's step failed: take a new one first
             lam *= 4.0
+        if not accepted and not fresh:
+            age = refresh
+            continue
         if not accepted:
             message = ("evaluation limit reached" if evaluations >= max_evaluations else
                        "no step decreases the violation (a local minimum of it: locally infeasible)")

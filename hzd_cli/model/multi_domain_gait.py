@@ -154,15 +154,17 @@ def violation(problem: ConstrainedProblem, x: np.ndarray) -> float:
 
 def restore_feasibility(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, workers: int = 1,
                         step: float = 1e-6, bounds: list[tuple[float, float]] | None = None,
-                        max_evaluations: int = 200, tolerance: float = 1e-8, objective=None, weight: float = 0.0):
+                        max_evaluations: int = 200, tolerance: float = 1e-8, objective=None, weight: float = 0.0,
+                        refresh: int = 1):
     """Levenberg-Marquardt on the constraints (:func:`hzd_cli.model.feasibility.solve_feasibility`)
-    with forward-difference Jacobians on ``workers`` processes; with ``objective`` = (r(x), dr/dx(x))
-    and ``weight`` the quadratic penalty weight |r|^2 joins the merit. Returns scipy's OptimizeResult."""
+    with forward-difference Jacobians on ``workers`` processes, one per ``refresh`` accepted steps
+    (Broyden updates in between); with ``objective`` = (r(x), dr/dx(x)) and ``weight`` the
+    quadratic penalty weight |r|^2 joins the merit. Returns scipy's OptimizeResult."""
     lower, upper = (np.array(b) for b in zip(*bounds)) if bounds else (None, None)
     with DifferenceJacobians(problem, step, workers) as jacobians:
         return solve_feasibility(lambda x: (problem.equalities(x), problem.inequalities(x)), jacobians.both, x0,
                                  lower=lower, upper=upper, tolerance=tolerance, max_evaluations=max_evaluations,
-                                 label=label, objective=objective, weight=weight)
+                                 label=label, objective=objective, weight=weight, refresh=refresh)
 
 
 def solve_slsqp(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, max_iterations: int = 100,
