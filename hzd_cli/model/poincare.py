@@ -158,6 +158,9 @@ class StabilityResult:
         newton_iterations: Chord iterations; residual: |P(x*) - x*| in local coordinates.
         distance: |x* - x_start| (the given point's distance to the numerical fixed point).
         step: Finite-difference step h.
+        chart: The local coordinates of ``jacobian`` (and of its eigenvectors). The null-space
+            bases of a chart are only defined up to a rotation, so a chart built again at
+            ``fixed_point`` may use other coordinates.
     """
 
     fixed_point: np.ndarray
@@ -167,6 +170,7 @@ class StabilityResult:
     residual: float
     distance: float
     step: float
+    chart: Chart | None = None
 
     @property
     def magnitudes(self) -> np.ndarray:
@@ -214,4 +218,4 @@ def stability(return_map: Callable[[np.ndarray], np.ndarray], robot, contacts: t
         residual = float(np.max(np.abs(local(np.zeros(chart.dimension)))))
     eig = np.linalg.eigvals(jac)
     eig = eig[np.argsort(-np.abs(eig))]
-    return StabilityResult(x, jac, eig, iterations, residual, float(np.linalg.norm(x - x_start)), step)
+    return StabilityResult(x, jac, eig, iterations, residual, float(np.linalg.norm(x - x_start)), step, chart)

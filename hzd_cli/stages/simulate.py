@@ -40,7 +40,8 @@ class SimulateConfig:
     epsilon: float | None = setting(None, "Controller gain eps [1/s] (default: the gait's).")
     perturb: list[str] = setting((), "Perturb the initial state: COORDINATE=DELTA for a position [rad or m], "
                                  "COORDINATE_dot=DELTA for a velocity; repeatable. The state is projected back "
-                                 "onto the guard with the stance contacts held.", metavar="NAME=DELTA")
+                                 "onto the guard with the stance contacts and the loop closures held.",
+                                 metavar="NAME=DELTA")
     rtol: float = setting(1e-10, "Relative tolerance of the integrator.")
     atol: float = setting(1e-10, "Absolute tolerance of the integrator.")
     friction: bool = setting(False, "Stop where a contact leaves its friction cone (default: only report the "
@@ -178,8 +179,12 @@ class SimulateResult:
 
 
 def perturbed(loop: ClosedLoop, x: np.ndarray, perturbations: list[str]) -> np.ndarray:
-    """x with COORDINATE[_dot]=DELTA perturbations, projected onto the last domain's contacts."""
+    """x with COORDINATE[_dot]=DELTA perturbations, projected onto the last domain's contacts, the
+    loop closures and its guard: in the local coordinates of the unperturbed state's section (a
+    chart built at the perturbed state would take its closure violation as the value to hold, and
+    the flow, which keeps closures at the acceleration level, would carry it along forever)."""
     robot = loop.robot
+    start = x
     x = x.copy()
     for item in perturbations:
         name, _, value = item.partition("=")
@@ -196,8 +201,8 @@ def perturbed(loop: ClosedLoop, x: np.ndarray, perturbations: list[str]) -> np.n
     if not perturbations:
         return x
     last = loop.system.domains[-1]
-    chart = Chart.at(robot, last.contacts, x, section_point(last))
-    return chart.state(np.zeros(chart.dimension))
+    chart = Chart.at(robot, last.contacts, start, section_point(last))
+    return chart.state(chart.coordinates(x))
 
 
 def pd_loop(loop: ClosedLoop, config: SimulateConfig) -> ClosedLoop:

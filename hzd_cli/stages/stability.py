@@ -21,7 +21,7 @@ from hzd_cli.config.schema import as_dict, setting
 from hzd_cli.io.artifact import write_artifact
 from hzd_cli.io.gait_file import GaitSpec, closed_loop_of, load_gait, start_state
 from hzd_cli.model.closed_loop import ClosedLoop
-from hzd_cli.model.poincare import DEFAULT_STEP, Chart, StabilityResult, section_point, stability
+from hzd_cli.model.poincare import DEFAULT_STEP, StabilityResult, section_point, stability
 from hzd_cli.model.simulator import Simulator, Tolerances
 
 
@@ -102,16 +102,15 @@ def contraction_check(sim: Simulator, result: StabilityResult, steps: int, size:
     Ratios are taken while the deviation stays above ``floor`` (well above the integration
     noise); a perturbation that falls below it within one step gives the one-step ratio.
     """
-    loop = sim.loop
-    chart = Chart.at(loop.robot, loop.system.domains[-1].contacts, result.fixed_point,
-                     section_point(loop.system.domains[-1]))
+    chart = result.chart          # the eigenvectors' coordinates (module poincare: a new chart may rotate them)
     w, V = np.linalg.eig(result.jacobian)
     k = int(np.argmax(np.abs(w)))
     direction = np.real(V[:, k]) if abs(np.imag(w[k])) < 1e-12 else np.real(V[:, k]) + np.imag(V[:, k])
     direction /= np.linalg.norm(direction)
+    centre = chart.coordinates(result.fixed_point)
     deviations = [size]
-    for end in sim.run(chart.state(size * direction), steps, record=False, check=False).step_ends:
-        deviations.append(float(np.linalg.norm(chart.coordinates(end))))
+    for end in sim.run(chart.state(centre + size * direction), steps, record=False, check=False).step_ends:
+        deviations.append(float(np.linalg.norm(chart.coordinates(end) - centre)))
     d = np.asarray(deviations)
     usable = int(np.argmax(d[1:] < floor)) + 1 if np.any(d[1:] < floor) else len(d)
     ratios = d[1:usable] / d[:usable - 1] if usable > 1 else d[1:2] / d[:1]
