@@ -194,21 +194,26 @@ def test_pitches_are_counter_clockwise_positive():
 # -- physics -------------------------------------------------------------------------------
 @pytest.mark.parametrize("name", sorted(ROBOTS))
 def test_passive_motion_with_the_stance_contacts_held_conserves_energy(name):
+    """Kinetic + potential + spring energy + the energy the springs' dampers dissipated (integrated
+    alongside) stays constant; ATRIAS's dampers do dissipate over the second."""
     r, d = robot(name), domain(name, ENERGY_DOMAIN[name])
     q0, v0 = state_on(name, d.name, seed=1)
     B = np.zeros((r.nv, 0))
 
     def rhs(_, x):
-        q, v = x[:r.nq], x[r.nq:]
-        return np.concatenate([v, constrained_dynamics(RobotKinematics(r, q, v), d.contacts, B).a0])
+        q, v = x[:r.nq], x[r.nq:-1]
+        a = constrained_dynamics(RobotKinematics(r, q, v), d.contacts, B).a0
+        return np.concatenate([v, a, [r.spring_dissipation(v)]])
 
-    sol = solve_ivp(rhs, (0.0, 1.0), np.concatenate([q0, v0]), method="DOP853", rtol=1e-12, atol=1e-12,
+    sol = solve_ivp(rhs, (0.0, 1.0), np.concatenate([q0, v0, [0.0]]), method="DOP853", rtol=1e-12, atol=1e-12,
                     t_eval=np.linspace(0.0, 1.0, 21))
     assert sol.success
-    energies = np.array([total_energy(r, x[:r.nq], x[r.nq:]) for x in sol.y.T])
+    energies = np.array([total_energy(r, x[:r.nq], x[r.nq:-1]) + x[-1] for x in sol.y.T])
     assert np.max(np.abs(energies - energies[0])) / abs(energies[0]) < 1e-8
+    if name == "atrias":
+        assert sol.y[-1, -1] > 1e-6 * abs(energies[0])
     _, _, pos0, _ = contact_constraints(RobotKinematics(r, q0, v0), d.contacts)
-    _, _, pos1, _ = contact_constraints(RobotKinematics(r, sol.y[:r.nq, -1], sol.y[r.nq:, -1]), d.contacts)
+    _, _, pos1, _ = contact_constraints(RobotKinematics(r, sol.y[:r.nq, -1], sol.y[r.nq:-1, -1]), d.contacts)
     np.testing.assert_allclose(pos1, pos0, atol=1e-8)        # contacts and closures held
 
 

@@ -92,6 +92,11 @@ INFEASIBLE_VALUE = 1.0
 FD_STEP = 1e-6
 #: Weight of the cost (57) against the squared constraint violation in the penalty phase.
 COST_WEIGHT = 1e-4
+#: Accepted steps per difference Jacobian (Broyden updates in between, :mod:`hzd_cli.model.feasibility`).
+#: Measured (hzd optimize --robot amber2 --subject data/subject11.csv --epsilon 10 --start
+#: robots/amber2/gait_subject_mean.yaml): 5 converged in 489 s of solving (110 Jacobians) to a stable
+#: gait (max |lambda| 0.102); 1 took 634 s (169 Jacobians) to a similar one (0.099).
+REFRESH = 5
 #: Half-widths of the box around the start (relative to |beta_k|, and absolute).
 BOX_RELATIVE, BOX_ABSOLUTE = 0.5, 0.1
 
@@ -523,7 +528,7 @@ class HIOProblem:
                                   "or the under-actuated domain does not reach its guard",
                                   domain=self.domain_names[-1], hint="check the robot's guard_seed and the fit")
         self.equalities(x0)
-        common = dict(workers=workers, step=FD_STEP, bounds=self.bounds(x0))
+        common = dict(workers=workers, step=FD_STEP, bounds=self.bounds(x0), refresh=REFRESH)
         phases: dict[str, OptimizeResult] = {}
         if zhao_first:
             phases["Zhao's construction"] = restore_feasibility(

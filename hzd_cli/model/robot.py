@@ -120,6 +120,10 @@ class Robot:
         """Elastic energy of the springs [J]."""
         return float(sum(0.5 * k * (q[a] - q[b]) ** 2 for a, b, k, _ in self._springs))
 
+    def spring_dissipation(self, v: np.ndarray) -> float:
+        """Power dissipated by the springs' dampers [W]: sum of D (v_A - v_B)^2."""
+        return float(sum(d * (v[a] - v[b]) ** 2 for a, b, _, d in self._springs))
+
     def coordinate_index(self, name: str, key: str | None = None) -> int:
         """Index in q of a coordinate (a URDF joint name or ``base_x``/``base_z``/``base_pitch``)."""
         if name not in self.coordinates:

@@ -79,19 +79,20 @@ minimizes it times :data:`COST_SCALE`.
 Solver (:func:`optimize_slip_inspired`): Levenberg-Marquardt on the constraints
 (:func:`hzd_cli.model.multi_domain_gait.restore_feasibility`, the solver of AMBER2's HIO
 problem), first on SC1-SC9 alone from the start, then with the periodicity rows, then
-optionally the cost (59) as a penalty and the constraints again. Forward differences need
-FD_STEP = 1e-7: the undamped springs (swing-leg mode ~120 rad/s, body bounce ~27 rad/s) make
-the end state of a step strongly curved in the knee constants and in theta_z_dot^-.
+optionally the cost (59) as a penalty and the constraints again, with :data:`REFRESH` accepted
+steps per difference Jacobian (Broyden updates in between). Forward differences need
+FD_STEP = 1e-7: the stiff, lightly damped springs (swing-leg mode ~120 rad/s, body bounce
+~27 rad/s) make the end state of a step strongly curved in the knee constants and in
+theta_z_dot^-.
 
-Why periodicity over several steps (measured, eps = 100): the step map restricted to PZ has,
-at the solutions found, a real eigenvalue near 1 (0.988) and a complex pair of magnitude
-1.37 (the swing leg's link rates against its motors). With the rows of one step, the
-solver trades SC3, SC9 and periodicity along near-null directions of (DP - I) (its smallest
-singular value 6.6e-5): 300 s of Levenberg-Marquardt from a solution of SC1-SC9 left 3.5e-2,
-30 min of a trust-region Broyden solver (an earlier version of this module) left 4.5e-4.
-Over four steps an offset in the pair's directions grows by 1.37^k and the rows tell them
-apart: from the Broyden solver's best point, 7 Jacobians (423 s, 2 workers) met every
-row to 1e-8.
+Why periodicity over several steps (measured on the model without spring damping, eps = 100):
+the step map restricted to PZ had, at the solutions found, a real eigenvalue near 1 (0.988)
+and a complex pair of magnitude 1.37 (the swing leg's link rates against its motors). With
+the rows of one step, the solver traded SC3, SC9 and periodicity along near-null directions
+of (DP - I) (its smallest singular value 6.6e-5): 300 s of Levenberg-Marquardt from a
+solution of SC1-SC9 left 3.5e-2. Over four steps an offset in the pair's directions grows by
+1.37^k and the rows tell them apart. With the springs' damping (robots/atrias/README.md) the
+step map contracts more and one step's rows already meet the four steps' at the solution.
 """
 
 from __future__ import annotations
@@ -155,6 +156,10 @@ STEPS = 4
 #: Margin of the force and friction rows (SC5-SC7) [m g] (0.01 m g = 5.7 N): between the
 #: samples a force may dip below its sampled values.
 FORCE_MARGIN = 0.01
+#: Accepted steps per difference Jacobian (Broyden updates in between, :mod:`hzd_cli.model.feasibility`).
+#: Measured from the kinematic start (hzd optimize --robot atrias --from-scratch --max-iterations 0):
+#: 5 converged in 321 s (37 Jacobians); 1 had not after 621 s (51 Jacobians, violation 2.9e-2).
+REFRESH = 5
 #: Factor on the cost (59) [1/m^2] inside the solver.
 COST_SCALE = 10.0
 #: Margin value used for every constraint when the step cannot be simulated.
@@ -552,7 +557,7 @@ def optimize_slip_inspired(system: HybridSystem, reference: tuple[np.ndarray, np
                                        tolerances=tolerances, steps=k) for k in dict.fromkeys((0, 1, steps))}
     full = problems[steps]
     beta = np.asarray(start, dtype=float) if isinstance(start, np.ndarray) else full.beta(*start)
-    common = dict(workers=workers, step=FD_STEP, tolerance=1e-8)
+    common = dict(workers=workers, step=FD_STEP, tolerance=1e-8, refresh=REFRESH)
     phases = {}
     for k, problem in problems.items():
         name = "SC1-SC9" if k == 0 else f"periodic over {k} step{'s' if k > 1 else ''}"

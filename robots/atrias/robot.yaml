@@ -35,11 +35,11 @@ actuators:                   # torques at the gearbox output: 200 A x 0.121 N m/
   stance_shin_motor: {joint: "{stance}_shin_motor", limit: 1210.0}
   swing_thigh_motor: {joint: "{swing}_thigh_motor", limit: 1210.0}
   swing_shin_motor: {joint: "{swing}_shin_motor", limit: 1210.0}
-springs:                     # series elasticity, Zhao (19)-(21): tau = K (theta_m - theta)
-  - {name: "{stance}_thigh_spring", joints: ["{stance}_thigh_motor", "{stance}_thigh"], stiffness: 4118.3, damping: 0.0}
-  - {name: "{stance}_shin_spring", joints: ["{stance}_shin_motor", "{stance}_shin"], stiffness: 4118.3, damping: 0.0}
-  - {name: "{swing}_thigh_spring", joints: ["{swing}_thigh_motor", "{swing}_thigh"], stiffness: 4118.3, damping: 0.0}
-  - {name: "{swing}_shin_spring", joints: ["{swing}_shin_motor", "{swing}_shin"], stiffness: 4118.3, damping: 0.0}
+springs:                     # series elasticity, Zhao (19)-(21): tau_sp = K (theta_m - theta) + D (dtheta_m - dtheta) ([S], README)
+  - {name: "{stance}_thigh_spring", joints: ["{stance}_thigh_motor", "{stance}_thigh"], stiffness: 4118.3, damping: 0.85}
+  - {name: "{stance}_shin_spring", joints: ["{stance}_shin_motor", "{stance}_shin"], stiffness: 4118.3, damping: 0.85}
+  - {name: "{swing}_thigh_spring", joints: ["{swing}_thigh_motor", "{swing}_thigh"], stiffness: 4118.3, damping: 0.85}
+  - {name: "{swing}_shin_spring", joints: ["{swing}_shin_motor", "{swing}_shin"], stiffness: 4118.3, damping: 0.85}
 closures:                    # always active: the parallelograms and the gears
   - name: "{stance}_lower_leg_parallel_to_shin"     # torso + thigh + lower_leg = torso + shin
     coefficients: {"{stance}_thigh": 1.0, "{stance}_lower_leg": 1.0, "{stance}_shin": -1.0}
