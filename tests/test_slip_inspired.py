@@ -206,3 +206,31 @@ def test_cost_residuals_are_the_cost_59_and_their_jacobian_its_derivative(setup)
         central = (problem.cost_residuals(beta + e) - problem.cost_residuals(beta - e)) / 2e-6
         assert np.allclose(J[:, j], central, rtol=1e-4, atol=1e-6)
     assert not J[:, problem.n_alpha + 1:].any()
+
+
+def test_a_perturbed_start_keeps_the_loop_closures():
+    """simulate --perturb on a link of a four-bar leg: the state is projected back onto the closures,
+    the stance contact and the guard (the flow keeps closures only at the acceleration level, so a
+    violation would stay forever: measured, a walk from a 1e-6 violation never converged)."""
+    from hzd_cli.model.poincare import Chart, section_point
+    from hzd_cli.stages.simulate import closed_loop_of, perturbed, start_state
+    spec = load_gait(SHIPPED)
+    loop = closed_loop_of(spec, None)
+    x_star = start_state(spec, loop)
+    x = perturbed(loop, x_star, ["left_thigh=1e-3", "base_pitch_dot=1e-2"])
+    last = loop.system.domains[-1]
+    J, err = Chart.at(loop.robot, last.contacts, x_star, section_point(last))._position_constraints(x[:loop.robot.nq])
+    assert np.max(np.abs(err)) < 1e-12                            # closures, stance foot, guard height
+    Jv, *_ = contact_constraints(RobotKinematics(loop.robot, x[:loop.robot.nq], x[loop.robot.nq:]), last.contacts)
+    assert np.max(np.abs(Jv @ x[loop.robot.nq:])) < 1e-10
+    assert np.max(np.abs(x - x_star)) > 5e-4                      # and still perturbed
+
+
+def test_the_shipped_gait_is_stable_and_the_check_agrees(tmp_path):
+    """hzd stability on ATRIAS's shipped gait: all |lambda| < 1 at its eps, and the simulation perturbed
+    along the dominant eigenvector (in the Jacobian's own chart) contracts too."""
+    result = CliRunner().invoke(hzd, ["stability", str(SHIPPED), "-o", str(tmp_path / "st.h5"), "--json"])
+    assert result.exit_code == 0, result.output
+    s = json.loads(result.output)
+    assert s["stable"] and s["max_magnitude"] < 1.0
+    assert s["contraction_of_perturbed_simulation"] < 1.0

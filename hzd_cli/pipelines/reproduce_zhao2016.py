@@ -7,7 +7,8 @@ Writes ``report.md``, the artifacts and the figures into one folder.
 The full run optimizes AMBER2 from the ECWF fit of the mean subject; the fast variant (the
 tests') starts from the shipped solution ``robots/amber2/gait_subject_mean.yaml``, so that
 its restoration returns at once, and simulates three steps instead of ten. ATRIAS starts from
-its shipped solution in both (its robot YAML's ``start:``).
+its shipped solution in both (its robot YAML's ``start:``); its perturbed walk (Fig. 11c) has
+:data:`ATRIAS_PERTURBED_STEPS` steps in both.
 """
 
 from __future__ import annotations
@@ -33,13 +34,16 @@ MEAN_SUBJECT = REPO / "data" / "subject_mean.csv"
 AMBER2_START = REPO / "robots" / "amber2" / "gait_subject_mean.yaml"
 #: Controller gain of AMBER2's gait [1/s] (its post-impact correction of y1 must keep the heel pressed).
 AMBER2_EPSILON = 10.0
-#: Controller gain of ATRIAS's gait [1/s] (Zhao Ex. 14).
-ATRIAS_EPSILON = 100.0
+#: Controller gain of ATRIAS's gait [1/s]: the shipped gait's eps (its orbit lies on PZ and does not
+#: depend on eps; its Poincare eigenvalues do: stable at 50, not at Zhao's 100, README).
+ATRIAS_EPSILON = 50.0
+#: Zhao's gain (Ex. 14), at which the eigenvalues are reported too.
+ZHAO_ATRIAS_EPSILON = 100.0
 #: Perturbation of the start of Fig. 11c: the torso pitched and the stance thigh link turned [rad]
-#: (small: the gait is unstable, |lambda| 1.33; with 0.01 and 0.005 the swing foot scuffed at step 2).
-ATRIAS_PERTURBATION = ["base_pitch=0.003", "left_thigh=0.002"]
-#: Steps of the perturbed walk.
-ATRIAS_PERTURBED_STEPS = 3
+#: (with 0.003 and 0.002 the walk settled into a period-two orbit, step times 0.366 / 0.374 s).
+ATRIAS_PERTURBATION = ["base_pitch=0.001", "left_thigh=0.001"]
+#: Steps of the perturbed walk (|y2| peaks at step 3, ~1e-3 rad, then falls with |lambda| ~0.86 per step).
+ATRIAS_PERTURBED_STEPS = 30
 
 
 def gait_experiment(name: str, out_dir: Path, optimize: OptimizeConfig, steps: int) -> Experiment:
@@ -74,15 +78,27 @@ def atrias_experiment(out_dir: Path, fast: bool) -> tuple[Experiment, object | N
     start (Fig. 11c); a failing stage is recorded."""
     config = OptimizeConfig(robot="atrias", epsilon=ATRIAS_EPSILON, max_iterations=0)
     exp = gait_experiment("atrias.slip", out_dir, config, 3 if fast else 10)
-    perturbed = None
+    perturbed = at_zhao = None
     if exp.optimize is not None:
         try:
             perturbed = run_simulate(SimulateConfig(gait=exp.optimize.artifact, steps=ATRIAS_PERTURBED_STEPS,
                                                     perturb=ATRIAS_PERTURBATION, unilateral=False,
                                                     output=out_dir / "atrias.perturbed.simulate.h5"))
+            at_zhao = run_stability(StabilityConfig(gait=exp.optimize.artifact, epsilon=ZHAO_ATRIAS_EPSILON,
+                                                    verify=False, output=out_dir / "atrias.stability_eps100.h5"))
         except HzdError as error:
-            exp.error = exp.error or f"perturbed simulate: {error}"
-    return exp, perturbed
+            exp.error = exp.error or f"perturbed simulate or stability at eps = {ZHAO_ATRIAS_EPSILON:g}: {error}"
+    return exp, perturbed, at_zhao
+
+
+def step_output_errors(sim) -> list[float]:
+    """Largest |y2| [rad] of each simulated step (Fig. 11c: the outputs converge)."""
+    steps: dict[int, float] = {}
+    for seg in sim.trajectory.segments:
+        y2 = seg.samples.get("y2")
+        if y2 is not None and y2.size:
+            steps[seg.step] = max(steps.get(seg.step, 0.0), float(np.max(np.abs(y2))))
+    return [steps[k] for k in sorted(steps)]
 
 
 def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tuple[str, dict]:
@@ -91,14 +107,14 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
     amber = amber2_experiment(out_dir / "amber2", fast)
     figures = write_figures(amber, out_dir / "figures" / "amber2") if amber.optimize else []
     slip = run_slip(SlipConfig(output=out_dir / "atrias" / "slip.h5"))
-    atrias, perturbed = atrias_experiment(out_dir / "atrias", fast)
+    atrias, perturbed, at_zhao = atrias_experiment(out_dir / "atrias", fast)
     atrias_figures = write_figures(atrias, out_dir / "figures" / "atrias") if atrias.optimize else []
     if perturbed is not None:
         atrias_figures += run_figures(FiguresConfig(artifact=perturbed.artifact,
                                                     output=out_dir / "figures" / "atrias" / "perturbed")).files
     sections = ["# Zhao et al. 2016 reproduced with hzd", _preamble(fast), amber2_section(amber),
                 "## AMBER2 figures (Fig. 10, 11a-b)\n\n" + figure_list(figures, out_dir), slip_section(slip),
-                atrias_section(atrias, perturbed),
+                atrias_section(atrias, perturbed, at_zhao),
                 "## ATRIAS figures (Fig. 11c-d)\n\n" + figure_list(atrias_figures, out_dir)]
     summary = {"amber2_success": bool(amber.optimize and amber.optimize.result.success),
                "amber2_max_eigenvalue": amber.max_eigenvalue, "amber2_error": amber.error,
@@ -106,6 +122,8 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
                "slip_max_eigenvalue": float(max(abs(slip.gait.eigenvalues))),
                "atrias_success": bool(atrias.optimize and atrias.optimize.result.success),
                "atrias_max_eigenvalue": atrias.max_eigenvalue, "atrias_error": atrias.error,
+               "atrias_max_eigenvalue_eps100": float(np.max(at_zhao.result.magnitudes)) if at_zhao else float("nan"),
+               "atrias_perturbed_step_errors": step_output_errors(perturbed) if perturbed else [],
                "atrias_steps": atrias.simulate.metrics()["steps"] if atrias.simulate else 0}
     return "\n\n".join(sections) + "\n", summary
 
@@ -119,7 +137,7 @@ def _preamble(fast: bool) -> str:
             "defined.")
 
 
-def gait_checks(exp: Experiment, cost: str, start: str, eigenvalue: str, paper_eigenvalue: float) -> list[list]:
+def gait_checks(exp: Experiment, cost: str, start: str, eigenvalue: str, paper_eigenvalue: float | str) -> list[list]:
     """The rows every gait's table has: constraints, cost, time, steps, the largest eigenvalue."""
     r = exp.optimize.result
     sim = exp.simulate.metrics() if exp.simulate else {}
@@ -149,21 +167,27 @@ def slip_section(slip) -> str:
             + slip.report().replace("\n", "\n\n"))
 
 
-def atrias_section(exp: Experiment, perturbed) -> str:
+def atrias_section(exp: Experiment, perturbed, at_zhao) -> str:
     if exp.optimize is None:
         return f"## ATRIAS: SLIP-inspired optimization (Appendix B)\n\nFailed: {exp.error}"
-    pert = perturbed.metrics() if perturbed is not None else {}
     com = exp.optimize.result.curves
     checks = gait_checks(exp, "cost (59) [m^2]", "from the shipped solution",
-                         f"max Poincare eigenvalue magnitude (eps = {ATRIAS_EPSILON:g})", ZHAO_ATRIAS_MAX_EIGENVALUE)
-    checks += [[f"perturbed start (Fig. 11c: {', '.join(ATRIAS_PERTURBATION)}): steps walked, largest abs(y2) [rad]",
-               f"{pert.get('steps', 0)}, {pert.get('max_abs_y2', float('nan')):.2e}", "-"],
-              ["largest distance of the CoM (kinematic, as in (59)) from the SLIP's over the step [m]",
-               float(np.max(np.hypot(com["com_x_robot"] - com["com_x_slip"], com["com_z_robot"] - com["com_z_slip"]))),
-               "-"]]
+                         f"max Poincare eigenvalue magnitude (eps = {ATRIAS_EPSILON:g})", "-")
+    checks += [[f"max Poincare eigenvalue magnitude (eps = {ZHAO_ATRIAS_EPSILON:g}, Zhao's gain)",
+                float(np.max(at_zhao.result.magnitudes)) if at_zhao else float("nan"), ZHAO_ATRIAS_MAX_EIGENVALUE]]
+    if perturbed is not None:
+        errors = step_output_errors(perturbed)
+        checks += [[f"perturbed start (Fig. 11c: {', '.join(ATRIAS_PERTURBATION)}): largest abs(y2) [rad] in "
+                    f"step 1, in any step, in step {len(errors)}",
+                    f"{errors[0]:.2e}, {max(errors):.2e}, {errors[-1]:.2e}", "-"]]
+    checks += [["largest distance of the CoM (kinematic, as in (59)) from the SLIP's over the step [m]",
+                float(np.max(np.hypot(com["com_x_robot"] - com["com_x_slip"], com["com_z_robot"] - com["com_z_slip"]))),
+                "-"]]
     return ("## ATRIAS: SLIP-inspired optimization (Appendix B)\n\n"
             "Zhao's problem (63) with periodicity over four steps as an equality (Zhao checks it afterwards), "
-            f"eps = {ATRIAS_EPSILON:g}, solved from the shipped solution `robots/atrias/gait_slip.yaml` in both "
-            "variants (from the kinematic start, `--from-scratch`, the solver does not converge: README).\n\n"
+            f"springs damped as in the OSU simulator (robots/atrias/README.md), solved from the shipped solution "
+            f"`robots/atrias/gait_slip.yaml` in both variants. The orbit lies on PZ, so it is the same for every "
+            f"eps; its Poincare eigenvalues are not: eps = {ATRIAS_EPSILON:g} is the shipped gait's, and the row "
+            f"below gives them at Zhao's eps = {ZHAO_ATRIAS_EPSILON:g} too.\n\n"
             + table(["quantity", "ours", "paper"], checks)
             + (f"\n\nStopped: {exp.error}" if exp.error else ""))
