@@ -89,6 +89,7 @@ def _declared_robot(tmp_path: Path, outputs: dict) -> Robot:
     raw = yaml.safe_load((ROBOTS_DIR / "amber2" / "robot.yaml").read_text())
     raw["outputs"] = outputs
     raw["urdf"] = {"file": str(ROBOTS_DIR / "amber2" / "amber2.urdf")}
+    raw.pop("start")                  # its gait lies beside the shipped YAML only
     path = tmp_path / "robot.yaml"
     path.write_text(yaml.safe_dump(raw))
     desc = load_robot_description(path)
@@ -136,6 +137,7 @@ def test_the_toe_strike_holds_the_trailing_toe_and_releases_it_at_rest():
 def test_a_reset_that_holds_a_contact_not_in_its_domain_is_refused(tmp_path: Path):
     raw = yaml.safe_load((ROBOTS_DIR / "amber2" / "robot.yaml").read_text())
     raw["urdf"] = {"file": str(ROBOTS_DIR / "amber2" / "amber2.urdf")}
+    raw.pop("start")
     raw["hybrid"]["multi_domain"][1]["reset"] = {"impact": [], "holds": ["swing_toe"]}
     path = tmp_path / "robot.yaml"
     path.write_text(yaml.safe_dump(raw))
@@ -277,7 +279,7 @@ def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Pa
     out = tmp_path / "amber2.optimize.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "--robot", "amber2",
                                       "--max-iterations", "1", "--restore-evaluations", "2", "--workers", "1",
-                                      "-o", str(out)])
+                                      "--from-scratch", "-o", str(out)])
     assert result.exit_code != 0
     assert "domain 'pre_impact'" in result.output and "RC" in result.output
     assert not out.exists()
