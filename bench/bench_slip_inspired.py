@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -32,7 +33,7 @@ def main() -> None:
     parser.add_argument("--cost-evaluations", type=int, default=0, help="evaluation limit of the cost phase")
     parser.add_argument("--workers", type=int, default=2, help="processes for the difference Jacobians")
     parser.add_argument("--start", default=None, help="continue from a saved beta (.npy)")
-    parser.add_argument("--save", default="/tmp/atrias/beta_bench.npy", help="where beta* is saved")
+    parser.add_argument("--save", default="out/bench/beta_slip_inspired.npy", help="where beta* is saved")
     args = parser.parse_args()
     system = HybridSystem(load_robot("atrias"), "multi_domain")
     slip = run_slip(SlipConfig(rate=100.0))
@@ -57,6 +58,7 @@ def main() -> None:
     beta_star = np.concatenate([problem.template.with_vector(result.gait.vector()).vector(),
                                 [result.extras[f"theta_z[{k}]"] for k in so.ZD_POSITIONS],
                                 [result.extras[f"theta_z_dot[{k}]"] for k in so.ZD_RATES]])
+    Path(args.save).parent.mkdir(parents=True, exist_ok=True)
     np.save(args.save, beta_star)
     print(f"start: {'the kinematic SLIP-like start' if args.start is None else args.start}")
     print(f"parameters: {beta.size}  equalities: {len(ev.eq_names)}  inequalities: {len(ev.ineq_names)}")
