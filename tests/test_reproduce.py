@@ -39,6 +39,7 @@ def test_fast_zhao2016_reproduction_simulates_and_checks_amber2(tmp_path):
     assert (tmp_path / "amber2" / "amber2_gait.yaml").is_file()
     # ATRIAS from its shipped gait: solved, three steps, eigenvalues, Fig. 11c (perturbed) and 11d (CoM)
     assert summary["atrias_success"] and summary["atrias_steps"] == 3 and 0.0 < summary["atrias_max_eigenvalue"] < 1.0
+    assert summary["atrias_contraction"] < 1.0        # the check perturbs in the Jacobian's own chart
     assert summary["atrias_max_eigenvalue_eps100"] > 0.0 and "eps = 100, Zhao's gain" in text
     errors = summary["atrias_perturbed_step_errors"]                   # Fig. 11c: the outputs converge
     assert len(errors) == 30 and errors[-1] < 0.05 * max(errors)

@@ -225,12 +225,3 @@ def test_a_perturbed_start_keeps_the_loop_closures():
     assert np.max(np.abs(Jv @ x[loop.robot.nq:])) < 1e-10
     assert np.max(np.abs(x - x_star)) > 5e-4                      # and still perturbed
 
-
-def test_the_shipped_gait_is_stable_and_the_check_agrees(tmp_path):
-    """hzd stability on ATRIAS's shipped gait: all |lambda| < 1 at its eps, and the simulation perturbed
-    along the dominant eigenvector (in the Jacobian's own chart) contracts too."""
-    result = CliRunner().invoke(hzd, ["stability", str(SHIPPED), "-o", str(tmp_path / "st.h5"), "--json"])
-    assert result.exit_code == 0, result.output
-    s = json.loads(result.output)
-    assert s["stable"] and s["max_magnitude"] < 1.0
-    assert s["contraction_of_perturbed_simulation"] < 1.0

@@ -122,6 +122,7 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
                "slip_max_eigenvalue": float(max(abs(slip.gait.eigenvalues))),
                "atrias_success": bool(atrias.optimize and atrias.optimize.result.success),
                "atrias_max_eigenvalue": atrias.max_eigenvalue, "atrias_error": atrias.error,
+               "atrias_contraction": atrias.stability.contraction if atrias.stability else None,
                "atrias_max_eigenvalue_eps100": float(np.max(at_zhao.result.magnitudes)) if at_zhao else float("nan"),
                "atrias_perturbed_step_errors": step_output_errors(perturbed) if perturbed else [],
                "atrias_steps": atrias.simulate.metrics()["steps"] if atrias.simulate else 0}
