@@ -172,7 +172,7 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
             message = ("evaluation limit reached" if evaluations >= max_evaluations else
                        "no step decreases the violation (a local minimum of it: locally infeasible)")
             break
-        if root_w and m_before - m <= ftol * m_before:
+        if root_w and fresh and m_before - m <= ftol * m_before:   # an updated Jacobian's small step says less
             message = f"the penalized cost changes by less than {ftol:g} relative"
             break
     return OptimizeResult(x=x, success=worst(rows, g) <= tolerance, message=message, nfev=evaluations, njev=njev,
