@@ -83,7 +83,7 @@ def banana_jacobians(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 @pytest.mark.parametrize("refresh", [1, 3, 10])
 def test_broyden_updates_between_jacobians_reach_the_same_root(refresh):
     """With ``refresh`` > 1 the Jacobian is reused with rank-one updates: the root is the same and
-    fewer Jacobians are taken than accepted steps."""
+    fewer Jacobians are taken than by plain Levenberg-Marquardt."""
     count = [0]
 
     def jacobians(x):

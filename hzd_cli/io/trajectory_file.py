@@ -13,8 +13,9 @@ next step swap the coordinates listed in ``relabel`` (the relabelling of Ames (8
 
 A multi-domain gait adds each sample's domain: HDF5 ``domain`` (N,) and ``domain_names``, a
 last CSV column ``domain [index: <name 0>, <name 1>, ...]`` (the header names the cycle's
-domains in order, so a CSV file is as complete as the other formats), YAML ``samples.domain`` and ``domains`` (names). At a domain
-switch the states before and after the reset are both samples, at the same t.
+domains in order, so a CSV file is as complete as the other formats), YAML ``samples.domain``
+and ``domains`` (names). At a domain switch the states before and after the reset are both
+samples, at the same t.
 """
 
 from __future__ import annotations
@@ -98,15 +99,15 @@ def _read_csv(p: Path) -> JointTrajectory:
     with open(p, newline="") as handle:
         rows = list(csv.reader(handle))
     header = [h.split(" [")[0] for h in rows[0]]
-    units = [h.split(" [", 1)[1].rstrip("]") if " [" in h else "" for h in rows[0]]
     data = np.array(rows[1:], dtype=float)
     coords = [h for h in header[2:] if not h.endswith(("_vel", "_torque")) and h != "domain"]
     acts = [h[:-len("_torque")] for h in header if h.endswith("_torque")]
     n = len(coords)
     domain, names = None, []
     if "domain" in header:
-        domain = data[:, header.index("domain")].astype(int)
-        unit = units[header.index("domain")]
+        column = header.index("domain")
+        domain = data[:, column].astype(int)
+        unit = rows[0][column].partition(" [")[2].rstrip("]")
         names = [s.strip() for s in unit.split(":", 1)[1].split(",")] if unit.startswith("index:") else []
     return JointTrajectory(data[:, 0], data[:, 1], data[:, 2:2 + n], data[:, 2 + n:2 + 2 * n],
                            data[:, 2 + 2 * n:2 + 2 * n + len(acts)], coords, acts, float(data[-1, 0]),

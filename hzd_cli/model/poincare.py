@@ -170,7 +170,7 @@ class StabilityResult:
     residual: float
     distance: float
     step: float
-    chart: Chart | None = None
+    chart: Chart
 
     @property
     def magnitudes(self) -> np.ndarray:

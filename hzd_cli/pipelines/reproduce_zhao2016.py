@@ -73,9 +73,9 @@ def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
     return gait_experiment("amber2.subject_mean", out_dir, config, 3 if fast else 10)
 
 
-def atrias_experiment(out_dir: Path, fast: bool) -> tuple[Experiment, object | None]:
-    """ATRIAS's SLIP-inspired gait from its shipped solution, and a simulation from a perturbed
-    start (Fig. 11c); a failing stage is recorded."""
+def atrias_experiment(out_dir: Path, fast: bool) -> tuple[Experiment, object | None, object | None]:
+    """ATRIAS's SLIP-inspired gait from its shipped solution, a simulation from a perturbed start
+    (Fig. 11c) and the stability at Zhao's eps; a failing stage is recorded."""
     config = OptimizeConfig(robot="atrias", epsilon=ATRIAS_EPSILON, max_iterations=0)
     exp = gait_experiment("atrias.slip", out_dir, config, 3 if fast else 10)
     perturbed = at_zhao = None
@@ -108,13 +108,15 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
     figures = write_figures(amber, out_dir / "figures" / "amber2") if amber.optimize else []
     slip = run_slip(SlipConfig(output=out_dir / "atrias" / "slip.h5"))
     atrias, perturbed, at_zhao = atrias_experiment(out_dir / "atrias", fast)
+    errors = step_output_errors(perturbed) if perturbed is not None else []
+    max_at_zhao = float(np.max(at_zhao.result.magnitudes)) if at_zhao is not None else float("nan")
     atrias_figures = write_figures(atrias, out_dir / "figures" / "atrias") if atrias.optimize else []
     if perturbed is not None:
         atrias_figures += run_figures(FiguresConfig(artifact=perturbed.artifact,
                                                     output=out_dir / "figures" / "atrias" / "perturbed")).files
     sections = ["# Zhao et al. 2016 reproduced with hzd", _preamble(fast), amber2_section(amber),
                 "## AMBER2 figures (Fig. 10, 11a-b)\n\n" + figure_list(figures, out_dir), slip_section(slip),
-                atrias_section(atrias, perturbed, at_zhao),
+                atrias_section(atrias, errors, max_at_zhao),
                 "## ATRIAS figures (Fig. 11c-d)\n\n" + figure_list(atrias_figures, out_dir)]
     summary = {"amber2_success": bool(amber.optimize and amber.optimize.result.success),
                "amber2_max_eigenvalue": amber.max_eigenvalue, "amber2_error": amber.error,
@@ -123,8 +125,7 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
                "atrias_success": bool(atrias.optimize and atrias.optimize.result.success),
                "atrias_max_eigenvalue": atrias.max_eigenvalue, "atrias_error": atrias.error,
                "atrias_contraction": atrias.stability.contraction if atrias.stability else None,
-               "atrias_max_eigenvalue_eps100": float(np.max(at_zhao.result.magnitudes)) if at_zhao else float("nan"),
-               "atrias_perturbed_step_errors": step_output_errors(perturbed) if perturbed else [],
+               "atrias_max_eigenvalue_eps100": max_at_zhao, "atrias_perturbed_step_errors": errors,
                "atrias_steps": atrias.simulate.metrics()["steps"] if atrias.simulate else 0}
     return "\n\n".join(sections) + "\n", summary
 
@@ -168,16 +169,17 @@ def slip_section(slip) -> str:
             + slip.report().replace("\n", "\n\n"))
 
 
-def atrias_section(exp: Experiment, perturbed, at_zhao) -> str:
+def atrias_section(exp: Experiment, errors: list[float], max_at_zhao: float) -> str:
+    """The ATRIAS table; ``errors`` are the perturbed walk's largest |y2| per step (empty if it
+    failed), ``max_at_zhao`` the largest |lambda| at Zhao's eps."""
     if exp.optimize is None:
         return f"## ATRIAS: SLIP-inspired optimization (Appendix B)\n\nFailed: {exp.error}"
     com = exp.optimize.result.curves
     checks = gait_checks(exp, "cost (59) [m^2]", "from the shipped solution",
                          f"max Poincare eigenvalue magnitude (eps = {ATRIAS_EPSILON:g})", "-")
     checks += [[f"max Poincare eigenvalue magnitude (eps = {ZHAO_ATRIAS_EPSILON:g}, Zhao's gain)",
-                float(np.max(at_zhao.result.magnitudes)) if at_zhao else float("nan"), ZHAO_ATRIAS_MAX_EIGENVALUE]]
-    if perturbed is not None:
-        errors = step_output_errors(perturbed)
+                max_at_zhao, ZHAO_ATRIAS_MAX_EIGENVALUE]]
+    if errors:
         checks += [[f"perturbed start (Fig. 11c: {', '.join(ATRIAS_PERTURBATION)}): largest abs(y2) [rad] in "
                     f"step 1, in any step, in step {len(errors)}",
                     f"{errors[0]:.2e}, {max(errors):.2e}, {errors[-1]:.2e}", "-"]]
