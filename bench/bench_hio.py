@@ -5,9 +5,11 @@ prints the numbers of parameters and constraints, the time of one evaluation of 
 constraint in Zhao's construction (points of PZ, the zero dynamics of v- in closed form) and
 in the closed loop's (output transients in closed form, v- integrated), of one forward-
 difference Jacobian with 1 and 2 worker processes (and their ratio), and, with ``--solve``,
-of the solve from the shipped solution (a warm start: its constraints hold, so this is the
-floor) and from the human fit (the ECWF fit with the human hip offset and domain shares).
-Usage: ``.venv/bin/python bench/bench_hio.py [--solve] [--iterations N]``.
+of the solves: from the shipped solution (a warm start: its constraints hold, so this is the
+floor), from the human fit (the ECWF fit with the human hip offset and domain shares), and of
+another subject (``--subject``, default data/subject11.csv) from the shipped solution, what
+``hzd optimize --robot amber2 --subject S`` does by default.
+Usage: ``.venv/bin/python bench/bench_hio.py [--solve] [--iterations N] [--subject CSV]``.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ import numpy as np
 
 from hzd_cli.io.gait_file import load_gait
 from hzd_cli.io.subject_csv import read_subject_csv
-from hzd_cli.model.human_inspired_optimization import FD_STEP, HIOProblem, HIOSettings
+from hzd_cli.model.human_inspired_optimization import COST_EVALUATIONS, FD_STEP, HIOProblem, HIOSettings
 from hzd_cli.model.human_outputs import HumanOutputs
 from hzd_cli.model.hybrid_system import HybridSystem
 from hzd_cli.model.multi_domain_gait import DifferenceJacobians
@@ -41,19 +43,27 @@ def median_evaluation(problem: HIOProblem, x: np.ndarray) -> float:
     return float(np.median(times))
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--solve", action="store_true", help="also time the solves")
-    parser.add_argument("--iterations", type=int, default=100, help="evaluations of the cost phase")
-    args = parser.parse_args()
-    subject = read_subject_csv(Path("data/subject_mean.csv"))
-    system = HybridSystem(load_robot("amber2"), "multi_domain")
+def subject_problem(system: HybridSystem, path: Path):
+    """(HIO problem of the subject at eps = 10, its ECWF fit, hip offset, domain shares)."""
+    subject = read_subject_csv(path)
     gait, p0, shares = human_start(system, subject, NAMES)
     data = HumanOutputs.of_subject(subject, NAMES)
     problem = HIOProblem(system, data, gait, HIOSettings(epsilon=10.0, max_step_time=2.0 * data.duration))
+    return problem, gait, p0, shares
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--solve", action="store_true", help="also time the solves")
+    parser.add_argument("--iterations", type=int, default=COST_EVALUATIONS, help="evaluations of the cost phase")
+    parser.add_argument("--subject", type=Path, default=Path("data/subject11.csv"),
+                        help="another subject, solved from the shipped solution")
+    args = parser.parse_args()
+    system = HybridSystem(load_robot("amber2"), "multi_domain")
     spec = load_gait(SHIPPED)
+    problem, gait, p0, shares = subject_problem(system, Path("data/subject_mean.csv"))
     x_warm = problem.start_from_gait(spec.gait, spec.initial_state)
-    x_human = problem.start_vector(gait, p0, shares[0], data.duration, shares[1])
+    x_human = problem.start_vector(gait, p0, shares[0], problem.data.duration, shares[1])
     eq, ineq = problem.equalities(x_warm), problem.inequalities(x_warm)
     print(f"parameters: {x_warm.size}  equalities: {eq.size}  inequalities: {ineq.size}")
     for exact in (False, True):
@@ -69,12 +79,16 @@ def main() -> None:
         print(f"one Jacobian of the closed loop ({x_warm.size} evaluations), {workers} worker(s): {jac[workers]:.2f} s")
     print(f"speed-up 1 -> 2 workers: {jac[1] / jac[2]:.2f}x")
     if args.solve:
-        for label, x0, zhao_first in (("shipped solution (warm start)", x_warm, False), ("human fit", x_human, True)):
-            result = problem.solve(x0, max_iterations=args.iterations, workers=2, zhao_first=zhao_first)
+        other = subject_problem(system, args.subject)[0]
+        for label, p, x0, zhao_first in (("the shipped solution (warm start)", problem, x_warm, False),
+                                         ("the human fit", problem, x_human, True),
+                                         (f"the shipped solution for {args.subject.name}", other,
+                                          other.start_from_gait(spec.gait, spec.initial_state), False)):
+            result = p.solve(x0, max_iterations=args.iterations, workers=2, zhao_first=zhao_first)
             worst = max(result.violated(1e-6).values(), default=0.0)
-            print(f"solve from the {label}: {result.seconds:.1f} s, {result.iterations} Jacobians, "
+            print(f"solve from {label}: {result.seconds:.1f} s, {result.iterations} Jacobians, "
                   f"{result.evaluations} evaluations, success {result.success}, largest violation {worst:.3g}, "
-                  f"cost {result.cost:.3f}")
+                  f"cost {p.cost(x0):.3f} -> {result.cost:.3f}")
 
 
 if __name__ == "__main__":

@@ -2,9 +2,10 @@
 
 Runs :func:`optimize_slip_inspired` from the kinematic SLIP-like start (Levenberg-Marquardt on
 SC1-SC9, then with periodicity over ``STEPS`` steps, then ``--cost-evaluations`` of the cost
-(59) as a penalty) and prints the wall time, the numbers of parameters and constraints, the
-evaluations, the time per evaluation (with and without the periodicity steps), the constraint
-violation by group and the largest residuals; saves beta* as .npy.
+(59) on the constraints by the composite-step SQP) and prints the wall time, the numbers of
+parameters and constraints, the evaluations, the time per evaluation (with and without the
+periodicity steps), the constraint violation by group and the largest residuals; saves beta*
+as .npy.
 
     .venv/bin/python bench/bench_slip_inspired.py [--evaluations N] [--cost-evaluations N] [--workers W]
                                                   [--start BETA.npy] [--save OUT.npy]

@@ -59,17 +59,6 @@ def test_a_locally_infeasible_system_says_so():
     assert abs(sol.x[0]) < 1e-2 and sol.violation == pytest.approx(1.0, abs=1e-3)
 
 
-def test_penalty_then_projection_finds_the_constrained_minimum():
-    """min (x - 2)^2 + (y - 2)^2 on the arc: the minimizer of the penalty, projected back onto the
-    constraints, is the arc's point nearest (2, 2), (0.7071, 0.7071)."""
-    objective = (lambda x: x - 2.0, lambda x: np.eye(2))
-    first = solve_feasibility(circle, circle_jacobians, np.array([0.8, 0.6]), objective=objective, weight=1e-4,
-                              max_evaluations=200)
-    polished = solve_feasibility(circle, circle_jacobians, first.x, tolerance=1e-12)
-    assert polished.success
-    assert np.allclose(polished.x, [np.sqrt(0.5), np.sqrt(0.5)], atol=1e-3)
-
-
 def banana(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """A curved system: 10 (y - x^2) = 0, 1 - x = 0 (Rosenbrock's residuals), root (1, 1), and z^3 + z = 2 (root 1)."""
     return np.array([10.0 * (x[1] - x[0] ** 2), 1.0 - x[0], x[2] ** 3 + x[2] - 2.0]), np.array([x[1] + 5.0])

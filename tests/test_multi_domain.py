@@ -294,6 +294,23 @@ def test_the_shipped_gait_meets_every_constraint():
     assert min(inequalities.values()) > -1e-6, inequalities       # the solver tolerance
 
 
+def test_the_cost_phase_fits_another_subject_on_the_constraints():
+    """From the shipped gait (the mean subject's) a few steps of the cost phase on subject 1's data
+    (the composite-step SQP, 20 evaluations, then the constraints again): cost (57) falls (by 1.9 %
+    measured, 20.27 -> 19.88: the first steps learn the constraints' curvature) and every
+    constraint holds to the solver tolerance."""
+    subject = read_subject_csv(SUBJECT)
+    names = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
+    gait, _, _ = human_start(amber2(), subject, names)
+    problem = HIOProblem(amber2(), HumanOutputs.of_subject(subject, names), gait, HIOSettings(epsilon=10.0))
+    spec = load_gait(SHIPPED_GAIT)
+    x0 = problem.start_from_gait(spec.gait, spec.initial_state)
+    result = problem.solve(x0, max_iterations=20, workers=2, zhao_first=False)
+    assert result.success, result.message
+    assert result.cost < 0.99 * problem.cost(x0), (result.cost, problem.cost(x0))
+    assert "constraints again: constraints hold" in result.message, result.message
+
+
 def test_warm_started_optimize_writes_an_artifact_simulate_reads(tmp_path: Path):
     out = tmp_path / "amber2.optimize.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--subject", str(MEAN), "--robot", "amber2", "--epsilon", "10",

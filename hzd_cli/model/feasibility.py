@@ -83,22 +83,16 @@ def model_violation(e: np.ndarray, Je: np.ndarray, g: np.ndarray, Jg: np.ndarray
 def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
                       jacobians: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]], x0: np.ndarray, *,
                       lower: np.ndarray | None = None, upper: np.ndarray | None = None, tolerance: float = 1e-8,
-                      max_evaluations: int = 200, label: str = "feasibility",
-                      objective: tuple[Callable[[np.ndarray], np.ndarray], Callable[[np.ndarray], np.ndarray]] | None
-                      = None, weight: float = 0.0, ftol: float = 1e-9, refresh: int = 1) -> OptimizeResult:
-    """Levenberg-Marquardt on (e(x) = 0, g(x) >= 0) from x0, inside the box [lower, upper].
-
-    With ``objective`` = (r, dr/dx) and ``weight`` w > 0 the merit becomes the quadratic
-    penalty w |r(x)|^2 + m(x) (a least-squares cost, e.g. Cost_HD of (57), kept small while
-    the constraints are restored; its minimizer violates them by O(w)); the iteration then
-    stops when an accepted step lowers the merit by less than ``ftol`` relative.
+                      max_evaluations: int = 200, label: str = "feasibility", refresh: int = 1) -> OptimizeResult:
+    """Levenberg-Marquardt on (e(x) = 0, g(x) >= 0) from x0, inside the box [lower, upper]
+    (a cost under these constraints: :mod:`hzd_cli.model.constrained_least_squares`).
 
     Args:
         constraints: x -> (e (m_e,), g (m_g,)).
         jacobians: x -> (J_e (m_e, n), J_g (m_g, n)).
         x0: Start (n,).
         lower, upper: Box (n,) (the box rows join g).
-        tolerance: Stop when max(|e|, -g) <= tolerance (without objective).
+        tolerance: Stop when max(|e|, -g) <= tolerance.
         max_evaluations: Limit on constraint evaluations (a Jacobian counts one).
         refresh: Accepted steps per Jacobian from ``jacobians`` (1: plain Levenberg-Marquardt;
             more: Broyden updates in between, module docstring).
@@ -110,27 +104,22 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
     lo = np.full(n, -np.inf) if lower is None else np.asarray(lower, float)
     hi = np.full(n, np.inf) if upper is None else np.asarray(upper, float)
     finite_lo, finite_hi = np.isfinite(lo), np.isfinite(hi)
-    root_w = np.sqrt(weight) if objective is not None else 0.0
 
-    def evaluate(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
-        """(objective rows and equalities, inequalities with the box rows, number of equalities)."""
+    def evaluate(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(equalities, inequalities with the box rows)."""
         e, g = constraints(x)
-        rows = np.concatenate([root_w * objective[0](x), e]) if root_w else e
-        return rows, np.concatenate([g, (x - lo)[finite_lo], (hi - x)[finite_hi]]), e.size
-
-    def worst(rows: np.ndarray, g: np.ndarray) -> float:
-        return largest_violation(rows[rows.size - n_eq:], g)
+        return e, np.concatenate([g, (x - lo)[finite_lo], (hi - x)[finite_hi]])
 
     t0 = time.perf_counter()
     x = np.asarray(x0, float).copy()
-    rows, g, n_eq = evaluate(x)
-    m, evaluations, njev, lam, scale = squared_violation(rows, g), 1, 0, 1e-3, np.zeros(n)
+    e, g = evaluate(x)
+    m, evaluations, njev, lam, scale = squared_violation(e, g), 1, 0, 1e-3, np.zeros(n)
     eye = np.eye(n)
     message = "evaluation limit reached"
     Je = Jg = None
     age = refresh                       # accepted steps since the last difference Jacobian
     while evaluations < max_evaluations:
-        if not root_w and worst(rows, g) <= tolerance:
+        if largest_violation(e, g) <= tolerance:
             message = f"constraints hold to {tolerance:g}"
             break
         fresh = age >= refresh
@@ -139,26 +128,25 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
             njev += 1
             evaluations += 1
             age = 0
-        J_rows = np.vstack([root_w * objective[1](x), Je]) if root_w else Je
         Jg_box = np.vstack([Jg, eye[finite_lo], -eye[finite_hi]])
-        scale = np.maximum(scale, np.sqrt(np.sum(J_rows ** 2, axis=0) + np.sum(Jg ** 2, axis=0)))
+        scale = np.maximum(scale, np.sqrt(np.sum(Je ** 2, axis=0) + np.sum(Jg ** 2, axis=0)))
         D2 = np.maximum(scale, 1e-8) ** 2
-        progress(f"{label}: violation {worst(rows, g):.2e}, merit {m:.3e}, damping {lam:.1e}, "
+        progress(f"{label}: violation {largest_violation(e, g):.2e}, merit {m:.3e}, damping {lam:.1e}, "
                  f"{'' if fresh else 'updated '}Jacobian {njev}, {time.perf_counter() - t0:.0f} s")
-        accepted, m_before = False, m
+        accepted = False
         while evaluations < max_evaluations and lam < 1e12:
-            d = linearized_step(rows, J_rows, g, Jg_box, lam * D2)
-            predicted = m - model_violation(rows, J_rows, g, Jg_box, d)
+            d = linearized_step(e, Je, g, Jg_box, lam * D2)
+            predicted = m - model_violation(e, Je, g, Jg_box, d)
             x_try = x + d
-            rows_try, g_try, _ = evaluate(x_try)
+            e_try, g_try = evaluate(x_try)
             evaluations += 1
-            m_try = squared_violation(rows_try, g_try)
+            m_try = squared_violation(e_try, g_try)
             ratio = (m - m_try) / predicted if predicted > 0.0 else -1.0
             if ratio > 1e-4:
                 if refresh > 1:
-                    Je = broyden_update(Je, d, rows_try[rows.size - n_eq:] - rows[rows.size - n_eq:])
+                    Je = broyden_update(Je, d, e_try - e)
                     Jg = broyden_update(Jg, d, g_try[:Jg.shape[0]] - g[:Jg.shape[0]])
-                x, rows, g, m = x_try, rows_try, g_try, m_try
+                x, e, g, m = x_try, e_try, g_try, m_try
                 lam = lam / 10.0 if ratio > 0.75 else lam
                 accepted, age = True, age + 1
                 break
@@ -172,8 +160,6 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
             message = ("evaluation limit reached" if evaluations >= max_evaluations else
                        "no step decreases the violation (a local minimum of it: locally infeasible)")
             break
-        if root_w and fresh and m_before - m <= ftol * m_before:   # an updated Jacobian's small step says less
-            message = f"the penalized cost changes by less than {ftol:g} relative"
-            break
-    return OptimizeResult(x=x, success=worst(rows, g) <= tolerance, message=message, nfev=evaluations, njev=njev,
-                          violation=worst(rows, g), seconds=time.perf_counter() - t0)
+    worst = largest_violation(e, g)
+    return OptimizeResult(x=x, success=worst <= tolerance, message=message, nfev=evaluations, njev=njev,
+                          violation=worst, seconds=time.perf_counter() - t0)

@@ -46,7 +46,8 @@ The cost is Cost_HD of (57) with the per-output weights of Ames (11).
 Solver (:meth:`HIOProblem.solve`): Levenberg-Marquardt phases on the constraints
 (:mod:`hzd_cli.model.feasibility`), first of Zhao's construction in the linear parameters
 from the human fit (robust where the closed loop would fall), then of the closed loop, then
-the cost (57) with the constraints as a quadratic penalty, then the constraints again;
+the cost (57) on the constraints by a composite-step SQP
+(:mod:`hzd_cli.model.constrained_least_squares`), then the constraints again;
 forward-difference Jacobians over worker processes.
 """
 
@@ -86,17 +87,21 @@ FRACTIONS = {0: np.linspace(0.0, 1.0, 7), 1: np.linspace(0.0, 1.0, 25), 2: np.li
 #: in v^i has a minimum of curvature ~3.4e4 N/s^2, so that it dipped to -1.7 N between 7 samples and
 #: to -0.7 N between 13 with this margin; between 25 the dip below the samples is ~0.7 N.
 FORCE_MARGIN = 0.05
-#: Constraint value where a point cannot be built (so that SLSQP backs off).
+#: Constraint value where a point cannot be built (so that the solvers back off).
 INFEASIBLE_VALUE = 1.0
 #: Forward-difference step of the constraint Jacobians (relative to max(1, |beta_k|)).
 FD_STEP = 1e-6
-#: Weight of the cost (57) against the squared constraint violation in the penalty phase.
-COST_WEIGHT = 1e-4
 #: Accepted steps per difference Jacobian (Broyden updates in between, :mod:`hzd_cli.model.feasibility`).
 #: Measured (hzd optimize --robot amber2 --subject data/subject11.csv --epsilon 10 --start
-#: robots/amber2/gait_subject_mean.yaml): 5 converged in 489 s of solving (110 Jacobians) to a stable
-#: gait (max |lambda| 0.102); 1 took 634 s (169 Jacobians) to a similar one (0.099).
+#: robots/amber2/gait_subject_mean.yaml), with the quadratic-penalty cost phase of before: 5 converged in
+#: 489 s of solving (110 Jacobians) to a stable gait (max |lambda| 0.102); 1 took 634 s (169 Jacobians).
 REFRESH = 5
+#: Default evaluation limit of the cost phase (a Jacobian counts one; about 4.6 per Jacobian).
+#: Measured (hzd optimize --robot amber2 --subject data/subject11.csv --epsilon 10, from the shipped
+#: gait): 3 min 58 s wall, 53 Jacobians in the cost phase, cost (57) 28.75 -> 9.39, a stable gait (max
+#: |lambda| 0.116); after 18 of them (about 100 evaluations) the cost was 14.3. The quadratic penalty
+#: phase of before reached 11.36 in 8 min 13 s.
+COST_EVALUATIONS = 300
 #: Half-widths of the box around the start (relative to |beta_k|, and absolute).
 BOX_RELATIVE, BOX_ABSOLUTE = 0.5, 0.1
 
@@ -489,8 +494,9 @@ class HIOProblem:
         return np.concatenate(list(ev.inequalities.values()))
 
     def bounds(self, x0: np.ndarray) -> list[tuple[float, float]]:
-        """A box around the start, BOX_RELATIVE |beta_k| + BOX_ABSOLUTE wide on each side: SLSQP's
-        full steps on difference Jacobians otherwise leave the region where the robot walks at all."""
+        """A box around the start, BOX_RELATIVE |beta_k| + BOX_ABSOLUTE wide on each side: it keeps the
+        solvers where the robot walks at all (SLSQP's full steps on difference Jacobians, an earlier
+        solver, left that region)."""
         d = BOX_RELATIVE * np.abs(x0) + BOX_ABSOLUTE
         return list(zip(x0 - d, x0 + d))
 
@@ -503,9 +509,8 @@ class HIOProblem:
                 {k: float(np.min(v)) for k, v in ev.inequalities.items() if v.size})
 
     # -- solve ------------------------------------------------------------------
-    def solve(self, x0: np.ndarray, *, max_iterations: int = 60, tolerance: float = 1e-6, workers: int = 1,
-              restore_evaluations: int = 200, cost_weight: float = COST_WEIGHT,
-              zhao_first: bool = True) -> MultiDomainResult:
+    def solve(self, x0: np.ndarray, *, max_iterations: int = COST_EVALUATIONS, tolerance: float = 1e-6,
+              workers: int = 1, restore_evaluations: int = 200, zhao_first: bool = True) -> MultiDomainResult:
         """Levenberg-Marquardt phases (:func:`restore_feasibility`), difference Jacobians on ``workers``
         processes:
 
@@ -514,9 +519,10 @@ class HIOProblem:
            may fall before the heel strike (measured from the human fit: in the linear parameters
            alone, a1, a3, a5, a7, it stopped at a local minimum of the violation);
         2. the constraints of the closed loop (``exact = True``) in all of beta from there;
-        3. the cost (57) times ``cost_weight`` plus the constraint violation (a quadratic penalty),
-           ``max_iterations`` evaluations: moves the gait back toward the human data;
-        4. the constraints again (a projection back onto them).
+        3. the cost (57) on the constraints (the composite-step SQP of
+           :mod:`hzd_cli.model.constrained_least_squares`), ``max_iterations`` evaluations: moves the
+           gait toward the human data while the constraints hold to first order;
+        4. the constraints again (Levenberg-Marquardt: removes what phase 3 left, a few Jacobians).
 
         The result is phase 4's point if feasible, else phase 2's if feasible, else the less
         violated. ``zhao_first=False`` skips phase 1 (a warm start from a gait of the closed loop).
@@ -544,8 +550,9 @@ class HIOProblem:
             candidates = [restored.x]
             if max_iterations > 0:
                 phases["cost"] = restore_feasibility(
-                    self, restored.x, label=f"{label}, cost and constraints", max_evaluations=max_iterations,
-                    weight=cost_weight, objective=(self.cost_residuals, self.cost_residual_jacobian), **common)
+                    self, restored.x, label=f"{label}, cost (57) on the constraints", max_evaluations=max_iterations,
+                    tolerance=tolerance * 1e-2, objective=(self.cost_residuals, self.cost_residual_jacobian),
+                    **common)
                 phases["constraints again"] = restore_feasibility(
                     self, phases["cost"].x, label=f"{label}, constraints again", max_evaluations=restore_evaluations,
                     tolerance=tolerance * 1e-2, **common)

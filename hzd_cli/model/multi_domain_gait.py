@@ -11,14 +11,12 @@ writes and ``simulate`` / ``stability`` / ``export-trajectory`` read like any ga
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
-from typing import Callable, Protocol
+from typing import Protocol
 
 import numpy as np
-from scipy.optimize import minimize
 
-from hzd_cli.io.progress import progress
+from hzd_cli.model.constrained_least_squares import solve_constrained_least_squares
 from hzd_cli.model.feasibility import largest_violation, solve_feasibility
 from hzd_cli.model.gait import Gait
 
@@ -130,15 +128,9 @@ class DifferenceJacobians:
         self._last = (key, J[:e0.size], J[e0.size:])
         return self._last[1], self._last[2]
 
-    def equality_jacobian(self, x: np.ndarray) -> np.ndarray:
-        return self.both(x)[0]
-
-    def inequality_jacobian(self, x: np.ndarray) -> np.ndarray:
-        return self.both(x)[1]
-
 
 class ConstrainedProblem(Protocol):
-    """What :func:`solve_slsqp` needs of a problem in beta."""
+    """What :func:`restore_feasibility` needs of a problem in beta."""
 
     def cost(self, x: np.ndarray) -> float: ...
 
@@ -154,41 +146,17 @@ def violation(problem: ConstrainedProblem, x: np.ndarray) -> float:
 
 def restore_feasibility(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, workers: int = 1,
                         step: float = 1e-6, bounds: list[tuple[float, float]] | None = None,
-                        max_evaluations: int = 200, tolerance: float = 1e-8, objective=None, weight: float = 0.0,
-                        refresh: int = 1):
-    """Levenberg-Marquardt on the constraints (:func:`hzd_cli.model.feasibility.solve_feasibility`)
-    with forward-difference Jacobians on ``workers`` processes, one per ``refresh`` accepted steps
-    (Broyden updates in between); with ``objective`` = (r(x), dr/dx(x)) and ``weight`` the
-    quadratic penalty weight |r|^2 joins the merit. Returns scipy's OptimizeResult."""
+                        max_evaluations: int = 200, tolerance: float = 1e-8, objective=None, refresh: int = 1):
+    """Levenberg-Marquardt on the constraints (:func:`hzd_cli.model.feasibility.solve_feasibility`),
+    or with ``objective`` = (r(x), dr/dx(x)) the least squares |r|^2 on them
+    (:func:`hzd_cli.model.constrained_least_squares.solve_constrained_least_squares`), with
+    forward-difference Jacobians on ``workers`` processes, one per ``refresh`` accepted steps
+    (Broyden updates in between). Returns scipy's OptimizeResult."""
     lower, upper = (np.array(b) for b in zip(*bounds)) if bounds else (None, None)
+    common = dict(lower=lower, upper=upper, tolerance=tolerance, max_evaluations=max_evaluations, label=label,
+                  refresh=refresh)
     with DifferenceJacobians(problem, step, workers) as jacobians:
-        return solve_feasibility(lambda x: (problem.equalities(x), problem.inequalities(x)), jacobians.both, x0,
-                                 lower=lower, upper=upper, tolerance=tolerance, max_evaluations=max_evaluations,
-                                 label=label, objective=objective, weight=weight, refresh=refresh)
-
-
-def solve_slsqp(problem: ConstrainedProblem, x0: np.ndarray, *, label: str, max_iterations: int = 100,
-                cost_gradient: Callable[[np.ndarray], np.ndarray] | None = None, ftol: float = 1e-10,
-                jacobians: DifferenceJacobians | None = None, bounds: list[tuple[float, float]] | None = None):
-    """SLSQP on a problem in beta, reporting progress. The constraint Jacobians come from
-    ``jacobians`` where given, else from scipy's forward differences.
-
-    Returns scipy's OptimizeResult and the wall-clock time [s].
-    """
-    t0 = time.perf_counter()
-    count = [0]
-
-    def report(xk: np.ndarray) -> None:
-        count[0] += 1
-        progress(f"{label}: iteration {count[0]}, cost {problem.cost(xk):.5g}, constraint violation "
-                 f"{violation(problem, xk):.2e}, {time.perf_counter() - t0:.0f} s")
-
-    eq = {"type": "eq", "fun": problem.equalities}
-    ineq = {"type": "ineq", "fun": problem.inequalities}
-    if jacobians is not None:
-        eq["jac"], ineq["jac"] = jacobians.equality_jacobian, jacobians.inequality_jacobian
-    with np.errstate(all="ignore"):
-        sol = minimize(problem.cost, x0, jac=cost_gradient, method="SLSQP", callback=report, constraints=[eq, ineq],
-                       bounds=bounds,
-                       options={"maxiter": max_iterations, "ftol": ftol})
-    return sol, time.perf_counter() - t0
+        both = (lambda x: (problem.equalities(x), problem.inequalities(x)))
+        if objective is not None:
+            return solve_constrained_least_squares(both, jacobians.both, objective, x0, **common)
+        return solve_feasibility(both, jacobians.both, x0, **common)

@@ -79,7 +79,7 @@ minimizes it times :data:`COST_SCALE`.
 Solver (:func:`optimize_slip_inspired`): Levenberg-Marquardt on the constraints
 (:func:`hzd_cli.model.multi_domain_gait.restore_feasibility`, the solver of AMBER2's HIO
 problem), first on SC1-SC9 alone from the start, then with the periodicity rows, then
-optionally the cost (59) as a penalty and the constraints again, with :data:`REFRESH` accepted
+optionally the cost (59) on the constraints (a composite-step SQP) and the constraints again, with :data:`REFRESH` accepted
 steps per difference Jacobian (Broyden updates in between). Forward differences need
 FD_STEP = 1e-7: the stiff, lightly damped springs (swing-leg mode ~120 rad/s, body bounce
 ~27 rad/s) make the end state of a step strongly curved in the knee constants and in
@@ -527,7 +527,7 @@ def optimize_slip_inspired(system: HybridSystem, reference: tuple[np.ndarray, np
                            touchdown: float, start: tuple[Gait, np.ndarray] | np.ndarray, *, epsilon: float = 100.0,
                            mu: float = 0.8, tolerances: Tolerances = TOLERANCES, steps: int = STEPS,
                            template: Gait | None = None, workers: int = 1, restore_evaluations: int = 150,
-                           cost_evaluations: int = 0, cost_weight: float = 1.0,
+                           cost_evaluations: int = 0,
                            label: str = "slip-inspired") -> MultiDomainResult:
     """Solve (63) from ``start`` by Levenberg-Marquardt phases (:func:`restore_feasibility`,
     forward-difference Jacobians with :data:`FD_STEP` on ``workers`` processes):
@@ -536,8 +536,8 @@ def optimize_slip_inspired(system: HybridSystem, reference: tuple[np.ndarray, np
        further steps may not even be simulable;
     2. with periodicity over one step, then over ``steps`` steps (a scratch run: from a solution
        of SC1-SC9 alone, the 4-step rows stalled at a violation of 0.17);
-    3. if ``cost_evaluations`` > 0: the cost (59) times ``cost_weight`` plus the violation (a
-       quadratic penalty), then the constraints again; kept where they hold.
+    3. if ``cost_evaluations`` > 0: the cost (59) on the constraints (the composite-step SQP of
+       :mod:`hzd_cli.model.constrained_least_squares`), then the constraints again; kept where they hold.
 
     Args:
         system: ATRIAS's ``multi_domain`` cycle.
@@ -567,7 +567,7 @@ def optimize_slip_inspired(system: HybridSystem, reference: tuple[np.ndarray, np
     if cost_evaluations > 0 and phases[name].success:
         phases["cost"] = restore_feasibility(full, beta, label=f"{label}, cost (59)", max_evaluations=cost_evaluations,
                                              objective=(full.cost_residuals, full.cost_residual_jacobian),
-                                             weight=cost_weight, **common)
+                                             **common)
         phases["constraints again"] = again = restore_feasibility(
             full, phases["cost"].x, label=f"{label}, constraints again", max_evaluations=restore_evaluations, **common)
         if again.success:

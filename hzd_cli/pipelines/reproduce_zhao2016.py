@@ -69,7 +69,7 @@ def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
     """AMBER2's HIO gait on the mean subject: from the shipped solution (fast) or the human fit."""
     config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", epsilon=AMBER2_EPSILON,
                             start=AMBER2_START if fast else None, from_scratch=not fast,
-                            max_iterations=0 if fast else OptimizeConfig.max_iterations)
+                            max_iterations=0 if fast else None)
     return gait_experiment("amber2.subject_mean", out_dir, config, 3 if fast else 10)
 
 

@@ -74,9 +74,10 @@ class OptimizeConfig:
     h_max: float = setting(0.01, "Multi-domain: peak of the swing-foot clearance quadratic, Zhao (RC9-10) [m].")
     min_step_length: float = setting(0.2, "Multi-domain: MIN_steplength of Zhao (RC11), stance toe to swing heel "
                                      "at the strike [m].")
-    max_iterations: int = setting(100, "Multi-domain: evaluation limit of the cost phase (the cost (57), or (59) "
-                                  "for a SLIP reference, with the constraints as a penalty; 0 skips it and returns "
-                                  "the restored gait).")
+    max_iterations: int | None = setting(None, "Multi-domain: evaluation limit of the cost phase (the cost (57), or "
+                                         "(59) for a SLIP reference, on the constraints; a Jacobian counts one; 0 "
+                                         "skips it and returns the restored gait) [default: 300 for a human "
+                                         "reference, 0 for a SLIP one, whose Jacobians take ~30 s].")
     restore_evaluations: int = setting(800, "Multi-domain: evaluation limit of each restoration of the constraints "
                                        "(before and after the cost phase).")
     workers: int = setting(2, "Multi-domain: processes for the difference Jacobians.")

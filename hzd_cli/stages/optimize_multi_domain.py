@@ -26,7 +26,7 @@ from hzd_cli.io.artifact import write_artifact
 from hzd_cli.io.gait_file import GaitSpec, load_gait
 from hzd_cli.io.subject_csv import Subject
 from hzd_cli.model.gait import Gait
-from hzd_cli.model.human_inspired_optimization import HIOProblem, HIOSettings
+from hzd_cli.model.human_inspired_optimization import COST_EVALUATIONS, HIOProblem, HIOSettings
 from hzd_cli.model.human_kinematics import HumanKinematics
 from hzd_cli.model.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.hybrid_system import HybridSystem
@@ -148,7 +148,8 @@ def run_multi_domain(config, choice: RobotChoice, system: HybridSystem, subject:
     else:
         x0 = problem.start_vector(start, p0, shares[0], data.duration, shares[1])
     result = problem.solve(x0,
-                           max_iterations=config.max_iterations, tolerance=MULTI_DOMAIN_TOL, workers=config.workers,
+                           max_iterations=COST_EVALUATIONS if config.max_iterations is None else config.max_iterations,
+                           tolerance=MULTI_DOMAIN_TOL, workers=config.workers,
                            restore_evaluations=config.restore_evaluations, zhao_first=warm is None)
     if not result.success:
         violated = result.violated(MULTI_DOMAIN_TOL)

@@ -45,7 +45,7 @@ def run_slip_inspired(config, choice: RobotChoice, system: HybridSystem) -> Mult
     result = optimize_slip_inspired(system, (tr.t, tr.x, tr.z), slip.gait.model.touchdown_angle, start,
                                     epsilon=config.epsilon, workers=config.workers,
                                     restore_evaluations=config.restore_evaluations,
-                                    cost_evaluations=config.max_iterations)
+                                    cost_evaluations=config.max_iterations or 0)
     if not result.success:
         violated = result.violated(MULTI_DOMAIN_TOL)
         listing = "; ".join(f"{k} (by {v:.3g})" for k, v in sorted(violated.items(), key=lambda kv: -kv[1])[:4])
