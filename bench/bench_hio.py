@@ -5,8 +5,8 @@ prints the numbers of parameters and constraints, the time of one evaluation of 
 constraint in Zhao's construction (points of PZ, the zero dynamics of v- in closed form) and
 in the closed loop's (output transients in closed form, v- integrated), of one forward-
 difference Jacobian with 1 and 2 worker processes (and their ratio), and, with ``--solve``,
-of the solves: from the shipped solution (a warm start: its constraints hold, so this is the
-floor), from the human fit (the ECWF fit with the human hip offset and domain shares), and of
+of the solves: from the shipped solution without the cost phase (a warm start: its constraints
+hold, so this is the floor), from the human fit (the ECWF fit with the human hip offset and domain shares), and of
 another subject (``--subject``, default data/subject11.csv) from the shipped solution, what
 ``hzd optimize --robot amber2 --subject S`` does by default.
 Usage: ``.venv/bin/python bench/bench_hio.py [--solve] [--iterations N] [--subject CSV]``.
@@ -27,6 +27,7 @@ from hzd_cli.model.human_outputs import HumanOutputs
 from hzd_cli.model.hybrid_system import HybridSystem
 from hzd_cli.model.multi_domain_gait import DifferenceJacobians
 from hzd_cli.model.robot_library import load_robot
+from hzd_cli.stages.optimize import OptimizeConfig
 from hzd_cli.stages.optimize_multi_domain import human_start
 
 NAMES = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
@@ -80,11 +81,13 @@ def main() -> None:
     print(f"speed-up 1 -> 2 workers: {jac[1] / jac[2]:.2f}x")
     if args.solve:
         other = subject_problem(system, args.subject)[0]
-        for label, p, x0, zhao_first in (("the shipped solution (warm start)", problem, x_warm, False),
-                                         ("the human fit", problem, x_human, True),
-                                         (f"the shipped solution for {args.subject.name}", other,
-                                          other.start_from_gait(spec.gait, spec.initial_state), False)):
-            result = p.solve(x0, max_iterations=args.iterations, workers=2, zhao_first=zhao_first)
+        for label, p, x0, zhao_first, budget in (
+                ("the shipped solution (warm start, no cost phase)", problem, x_warm, False, 0),
+                ("the human fit", problem, x_human, True, args.iterations),
+                (f"the shipped solution for {args.subject.name}", other,
+                 other.start_from_gait(spec.gait, spec.initial_state), False, args.iterations)):
+            result = p.solve(x0, max_iterations=budget, workers=2, zhao_first=zhao_first,
+                             restore_evaluations=OptimizeConfig.restore_evaluations)
             worst = max(result.violated(1e-6).values(), default=0.0)
             print(f"solve from {label}: {result.seconds:.1f} s, {result.iterations} Jacobians, "
                   f"{result.evaluations} evaluations, success {result.success}, largest violation {worst:.3g}, "

@@ -147,6 +147,16 @@ def composite_step(r, Jr, B, e, Je, g, Jg, damping: np.ndarray, normal_damping: 
     return normal + tangential_step(H, f, Je, Jg, -np.maximum(0.0, g + Jg @ normal))
 
 
+def predicted_decrease(r, Jr, B, e, Je, g, Jg, d: np.ndarray, mu: float) -> tuple[float, float]:
+    """(the model's decrease of phi (3) for the step d, mu raised as N&W (18.36) where needed): the
+    cost's model |r + J_r d|^2 + d^T B d and the linearized violation."""
+    cost = float(r @ r) - float(np.sum((r + Jr @ d) ** 2)) - float(d @ B @ d)
+    violation = np.sqrt(squared_violation(e, g)) - np.sqrt(model_violation(e, Je, g, Jg, d))
+    if violation > 0.0:
+        mu = max(mu, -cost / ((1.0 - PENALTY_SHARE) * violation))
+    return cost + mu * violation, mu
+
+
 def solve_constrained_least_squares(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
                                     jacobians: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
                                     objective: tuple[Callable[[np.ndarray], np.ndarray],
@@ -199,12 +209,8 @@ def solve_constrained_least_squares(constraints: Callable[[np.ndarray], tuple[np
         accepted = False
         while evaluations < max_evaluations and lam < 1e12:
             d = composite_step(r, Jr, B, e, Je, g, Jg_box, lam * D2, min(lam, NORMAL_DAMPING) * D2)
-            decrease_cost = float(r @ r) - float(np.sum((r + Jr @ d) ** 2)) - float(d @ B @ d)
-            decrease_violation = violation - np.sqrt(model_violation(e, Je, g, Jg_box, d))
-            if decrease_violation > 0.0:
-                mu = max(mu, -decrease_cost / ((1.0 - PENALTY_SHARE) * decrease_violation))
+            predicted, mu = predicted_decrease(r, Jr, B, e, Je, g, Jg_box, d, mu)
             phi = float(r @ r) + mu * violation
-            predicted = decrease_cost + mu * decrease_violation
             if predicted <= ftol * phi and largest_violation(e, g) <= tolerance:
                 message = f"the model of the cost on the constraints predicts a change below {ftol:g} relative"
                 break
@@ -215,8 +221,8 @@ def solve_constrained_least_squares(constraints: Callable[[np.ndarray], tuple[np
             if ratio > 1e-4:
                 s = x_new - x
                 c_change = np.concatenate([e_new - e - Je @ s, (g_new - g - Jg_box @ s)[binding]])
-                curvature = float(r_new @ r_new - np.sum((r + Jr @ s) ** 2)) + float(lagrange @ c_change)
-                B = curvature_update(B, s, curvature)
+                beyond = float(r_new @ r_new - np.sum((r + Jr @ s) ** 2)) + float(lagrange @ c_change)
+                B = curvature_update(B, s, beyond)
                 if refresh > 1:
                     Je = broyden_update(Je, s, e_new - e)
                     Jg = broyden_update(Jg, s, g_new[:Jg.shape[0]] - g[:Jg.shape[0]])

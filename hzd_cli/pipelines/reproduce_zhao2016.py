@@ -4,9 +4,12 @@ the SLIP walking gait that is ATRIAS's reference (Sect. II-B, Fig. 5) and ATRIAS
 SLIP-inspired gait (Appendix B, Ex. 14, Fig. 11c-d), with the paper's numbers beside ours.
 Writes ``report.md``, the artifacts and the figures into one folder.
 
-The full run optimizes AMBER2 from the ECWF fit of the mean subject; the fast variant (the
-tests') starts from the shipped solution ``robots/amber2/gait_subject_mean.yaml``, so that
-its restoration returns at once, and simulates three steps instead of ten. ATRIAS starts from
+AMBER2 starts from the shipped solution ``robots/amber2/gait_subject_mean.yaml`` (its robot
+YAML's ``start:``, what ``hzd optimize`` does by default). The full run then fits the mean
+subject by the cost phase (57) (its default 300 evaluations, about 4.5 minutes); the fast
+variant (the tests') skips it, so that its restoration returns at once, and simulates three
+steps instead of ten. (From the ECWF fit itself, ``--from-scratch``, the solver has not
+converged since the friction rows were added: 12 minutes, README.) ATRIAS starts from
 its shipped solution in both (its robot YAML's ``start:``); its perturbed walk (Fig. 11c) has
 :data:`ATRIAS_PERTURBED_STEPS` steps in both.
 """
@@ -66,9 +69,8 @@ def gait_experiment(name: str, out_dir: Path, optimize: OptimizeConfig, steps: i
 
 
 def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
-    """AMBER2's HIO gait on the mean subject: from the shipped solution (fast) or the human fit."""
-    config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", epsilon=AMBER2_EPSILON,
-                            start=AMBER2_START if fast else None, from_scratch=not fast,
+    """AMBER2's HIO gait on the mean subject from the shipped solution, with the cost phase unless fast."""
+    config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", epsilon=AMBER2_EPSILON, start=AMBER2_START,
                             max_iterations=0 if fast else None)
     return gait_experiment("amber2.subject_mean", out_dir, config, 3 if fast else 10)
 
@@ -114,7 +116,7 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
     if perturbed is not None:
         atrias_figures += run_figures(FiguresConfig(artifact=perturbed.artifact,
                                                     output=out_dir / "figures" / "atrias" / "perturbed")).files
-    sections = ["# Zhao et al. 2016 reproduced with hzd", _preamble(fast), amber2_section(amber),
+    sections = ["# Zhao et al. 2016 reproduced with hzd", _preamble(fast), amber2_section(amber, fast),
                 "## AMBER2 figures (Fig. 10, 11a-b)\n\n" + figure_list(figures, out_dir), slip_section(slip),
                 atrias_section(atrias, errors, max_at_zhao),
                 "## ATRIAS figures (Fig. 11c-d)\n\n" + figure_list(atrias_figures, out_dir)]
@@ -132,7 +134,8 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
 
 def _preamble(fast: bool) -> str:
     variant = ("the fast variant (AMBER2 warm-started from the shipped solution, three simulated steps)" if fast else
-               "the full run (AMBER2 optimized from the ECWF fit of the human data, ten simulated steps)")
+               "the full run (AMBER2 fitted to the human data from the shipped solution by the cost phase (57), "
+               "ten simulated steps)")
     return (f"This is {variant}, on `data/subject_mean.csv` (the nine Fukuchi et al. 2018 trials pooled, 36 steps) "
             "and hzd's human-proportioned AMBER2 model (`robots/amber2`, the hardware's parameters are unpublished). "
             "The data have no trunk markers: the torso's reference is an upright trunk, and its correlation is not "
@@ -151,12 +154,12 @@ def gait_checks(exp: Experiment, cost: str, start: str, eigenvalue: str, paper_e
             [eigenvalue, exp.max_eigenvalue, paper_eigenvalue]]
 
 
-def amber2_section(exp: Experiment) -> str:
+def amber2_section(exp: Experiment, fast: bool) -> str:
     if exp.optimize is None:
         return f"## AMBER2: human-inspired optimization (Appendix A)\n\nFailed: {exp.error}"
     rows = [[n, c] for n, c in exp.optimize.correlations.items()]
-    checks = gait_checks(exp, "cost (57)", "fast variant: a warm start", "max Poincare eigenvalue magnitude",
-                         ZHAO_AMBER2_MAX_EIGENVALUE)
+    start = "from the shipped solution, " + ("no cost phase" if fast else "then the cost phase")
+    checks = gait_checks(exp, "cost (57)", start, "max Poincare eigenvalue magnitude", ZHAO_AMBER2_MAX_EIGENVALUE)
     return ("## AMBER2: human-inspired optimization (Appendix A)\n\n"
             + table(["quantity", "ours", "paper"], checks)
             + "\n\nCorrelation of each robot output with the human output over the step (Fig. 11a-b):\n\n"
