@@ -6,9 +6,9 @@ constraint in Zhao's construction (points of PZ, the zero dynamics of v- in clos
 in the closed loop's (output transients in closed form, v- integrated), of one forward-
 difference Jacobian with 1 and 2 worker processes (and their ratio), and, with ``--solve``,
 of the solves: from the shipped solution without the cost phase (a warm start: its constraints
-hold, so this is the floor), from the human fit (the ECWF fit with the human hip offset and domain shares), and of
-another subject (``--subject``, default data/subject11.csv) from the shipped solution, what
-``hzd optimize --robot amber2 --subject S`` does by default.
+hold, so this is the floor), from the human fit (the ECWF fit with the human hip offset and
+domain shares), and of another subject (``--subject``, default data/subject11.csv) from the
+shipped solution, what ``hzd optimize --robot amber2 --subject S`` does by default.
 Usage: ``.venv/bin/python bench/bench_hio.py [--solve] [--iterations N] [--subject CSV]``.
 """
 

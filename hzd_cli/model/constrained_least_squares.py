@@ -52,8 +52,8 @@ import numpy as np
 from scipy.optimize import OptimizeResult
 
 from hzd_cli.io.progress import progress
-from hzd_cli.model.feasibility import (broyden_update, largest_violation, linearized_step, model_violation,
-                                       squared_violation)
+from hzd_cli.model.feasibility import (box_rows, broyden_updates, largest_violation, linearized_step,
+                                       model_violation, squared_violation)
 
 #: Working-set changes allowed in the QP (2) (each adds or drops one row).
 QP_ITERATIONS = 200
@@ -179,14 +179,12 @@ def solve_constrained_least_squares(constraints: Callable[[np.ndarray], tuple[np
         scipy's OptimizeResult with x, success (feasible), message, nfev, njev, violation, seconds, cost.
     """
     n = x0.size
-    lo = np.full(n, -np.inf) if lower is None else np.asarray(lower, float)
-    hi = np.full(n, np.inf) if upper is None else np.asarray(upper, float)
-    finite_lo, finite_hi = np.isfinite(lo), np.isfinite(hi)
-    box = np.vstack([np.eye(n)[finite_lo], -np.eye(n)[finite_hi]])
+    box, box_jacobian = box_rows(n, lower, upper)
 
     def evaluate(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(residuals, equalities, inequalities with the box rows)."""
         e, g = constraints(x)
-        return objective[0](x), e, np.concatenate([g, (x - lo)[finite_lo], (hi - x)[finite_hi]])
+        return objective[0](x), e, np.concatenate([g, box(x)])
 
     t0 = time.perf_counter()
     x = np.asarray(x0, float).copy()
@@ -198,7 +196,7 @@ def solve_constrained_least_squares(constraints: Callable[[np.ndarray], tuple[np
         if fresh:
             Je, Jg = jacobians(x)
             njev, evaluations, age = njev + 1, evaluations + 1, 0
-        Jr, Jg_box = objective[1](x), np.vstack([Jg, box])
+        Jr, Jg_box = objective[1](x), np.vstack([Jg, box_jacobian])
         scale = np.maximum(scale, np.sqrt(np.sum(Jr ** 2, axis=0) + np.sum(Je ** 2, axis=0) + np.sum(Jg ** 2, axis=0)))
         D2 = np.maximum(scale, 1e-8) ** 2
         lagrange, binding = multipliers(r, Jr, Je, g, Jg_box)
@@ -224,8 +222,7 @@ def solve_constrained_least_squares(constraints: Callable[[np.ndarray], tuple[np
                 beyond = float(r_new @ r_new - np.sum((r + Jr @ s) ** 2)) + float(lagrange @ c_change)
                 B = curvature_update(B, s, beyond)
                 if refresh > 1:
-                    Je = broyden_update(Je, s, e_new - e)
-                    Jg = broyden_update(Jg, s, g_new[:Jg.shape[0]] - g[:Jg.shape[0]])
+                    Je, Jg = broyden_updates(Je, Jg, s, e, e_new, g, g_new)
                 lam = lam / 10.0 if ratio > 0.75 else lam
                 x, r, e, g, accepted, age = x_new, r_new, e_new, g_new, True, age + 1
                 break

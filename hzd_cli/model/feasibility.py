@@ -65,6 +65,26 @@ def broyden_update(J: np.ndarray, d: np.ndarray, change: np.ndarray) -> np.ndarr
     return J + np.outer(change - J @ d, d) / float(d @ d)
 
 
+def broyden_updates(Je: np.ndarray, Jg: np.ndarray, d: np.ndarray, e: np.ndarray, e_new: np.ndarray,
+                    g: np.ndarray, g_new: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(J_e, J_g) after the step d that took the rows from (e, g) to (e_new, g_new); g may carry
+    box rows after J_g's (not updated: they are linear)."""
+    k = Jg.shape[0]
+    return broyden_update(Je, d, e_new - e), broyden_update(Jg, d, g_new[:k] - g[:k])
+
+
+def box_rows(n: int, lower: np.ndarray | None, upper: np.ndarray | None
+             ) -> tuple[Callable[[np.ndarray], np.ndarray], np.ndarray]:
+    """The box lower <= x <= upper (n,) as inequality rows b(x) >= 0, its infinite sides dropped:
+    (x -> b (k,), db/dx (k, n))."""
+    lo = np.full(n, -np.inf) if lower is None else np.asarray(lower, float)
+    hi = np.full(n, np.inf) if upper is None else np.asarray(upper, float)
+    finite_lo, finite_hi = np.isfinite(lo), np.isfinite(hi)
+    eye = np.eye(n)
+    return (lambda x: np.concatenate([(x - lo)[finite_lo], (hi - x)[finite_hi]]),
+            np.vstack([eye[finite_lo], -eye[finite_hi]]))
+
+
 def largest_violation(e: np.ndarray, g: np.ndarray) -> float:
     """max(|e|, -g, 0): the largest equality residual or inequality violation."""
     return max(float(np.max(np.abs(e), initial=0.0)), float(-np.min(g, initial=0.0)))
@@ -101,20 +121,17 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
         scipy's OptimizeResult with x, success, message, nfev (evaluations), njev, violation, seconds.
     """
     n = x0.size
-    lo = np.full(n, -np.inf) if lower is None else np.asarray(lower, float)
-    hi = np.full(n, np.inf) if upper is None else np.asarray(upper, float)
-    finite_lo, finite_hi = np.isfinite(lo), np.isfinite(hi)
+    box, box_jacobian = box_rows(n, lower, upper)
 
     def evaluate(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(equalities, inequalities with the box rows)."""
         e, g = constraints(x)
-        return e, np.concatenate([g, (x - lo)[finite_lo], (hi - x)[finite_hi]])
+        return e, np.concatenate([g, box(x)])
 
     t0 = time.perf_counter()
     x = np.asarray(x0, float).copy()
     e, g = evaluate(x)
     m, evaluations, njev, lam, scale = squared_violation(e, g), 1, 0, 1e-3, np.zeros(n)
-    eye = np.eye(n)
     message = "evaluation limit reached"
     Je = Jg = None
     age = refresh                       # accepted steps since the last difference Jacobian
@@ -128,7 +145,7 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
             njev += 1
             evaluations += 1
             age = 0
-        Jg_box = np.vstack([Jg, eye[finite_lo], -eye[finite_hi]])
+        Jg_box = np.vstack([Jg, box_jacobian])
         scale = np.maximum(scale, np.sqrt(np.sum(Je ** 2, axis=0) + np.sum(Jg ** 2, axis=0)))
         D2 = np.maximum(scale, 1e-8) ** 2
         progress(f"{label}: violation {largest_violation(e, g):.2e}, merit {m:.3e}, damping {lam:.1e}, "
@@ -144,8 +161,7 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
             ratio = (m - m_try) / predicted if predicted > 0.0 else -1.0
             if ratio > 1e-4:
                 if refresh > 1:
-                    Je = broyden_update(Je, d, e_try - e)
-                    Jg = broyden_update(Jg, d, g_try[:Jg.shape[0]] - g[:Jg.shape[0]])
+                    Je, Jg = broyden_updates(Je, Jg, d, e, e_try, g, g_try)
                 x, e, g, m = x_try, e_try, g_try, m_try
                 lam = lam / 10.0 if ratio > 0.75 else lam
                 accepted, age = True, age + 1
