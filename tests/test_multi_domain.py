@@ -21,9 +21,10 @@ from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.closed_loop import ClosedLoop
 from hzd_cli.model.contact_dynamics import contact_constraints
 from hzd_cli.model.controller import output_state
-from hzd_cli.model.human_inspired_optimization import HIOProblem, HIOSettings
+from hzd_cli.model.human_inspired_optimization import FD_STEP, HIOProblem, HIOSettings
 from hzd_cli.model.human_outputs import HumanOutputs
 from hzd_cli.model.hybrid_system import HybridSystem
+from hzd_cli.model.multi_domain_gait import DifferenceJacobians
 from hzd_cli.model.outputs import output
 from hzd_cli.model.robot import Robot
 from hzd_cli.model.robot_description import load_robot_description
@@ -48,6 +49,11 @@ MEAN = Path("data/subject_mean.csv")
 @lru_cache(maxsize=None)
 def shipped_problem() -> tuple[HIOProblem, np.ndarray]:
     """The HIO problem of the mean subject (eps = 10) and beta of the shipped solution."""
+    return new_shipped_problem()
+
+
+def new_shipped_problem() -> tuple[HIOProblem, np.ndarray]:
+    """As :func:`shipped_problem`, a new instance (no evaluations cached)."""
     subject = read_subject_csv(MEAN)
     names = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
     gait, _, _ = human_start(amber2(), subject, names)
@@ -294,10 +300,23 @@ def test_the_shipped_gait_meets_every_constraint():
     assert min(inequalities.values()) > -1e-6, inequalities       # the solver tolerance
 
 
+def test_difference_jacobians_do_not_depend_on_the_worker_count():
+    """Each column's Newton solves start from the base point's (the problem's warm starts), so the
+    constraint Jacobian on 2 worker processes is the one on 1 to rounding; before, each worker
+    started from the column it had evaluated last (4e-5 relative apart, measured)."""
+    jacobians = []
+    for workers in (1, 2):
+        problem, x = new_shipped_problem()
+        with DifferenceJacobians(problem, FD_STEP, workers) as jac:
+            jacobians.append(np.vstack(jac.both(x)))
+    scale = np.maximum(np.abs(jacobians[0]), 1.0)
+    assert np.max(np.abs(jacobians[1] - jacobians[0]) / scale) < 1e-9
+
+
 def test_the_cost_phase_fits_another_subject_on_the_constraints():
     """From the shipped gait (the mean subject's) a few steps of the cost phase on subject 1's data
     (the composite-step SQP, 20 evaluations, then the constraints again): cost (57) falls (by 1.9 %
-    measured, 20.27 -> 19.88: the first steps learn the constraints' curvature) and every
+    measured, 20.27 -> 19.887, the same on every run: the first steps learn the constraints' curvature) and every
     constraint holds to the solver tolerance."""
     subject = read_subject_csv(SUBJECT)
     names = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")

@@ -252,6 +252,16 @@ class HIOProblem:
         return np.hstack([J, np.zeros((J.shape[0], x.size - self.n_alpha))])
 
     # -- the constructions ------------------------------------------------------
+    def warm_starts(self) -> dict[str, dict[str, np.ndarray]]:
+        """The configurations the Newton solves of the next evaluation start from (copies)."""
+        return {"points": {k: v.copy() for k, v in self._guesses.items()},
+                "pivot": {k: v.copy() for k, v in self.pivot.guesses.items()}}
+
+    def set_warm_starts(self, state: dict[str, dict[str, np.ndarray]]) -> None:
+        """Start the next evaluation's Newton solves from ``state`` (of :meth:`warm_starts`)."""
+        self._guesses = {k: v.copy() for k, v in state["points"].items()}
+        self.pivot.guesses = {k: v.copy() for k, v in state["pivot"].items()}
+
     def evaluate(self, x: np.ndarray) -> HIOEvaluation | None:
         """The constraint blocks at beta (None where a point cannot be built); memoized."""
         key = x.tobytes()

@@ -76,21 +76,31 @@ def _set_worker_problem(problem) -> None:
     _WORKER_PROBLEM = problem
 
 
-def _perturbed_constraints(problem, args: tuple[np.ndarray, int, float]) -> np.ndarray:
-    """(equalities, inequalities) of ``problem`` at x + h e_k."""
-    x, k, h = args
+def _perturbed_constraints(problem, args: tuple[np.ndarray, int, float, object]) -> np.ndarray:
+    """(equalities, inequalities) of ``problem`` at x + h e_k, its inner Newton solves started from
+    ``warm`` (the problem's :meth:`warm_starts` after evaluating x; None: as they are)."""
+    x, k, h, warm = args
+    if warm is not None:
+        problem.set_warm_starts(warm)
     xk = x.copy()
     xk[k] += h
     return np.concatenate([problem.equalities(xk), problem.inequalities(xk)])
 
 
-def _constraint_column(args: tuple[np.ndarray, int, float]) -> np.ndarray:
+def _constraint_column(args: tuple[np.ndarray, int, float, object]) -> np.ndarray:
     return _perturbed_constraints(_WORKER_PROBLEM, args)
 
 
 class DifferenceJacobians:
     """Forward-difference Jacobians of a problem's equalities and inequalities, one sweep of
     evaluations for both, spread over ``workers`` forked processes (each with a copy of the problem).
+
+    Where the problem solves equations inside its constraints by Newton from the last solution, it
+    may offer ``warm_starts()`` / ``set_warm_starts(state)``: every column then starts them from the
+    state the base point x left, in whichever process evaluates it. Otherwise a column's Newton
+    starts from the column its process evaluated before, which depends on how the columns were
+    shared out: measured on AMBER2's shipped gait, Jacobians at the same point differed by up to
+    4e-5 relative between runs on 2 workers.
 
     Args:
         problem: Has ``equalities(x)`` and ``inequalities(x)``.
@@ -120,10 +130,13 @@ class DifferenceJacobians:
             return self._last[1], self._last[2]
         e0, i0 = self.problem.equalities(x), self.problem.inequalities(x)
         f0 = np.concatenate([e0, i0])
+        warm = self.problem.warm_starts() if hasattr(self.problem, "warm_starts") else None
         steps = [self.step * max(1.0, abs(v)) for v in x]
-        tasks = [(x, k, h) for k, h in enumerate(steps)]
+        tasks = [(x, k, h, warm) for k, h in enumerate(steps)]
         columns = (self._pool.map(_constraint_column, tasks) if self._pool is not None else
                    [_perturbed_constraints(self.problem, t) for t in tasks])
+        if warm is not None:
+            self.problem.set_warm_starts(warm)
         J = np.column_stack([(c - f0) / h for c, h in zip(columns, steps)])
         self._last = (key, J[:e0.size], J[e0.size:])
         return self._last[1], self._last[2]

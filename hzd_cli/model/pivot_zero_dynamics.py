@@ -62,11 +62,11 @@ class PivotZeroDynamics:
         self.system, self.index, self.robot = system, index, robot
         self.points = SurfacePoints(system)
         self.contact = robot.description.contacts[domain.contacts[0]].point
-        self._guesses: dict[str, np.ndarray] = {}
+        self.guesses: dict[str, np.ndarray] = {}
 
     def _state(self, key: str, gait: Gait, p0: float, cond: SurfaceConditions, guess: np.ndarray) -> np.ndarray:
-        q = self.points.configuration(self.index, gait, p0, cond, self._guesses.get(key, guess))
-        self._guesses[key] = q
+        q = self.points.configuration(self.index, gait, p0, cond, self.guesses.get(key, guess))
+        self.guesses[key] = q
         return q
 
     def _momentum_terms(self, gait: Gait, p0: float, q: np.ndarray) -> tuple[np.ndarray, float, float]:
