@@ -1,0 +1,132 @@
+"""How the cost of Zhao's multi-domain problems scales with domains, samples and parameters.
+
+Both problems are solved by Levenberg-Marquardt and SQP steps on forward-difference Jacobians,
+so a solve costs (Jacobians) x (n + 1) evaluations / (worker speed-up) plus a few trial
+evaluations per Jacobian. This measures the two factors that depend on the problem:
+
+* an evaluation: on AMBER2's HIO problem (3 domains, the shipped gait, the closed loop) the
+  time with each domain's path-sample intervals made 8 times as many in turn, giving the cost
+  of one sample of each domain and of the rest (impacts, the heel strike, x^-); on ATRIAS's
+  SLIP-inspired problem (2 domains, the shipped gait) the time with periodicity over 0, 1 and 4
+  steps, giving the cost of one simulated step (two domains);
+* a Jacobian: its time on 1 worker against (n + 1) evaluations (AMBER2), i.e. linear in the
+  number of parameters n.
+
+Usage: ``.venv/bin/python bench/bench_scaling.py [--repeats 5]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+from hzd_cli.io.gait_file import load_gait
+from hzd_cli.io.subject_csv import read_subject_csv
+from hzd_cli.model import human_inspired_optimization as hio
+from hzd_cli.model import slip_inspired_optimization as sio
+from hzd_cli.model.human_outputs import HumanOutputs
+from hzd_cli.model.hybrid_system import HybridSystem
+from hzd_cli.model.multi_domain_gait import DifferenceJacobians
+from hzd_cli.model.robot_library import load_robot
+from hzd_cli.stages.optimize_multi_domain import human_start
+from hzd_cli.stages.slip_gait import SlipConfig, run_slip
+
+#: Factor on the number of sample intervals of a domain for its per-sample cost (doubling them
+#: changed the evaluation by less than the machine's run-to-run noise, measured).
+DENSER = 8
+NAMES = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
+
+
+def least_times(works: list, points: list[np.ndarray], repeats: int) -> list[float]:
+    """Least time [s] of each ``works[c]`` at ``repeats`` points within 1e-9 of ``points[c]`` (no cache
+    hits), after one evaluation at the point (its Newton solves then start from a solution, as in a
+    solve). The works take turns, so that a change of the machine's speed during the run (measured:
+    the same evaluation 98 ms, then 157 ms minutes later) touches all alike."""
+    for work, x in zip(works, points):
+        work(x)
+    times = np.full((repeats, len(works)), np.inf)
+    for k in range(repeats):
+        for c, (work, x) in enumerate(zip(works, points)):
+            t0 = time.perf_counter()
+            work(x * (1.0 + 1e-9 * (k + 1)))
+            times[k, c] = time.perf_counter() - t0
+    return list(times.min(axis=0))
+
+
+def amber2(repeats: int) -> None:
+    """AMBER2's HIO problem: per-domain sample cost, the rest, a Jacobian against (n + 1) evaluations."""
+    system = HybridSystem(load_robot("amber2"), "multi_domain")
+    subject = read_subject_csv(Path("data/subject_mean.csv"))
+    gait = human_start(system, subject, NAMES)[0]
+    data = HumanOutputs.of_subject(subject, NAMES)
+    spec = load_gait(Path("robots/amber2/gait_subject_mean.yaml"))
+    default = {i: f.copy() for i, f in hio.FRACTIONS.items()}
+    settings = [{}] + [{i: np.linspace(0.0, 1.0, DENSER * (f.size - 1) + 1)} for i, f in default.items()]
+    problems = [hio.HIOProblem(system, data, gait, hio.HIOSettings(epsilon=10.0)) for _ in settings]
+    points = [p.start_from_gait(spec.gait, spec.initial_state) for p in problems]
+
+    def with_samples(problem: hio.HIOProblem, fractions: dict[int, np.ndarray]):
+        def work(x: np.ndarray) -> None:
+            hio.FRACTIONS.update(fractions)
+            try:
+                problem.evaluate(x)
+            finally:
+                hio.FRACTIONS.update(default)
+        return work
+
+    times = least_times([with_samples(p, f) for p, f in zip(problems, settings)], points, repeats)
+    problem, x, base = problems[0], points[0], times[0]
+    e, g = problem.equalities(x), problem.inequalities(x)
+    print(f"AMBER2 HIO (3 domains): {x.size} parameters, {e.size} equality and {g.size} inequality rows")
+    print(f"  one evaluation (closed loop): {base * 1e3:.1f} ms with samples "
+          + ", ".join(f"{d.name} {default[i].size}" for i, d in enumerate(system.domains)))
+    rest = base
+    for i, domain in enumerate(system.domains):
+        n = default[i].size
+        per = (times[i + 1] - base) / ((DENSER - 1) * (n - 1))
+        rest -= per * n
+        print(f"  {domain.name} ({domain.actuation}-actuated): {per * 1e3:.2f} ms per path sample "
+              f"({DENSER * (n - 1) + 1} samples: {times[i + 1] * 1e3:.1f} ms)")
+    print(f"  the rest (impacts, the heel strike, x^-): {rest * 1e3:.1f} ms")
+    with DifferenceJacobians(problem, hio.FD_STEP, 1) as jacobians:
+        t0 = time.perf_counter()
+        jacobians.both(x * (1.0 + 1e-7))
+        jac = time.perf_counter() - t0
+    print(f"  one Jacobian on 1 worker: {jac:.2f} s = {jac / ((x.size + 1) * base):.2f} x (n + 1) evaluations")
+
+
+def atrias(repeats: int) -> None:
+    """ATRIAS's SLIP-inspired problem: the cost of each simulated step of the periodicity rows."""
+    system = HybridSystem(load_robot("atrias"), "multi_domain")
+    slip = run_slip(SlipConfig(rate=100.0))
+    tr = slip.trajectory
+    spec = load_gait(Path("robots/atrias/gait_slip.yaml"))
+    gait = system.gait_for(spec.gait)
+    problems = {steps: sio.SlipInspiredProblem(system, (tr.t, tr.x, tr.z), slip.gait.model.touchdown_angle, gait,
+                                               epsilon=50.0, mu=0.8, steps=steps) for steps in (0, 1, sio.STEPS)}
+    problem = problems[sio.STEPS]
+    beta = problem.beta(gait, spec.initial_state)
+    times = dict(zip(problems, least_times([p._evaluate for p in problems.values()], [beta] * 3, repeats)))
+    e, g = problem.equalities(beta), problem.inequalities(beta)
+    print(f"ATRIAS SLIP-inspired (2 domains): {beta.size} parameters, {e.size} equality and {g.size} inequality "
+          f"rows (periodicity over {sio.STEPS} steps)")
+    per_step = (times[sio.STEPS] - times[1]) / (sio.STEPS - 1)
+    print(f"  one evaluation: SC1-SC9 (one step) {times[0]:.3f} s, periodicity over 1 step {times[1]:.3f} s, "
+          f"over {sio.STEPS} steps {times[sio.STEPS]:.3f} s")
+    print(f"  each further simulated step (2 domains): {per_step:.3f} s; a Jacobian on 1 worker ~ (n + 1) x "
+          f"{times[sio.STEPS]:.3f} s = {(beta.size + 1) * times[sio.STEPS]:.1f} s")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=5, help="evaluations per timing (the least is kept)")
+    args = parser.parse_args()
+    amber2(args.repeats)
+    atrias(max(1, args.repeats // 2))
+
+
+if __name__ == "__main__":
+    main()
