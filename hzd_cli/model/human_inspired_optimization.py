@@ -98,9 +98,9 @@ FD_STEP = 1e-6
 REFRESH = 5
 #: Default evaluation limit of the cost phase (a Jacobian counts one; about 4.6 per Jacobian).
 #: Measured (hzd optimize --robot amber2 --subject data/subject11.csv --epsilon 10, from the shipped
-#: gait): 3 min 58 s wall, 53 Jacobians in the cost phase, cost (57) 28.75 -> 9.39, a stable gait (max
-#: |lambda| 0.116); after 18 of them (about 100 evaluations) the cost was 14.3. The quadratic penalty
-#: phase of before reached 11.36 in 8 min 13 s.
+#: gait): 4 min 17 s wall, 53 Jacobians, cost (57) 28.75 -> 9.54, a stable gait (max |lambda| 0.118);
+#: in an earlier run after 18 Jacobians (about 100 evaluations) the cost was 14.3. The quadratic
+#: penalty phase of before reached 11.36 in 8 min 13 s.
 COST_EVALUATIONS = 300
 #: Half-widths of the box around the start (relative to |beta_k|, and absolute).
 BOX_RELATIVE, BOX_ABSOLUTE = 0.5, 0.1
