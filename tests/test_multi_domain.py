@@ -33,6 +33,7 @@ from hzd_cli.model.robot_library import ROBOTS_DIR, load_robot, urdf_text_of
 from hzd_cli.model.pivot_zero_dynamics import PivotZeroDynamics
 from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints, velocity_output_value
 from hzd_cli.stages.optimize_multi_domain import human_start
+from hzd_cli.stages.stability import StabilityConfig, run_stability
 
 SUBJECT = Path("data/subject1.csv")
 
@@ -311,6 +312,36 @@ def test_difference_jacobians_do_not_depend_on_the_worker_count():
             jacobians.append(np.vstack(jac.both(x)))
     scale = np.maximum(np.abs(jacobians[0]), 1.0)
     assert np.max(np.abs(jacobians[1] - jacobians[0]) / scale) < 1e-9
+
+
+def _rows(problem: HIOProblem, prefix: str) -> np.ndarray:
+    """Indices of the equality rows whose name starts with ``prefix``."""
+    names = [name for name, size in problem._layout()[0] for _ in range(size)]
+    return np.array([k for k, name in enumerate(names) if name.startswith(prefix)])
+
+
+def test_the_designed_step_has_the_poincare_map_of_the_simulated_one(tmp_path: Path):
+    """The HIO constraints' Jacobian holds the Poincare map of the closed loop: the periodicity rows
+    are P(x^-) - x^- with the domain ends (alpha_phip^v+, alpha_phip^vi) at the guards (the toe-strike
+    and heel-force rows); eliminating them, DP = I + dF/dz - dF/dp (dG/dp)^-1 dG/dz. Its largest
+    eigenvalue magnitudes are those `hzd stability` finds by simulating (central differences in its
+    own chart): independent derivations of the same map (the designed step's closed forms and the
+    simulator)."""
+    problem, x = new_shipped_problem()
+    with DifferenceJacobians(problem, FD_STEP, 2) as jac:
+        Je, _ = jac.both(x)
+    n = problem.n_alpha
+    z = np.arange(n + 3, x.size)                          # x^-: reduced coordinates and rates
+    p = np.array([n + 2, n + 1])                          # alpha_phip^v+, alpha_phip^vi
+    per = _rows(problem, "periodicity")
+    guards = np.concatenate([_rows(problem, "stance toe on the ground"), _rows(problem, "(RC1)")])
+    F_z, F_p = Je[np.ix_(per, z)] + np.eye(z.size), Je[np.ix_(per, p)]
+    G_z, G_p = Je[np.ix_(guards, z)], Je[np.ix_(guards, p)]
+    designed = np.sort(np.abs(np.linalg.eigvals(F_z - F_p @ np.linalg.solve(G_p, G_z))))[::-1]
+    simulated = run_stability(StabilityConfig(gait=SHIPPED_GAIT, verify=False, output=tmp_path / "s.h5"))
+    magnitudes = simulated.result.magnitudes
+    assert magnitudes[0] > 0.1
+    assert np.allclose(designed[:3], magnitudes[:3], rtol=1e-3, atol=1e-4), (designed[:4], magnitudes[:4])
 
 
 def test_the_cost_phase_fits_another_subject_on_the_constraints():
