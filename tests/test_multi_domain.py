@@ -45,6 +45,8 @@ def amber2() -> HybridSystem:
 
 SHIPPED_GAIT = ROBOTS_DIR / "amber2" / "gait_subject_mean.yaml"
 MEAN = Path("data/subject_mean.csv")
+#: AMBER2's outputs (Zhao Ex. 9), the velocity output first.
+NAMES = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
 
 
 @lru_cache(maxsize=None)
@@ -53,12 +55,11 @@ def shipped_problem() -> tuple[HIOProblem, np.ndarray]:
     return new_shipped_problem()
 
 
-def new_shipped_problem() -> tuple[HIOProblem, np.ndarray]:
-    """As :func:`shipped_problem`, a new instance (no evaluations cached)."""
-    subject = read_subject_csv(MEAN)
-    names = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
-    gait, _, _ = human_start(amber2(), subject, names)
-    problem = HIOProblem(amber2(), HumanOutputs.of_subject(subject, names), gait, HIOSettings(epsilon=10.0))
+def new_shipped_problem(subject: Path = MEAN) -> tuple[HIOProblem, np.ndarray]:
+    """As :func:`shipped_problem`, a new instance (no evaluations cached), for ``subject``'s data."""
+    data = read_subject_csv(subject)
+    gait, _, _ = human_start(amber2(), data, NAMES)
+    problem = HIOProblem(amber2(), HumanOutputs.of_subject(data, NAMES), gait, HIOSettings(epsilon=10.0))
     spec = load_gait(SHIPPED_GAIT)
     return problem, problem.start_from_gait(spec.gait, spec.initial_state)
 
@@ -66,9 +67,8 @@ def new_shipped_problem() -> tuple[HIOProblem, np.ndarray]:
 @lru_cache(maxsize=None)
 def start():
     subject = read_subject_csv(SUBJECT)
-    names = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
-    gait, p0, shares = human_start(amber2(), subject, names)
-    return subject, gait, p0, shares, HumanOutputs.of_subject(subject, names)
+    gait, p0, shares = human_start(amber2(), subject, NAMES)
+    return subject, gait, p0, shares, HumanOutputs.of_subject(subject, NAMES)
 
 
 def test_domains_take_their_outputs_from_the_yaml():
@@ -349,12 +349,7 @@ def test_the_cost_phase_fits_another_subject_on_the_constraints():
     (the composite-step SQP, 20 evaluations, then the constraints again): cost (57) falls (by 1.9 %
     measured, 20.27 -> 19.887, the same on every run: the first steps learn the constraints' curvature) and every
     constraint holds to the solver tolerance."""
-    subject = read_subject_csv(SUBJECT)
-    names = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
-    gait, _, _ = human_start(amber2(), subject, names)
-    problem = HIOProblem(amber2(), HumanOutputs.of_subject(subject, names), gait, HIOSettings(epsilon=10.0))
-    spec = load_gait(SHIPPED_GAIT)
-    x0 = problem.start_from_gait(spec.gait, spec.initial_state)
+    problem, x0 = new_shipped_problem(SUBJECT)
     result = problem.solve(x0, max_iterations=20, workers=2, zhao_first=False)
     assert result.success, result.message
     assert result.cost < 0.99 * problem.cost(x0), (result.cost, problem.cost(x0))
