@@ -23,21 +23,18 @@ from pathlib import Path
 
 import numpy as np
 
+from bench_hio import SHIPPED, subject_problem
 from hzd_cli.io.gait_file import load_gait
-from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model import human_inspired_optimization as hio
 from hzd_cli.model import slip_inspired_optimization as sio
-from hzd_cli.model.human_outputs import HumanOutputs
 from hzd_cli.model.hybrid_system import HybridSystem
 from hzd_cli.model.multi_domain_gait import DifferenceJacobians
 from hzd_cli.model.robot_library import load_robot
-from hzd_cli.stages.optimize_multi_domain import human_start
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 #: Factor on the number of sample intervals of a domain for its per-sample cost (doubling them
 #: changed the evaluation by less than the machine's run-to-run noise, measured).
 DENSER = 8
-NAMES = ("p_hip_lin", "theta_sa", "theta_sk", "theta_tor", "theta_nsf", "theta_nsk", "theta_hip")
 
 
 def least_times(works: list, points: list[np.ndarray], repeats: int) -> list[float]:
@@ -59,13 +56,10 @@ def least_times(works: list, points: list[np.ndarray], repeats: int) -> list[flo
 def amber2(repeats: int) -> None:
     """AMBER2's HIO problem: per-domain sample cost, the rest, a Jacobian against (n + 1) evaluations."""
     system = HybridSystem(load_robot("amber2"), "multi_domain")
-    subject = read_subject_csv(Path("data/subject_mean.csv"))
-    gait = human_start(system, subject, NAMES)[0]
-    data = HumanOutputs.of_subject(subject, NAMES)
-    spec = load_gait(Path("robots/amber2/gait_subject_mean.yaml"))
+    spec = load_gait(SHIPPED)
     default = {i: f.copy() for i, f in hio.FRACTIONS.items()}
     settings = [{}] + [{i: np.linspace(0.0, 1.0, DENSER * (f.size - 1) + 1)} for i, f in default.items()]
-    problems = [hio.HIOProblem(system, data, gait, hio.HIOSettings(epsilon=10.0)) for _ in settings]
+    problems = [subject_problem(system, Path("data/subject_mean.csv"))[0] for _ in settings]
     points = [p.start_from_gait(spec.gait, spec.initial_state) for p in problems]
 
     def with_samples(problem: hio.HIOProblem, fractions: dict[int, np.ndarray]):
@@ -109,7 +103,7 @@ def atrias(repeats: int) -> None:
                                                epsilon=50.0, mu=0.8, steps=steps) for steps in (0, 1, sio.STEPS)}
     problem = problems[sio.STEPS]
     beta = problem.beta(gait, spec.initial_state)
-    times = dict(zip(problems, least_times([p._evaluate for p in problems.values()], [beta] * 3, repeats)))
+    times = dict(zip(problems, least_times([p.evaluate for p in problems.values()], [beta] * 3, repeats)))
     e, g = problem.equalities(beta), problem.inequalities(beta)
     print(f"ATRIAS SLIP-inspired (2 domains): {beta.size} parameters, {e.size} equality and {g.size} inequality "
           f"rows (periodicity over {sio.STEPS} steps)")
