@@ -21,12 +21,17 @@ from pathlib import Path
 import numpy as np
 
 from hzd_cli.io.gait_file import load_gait
+from hzd_cli.io.robot_library import load_robot
 from hzd_cli.io.subject_csv import read_subject_csv
-from hzd_cli.model.human_inspired_optimization import COST_EVALUATIONS, FD_STEP, HIOProblem, HIOSettings
-from hzd_cli.model.human_outputs import HumanOutputs
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.multi_domain_gait import DifferenceJacobians
-from hzd_cli.model.robot_library import load_robot
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization.human_inspired import (
+    COST_EVALUATIONS,
+    FD_STEP,
+    HIOProblem,
+    HIOSettings,
+)
+from hzd_cli.model.optimization.multi_domain import DifferenceJacobians
+from hzd_cli.model.outputs.human_outputs import HumanOutputs
 from hzd_cli.stages.optimize import OptimizeConfig
 from hzd_cli.stages.optimize_multi_domain import human_start
 

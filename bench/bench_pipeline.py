@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 
 from hzd_cli.io.subject_csv import read_subject_csv
-from hzd_cli.model.outputs import JIANG_CANDIDATES
+from hzd_cli.model.outputs.definitions import JIANG_CANDIDATES
 from hzd_cli.stages.fit import fit_subject
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from hzd_cli.stages.simulate import SimulateConfig, run_simulate

@@ -19,13 +19,13 @@ from collections.abc import Callable
 
 import numpy as np
 
-from hzd_cli.model.contact_dynamics import constrained_dynamics
-from hzd_cli.model.hybrid_system import HybridSystem, swap_role
-from hzd_cli.model.impact import plastic_impact
-from hzd_cli.model.kneed_biped import published_parameters
-from hzd_cli.model.robot import Robot
-from hzd_cli.model.robot_kinematics import RobotKinematics
-from hzd_cli.model.robot_library import load_robot
+from hzd_cli.io.published_subjects import published_parameters
+from hzd_cli.io.robot_library import load_robot
+from hzd_cli.model.dynamics.contact_dynamics import constrained_dynamics
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem, swap_role
+from hzd_cli.model.dynamics.impact import plastic_impact
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.robot.robot import Robot
 
 #: (robot, domain cycle, kneed-biped parameters or None).
 ROBOTS = [("kneed_biped", "full", "ames_s1"), ("amber2", "multi_domain", None), ("atrias", "multi_domain", None),

@@ -22,14 +22,14 @@ import time
 from pathlib import Path
 
 import numpy as np
-
 from bench_hio import SHIPPED, subject_problem
+
 from hzd_cli.io.gait_file import load_gait
-from hzd_cli.model import human_inspired_optimization as hio
-from hzd_cli.model import slip_inspired_optimization as sio
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.multi_domain_gait import DifferenceJacobians
-from hzd_cli.model.robot_library import load_robot
+from hzd_cli.io.robot_library import load_robot
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization import human_inspired as hio
+from hzd_cli.model.optimization import slip_inspired as sio
+from hzd_cli.model.optimization.multi_domain import DifferenceJacobians
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 #: Factor on the number of sample intervals of a domain for its per-sample cost (doubling them

@@ -22,9 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
-from hzd_cli.model import slip_inspired_optimization as so
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.robot_library import load_robot
+from hzd_cli.io.robot_library import load_robot
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization import slip_inspired as so
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 

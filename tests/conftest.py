@@ -7,8 +7,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hzd_cli.io.subject_csv import Subject, write_subject_csv
-from hzd_cli.model.walking_functions import CWF
+from hzd_cli.human.subject import Subject
+from hzd_cli.io.subject_csv import write_subject_csv
+from hzd_cli.model.outputs.walking_functions import CWF
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -6,7 +6,13 @@ import h5py
 import pytest
 
 from hzd_cli.errors import ArtifactError
-from hzd_cli.io.artifact import SCHEMA_VERSIONS, artifact_config, read_artifact, sha256_of, write_artifact
+from hzd_cli.io.artifact import (
+    SCHEMA_VERSIONS,
+    artifact_config,
+    read_artifact,
+    sha256_of,
+    write_artifact,
+)
 
 
 def test_provenance_attributes(tmp_path):

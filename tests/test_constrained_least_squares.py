@@ -1,4 +1,4 @@
-"""The composite-step SQP of :mod:`hzd_cli.model.constrained_least_squares` on problems with known
+"""The composite-step SQP of :mod:`hzd_cli.model.optimization.constrained_least_squares` on problems with known
 solutions, and its QP (2) against scipy's SLSQP."""
 
 from __future__ import annotations
@@ -7,7 +7,10 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from hzd_cli.model.constrained_least_squares import solve_constrained_least_squares, tangential_step
+from hzd_cli.model.optimization.constrained_least_squares import (
+    solve_constrained_least_squares,
+    tangential_step,
+)
 
 
 def test_tangential_step_is_the_qp_minimizer():
@@ -83,7 +86,7 @@ def test_arc_converges_in_few_jacobians():
 def test_curvature_update_meets_the_measured_curvature():
     """s^T B+ s equals the measured curvature (from B = 0 and from a positive definite B), and with
     a negative one it is zero and B+ stays positive semidefinite."""
-    from hzd_cli.model.constrained_least_squares import curvature_update
+    from hzd_cli.model.optimization.constrained_least_squares import curvature_update
     rng = np.random.default_rng(5)
     M = rng.normal(size=(4, 4))
     B, s = M @ M.T, rng.normal(size=4)

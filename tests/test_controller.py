@@ -2,14 +2,14 @@
 
 import numpy as np
 import pytest
+from conftest import REPO
 from scipy.integrate import solve_ivp
 
-from hzd_cli.io.gait_file import load_gait, closed_loop_of, start_state
-from hzd_cli.model.contact_dynamics import contact_constraints
-from hzd_cli.model.controller import solve_decoupled
 from hzd_cli.errors import SingularDecouplingError
-from hzd_cli.model.robot_kinematics import RobotKinematics
-from conftest import REPO
+from hzd_cli.io.gait_file import closed_loop_of, load_gait, start_state
+from hzd_cli.model.control.human_inspired import solve_decoupled
+from hzd_cli.model.dynamics.contact_dynamics import contact_constraints
+from hzd_cli.model.robot.kinematics import RobotKinematics
 
 GAIT = REPO / "configs" / "ames2011_table2_s1_gait.yaml"
 
@@ -62,6 +62,7 @@ def test_singular_decoupling_matrix_is_named():
 def test_dependent_outputs_are_reported_as_a_singular_decoupling_matrix(tmp_path):
     """p_hip_lin is a combination of theta_sf and theta_sk: with both, the outputs are not independent."""
     from click.testing import CliRunner
+
     from hzd_cli.cli.main import hzd
     gait = tmp_path / "dependent.yaml"
     gait.write_text("params: ames_s1\nepsilon: 20\nvelocity_output: p_hip_lin\nv_hip: 1.0\noutputs:\n"

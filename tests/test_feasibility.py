@@ -1,12 +1,12 @@
 """The Levenberg-Marquardt solver of equality and inequality constraints
-(:mod:`hzd_cli.model.feasibility`) on problems with known solutions."""
+(:mod:`hzd_cli.model.optimization.feasibility`) on problems with known solutions."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from hzd_cli.model.feasibility import linearized_step, solve_feasibility
+from hzd_cli.model.optimization.feasibility import linearized_step, solve_feasibility
 
 
 def circle(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -92,7 +92,7 @@ def test_broyden_updates_between_jacobians_reach_the_same_root(refresh):
 
 def test_broyden_update_is_the_least_change_meeting_the_secant_condition():
     """J+ d = c, and J+ - J is rank one along d (Nocedal & Wright (11.27))."""
-    from hzd_cli.model.feasibility import broyden_update
+    from hzd_cli.model.optimization.feasibility import broyden_update
     rng = np.random.default_rng(3)
     J, d, c = rng.normal(size=(4, 3)), rng.normal(size=3), rng.normal(size=4)
     J1 = broyden_update(J, d, c)

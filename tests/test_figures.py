@@ -11,16 +11,16 @@ import h5py
 import numpy as np
 import pytest
 from click.testing import CliRunner
+from conftest import REPO, synthetic_subject
 from PIL import Image
 
-from conftest import REPO, synthetic_subject
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.artifact import write_artifact
-from hzd_cli.stages.figures_outputs import SD_LABEL, angle_sd
-from hzd_cli.stages.figures_simulation import plot_torques_forces
-from hzd_cli.stages.figures_stability import plot_eigenvalues
-from hzd_cli.stages.figures_style import symbol
-from hzd_cli.stages.figures_walk import read_walk
+from hzd_cli.stages.figures.outputs import SD_LABEL, angle_sd
+from hzd_cli.stages.figures.simulation import plot_torques_forces
+from hzd_cli.stages.figures.stability import plot_eigenvalues
+from hzd_cli.stages.figures.style import symbol
+from hzd_cli.stages.figures.walk import read_walk
 from hzd_cli.stages.fit import FitConfig, run_fit
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from hzd_cli.stages.simulate import SimulateConfig, run_simulate

@@ -1,15 +1,16 @@
 """hzd fit: recovery of known parameters, the CLI as a user calls it, and bad input."""
 
 import json
+
 import numpy as np
 import pytest
 from click.testing import CliRunner
-
 from conftest import KNOWN, REPO, synthetic_subject
+
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.artifact import read_artifact
-from hzd_cli.model.outputs import COMBINATIONS
-from hzd_cli.model.walking_functions import CWF
+from hzd_cli.model.outputs.definitions import COMBINATIONS
+from hzd_cli.model.outputs.walking_functions import CWF
 from hzd_cli.stages.fit import FitResult, fit_subject
 
 
@@ -45,8 +46,8 @@ def test_ecwf_is_never_worse_than_cwf():
 def test_a_constant_reference_is_fitted_by_a_decaying_function(name):
     """Zhao's upright torso (theta_tor = 0, no trunk markers): every decay rate fits a constant,
     but a growing one (the first grid point, a4 = -8) made the torso's a1 amplify by e^(8 tau)."""
-    from hzd_cli.model.function_fit import fit_function
-    from hzd_cli.model.walking_functions import walking_function
+    from hzd_cli.model.outputs.function_fit import fit_function
+    from hzd_cli.model.outputs.walking_functions import walking_function
     fn = walking_function(name)
     t = np.linspace(0.0, 0.55, 60)
     for value in (0.0, 0.3):
@@ -187,11 +188,11 @@ def test_real_subjects_through_the_cli(path, tmp_path):
 
 def test_stance_ankle_output_is_one_more_definition_on_human_and_robot():
     """theta_sa (Zhao Ex. 9) evaluates on the human data (foot and shank pitches) and on AMBER2 with jets."""
+    from hzd_cli.io.robot_library import load_robot
     from hzd_cli.io.subject_csv import read_subject_csv
-    from hzd_cli.model.human_kinematics import HumanKinematics
-    from hzd_cli.model.outputs import output
-    from hzd_cli.model.robot_kinematics import RobotKinematics
-    from hzd_cli.model.robot_library import load_robot
+    from hzd_cli.model.outputs.definitions import output
+    from hzd_cli.model.outputs.human_kinematics import HumanKinematics
+    from hzd_cli.model.robot.kinematics import RobotKinematics
     subject = read_subject_csv(REPO / "data" / "subject1.csv")
     human = output("theta_sa")(HumanKinematics.of_subject(subject))
     np.testing.assert_allclose(human, subject.angles["stance_foot_pitch"] - subject.angles["theta_sf"])

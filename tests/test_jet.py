@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from hzd_cli.model.jet import Jet, cos, sin
+from hzd_cli.model.outputs.jet import Jet, cos, sin
 
 
 def f(x):
@@ -41,7 +41,7 @@ def test_jet_arithmetic_with_constants():
 def test_atan2_jet_matches_finite_differences():
     rng = np.random.default_rng(4)
     q0, v0, a0 = rng.normal(size=2) + 1.0, rng.normal(size=2), rng.normal(size=2)
-    from hzd_cli.model.jet import atan2
+    from hzd_cli.model.outputs.jet import atan2
     g = lambda x: atan2(x[0] - 0.3 * x[1], 2.0 * x[1] + x[0] * x[0])  # noqa: E731
     jet = g(coordinate_jets(q0, v0))
     path = lambda t: q0 + v0 * t + 0.5 * a0 * t * t  # noqa: E731

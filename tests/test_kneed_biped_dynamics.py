@@ -5,8 +5,9 @@ import pinocchio as pin
 import pytest
 import sympy as sp
 
-from hzd_cli.model.kneed_biped import WINTER_COM, WINTER_GYRATION, published_parameters
-from hzd_cli.model.robot_library import load_robot
+from hzd_cli.io.published_subjects import published_parameters
+from hzd_cli.io.robot_library import load_robot
+from hzd_cli.model.robot.kneed_biped import WINTER_COM, WINTER_GYRATION
 
 G = 9.81
 

@@ -17,21 +17,25 @@ from scipy.integrate import solve_ivp
 from hzd_cli.cli.main import hzd
 from hzd_cli.errors import RobotModelError, SingularDecouplingError
 from hzd_cli.io.gait_file import load_gait
+from hzd_cli.io.robot_file import load_robot_description
+from hzd_cli.io.robot_library import ROBOTS_DIR, load_robot, urdf_text_of
 from hzd_cli.io.subject_csv import read_subject_csv
-from hzd_cli.model.closed_loop import ClosedLoop
-from hzd_cli.model.contact_dynamics import contact_constraints
-from hzd_cli.model.controller import output_state
-from hzd_cli.model.human_inspired_optimization import FD_STEP, HIOProblem, HIOSettings
-from hzd_cli.model.human_outputs import HumanOutputs
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.multi_domain_gait import DifferenceJacobians
-from hzd_cli.model.outputs import output
-from hzd_cli.model.robot import Robot
-from hzd_cli.model.robot_description import load_robot_description
-from hzd_cli.model.robot_kinematics import RobotKinematics
-from hzd_cli.model.robot_library import ROBOTS_DIR, load_robot, urdf_text_of
-from hzd_cli.model.pivot_zero_dynamics import PivotZeroDynamics
-from hzd_cli.model.surface_point import SurfaceConditions, SurfacePoints, velocity_output_value
+from hzd_cli.model.control.human_inspired import output_state
+from hzd_cli.model.dynamics.contact_dynamics import contact_constraints
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization.human_inspired import FD_STEP, HIOProblem, HIOSettings
+from hzd_cli.model.optimization.multi_domain import DifferenceJacobians
+from hzd_cli.model.outputs.definitions import output
+from hzd_cli.model.outputs.human_outputs import HumanOutputs
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.robot.robot import Robot
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.model.zero_dynamics.pivot_zero_dynamics import PivotZeroDynamics
+from hzd_cli.model.zero_dynamics.surface_point import (
+    SurfaceConditions,
+    SurfacePoints,
+    velocity_output_value,
+)
 from hzd_cli.stages.optimize_multi_domain import human_start
 from hzd_cli.stages.stability import StabilityConfig, run_stability
 
@@ -195,7 +199,7 @@ def test_output_transient_is_the_state_the_closed_loop_reaches():
     """From an entry off PZ (y1, y2 and dy2 all nonzero) the intermediate domain's closed loop,
     integrated, reaches at a hip position the state that OutputTransient's closed form and the
     surface point with those outputs give."""
-    from hzd_cli.model.output_transient import OutputTransient
+    from hzd_cli.model.control.output_transient import OutputTransient
     _, gait, p0, shares, data = start()
     system, n = amber2(), amber2().robot.nq
     points = SurfacePoints(system)

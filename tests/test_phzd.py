@@ -6,17 +6,20 @@ import json
 import numpy as np
 import pytest
 from click.testing import CliRunner
-
 from conftest import REPO
+
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.gait_file import closed_loop_of, load_gait
-from hzd_cli.model.closed_loop import ClosedLoop
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.hybrid_zero_dynamics import HybridZeroDynamics, angular_momentum_about
-from hzd_cli.model.kneed_biped import published_parameters
-from hzd_cli.model.phzd import PHZDConstraints
-from hzd_cli.model.robot_library import load_robot
-from hzd_cli.model.simulator import Simulator, Tolerances
+from hzd_cli.io.published_subjects import published_parameters
+from hzd_cli.io.robot_library import load_robot
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.model.simulation.simulator import Simulator, Tolerances
+from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import (
+    HybridZeroDynamics,
+    angular_momentum_about,
+)
+from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 
 SUBJECT = REPO / "data" / "subject1.csv"

@@ -3,7 +3,10 @@
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from hzd_cli.model.poincare import central_difference_jacobian, newton_fixed_point
+from hzd_cli.model.stability.poincare import (
+    central_difference_jacobian,
+    newton_fixed_point,
+)
 
 A = np.array([[-0.4, 1.0], [-2.0, -0.3]])
 RESET = np.array([[0.5, 0.1], [0.0, 0.7]])

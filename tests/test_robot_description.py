@@ -4,9 +4,10 @@ import pytest
 import yaml
 
 from hzd_cli.errors import RobotModelError
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.kneed_biped import kneed_biped_urdf, published_parameters
-from hzd_cli.model.robot_library import ROBOTS_DIR, load_robot
+from hzd_cli.io.published_subjects import published_parameters
+from hzd_cli.io.robot_library import ROBOTS_DIR, load_robot
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.robot.kneed_biped import kneed_biped_urdf
 
 
 def robot_files(tmp_path, edit=None, urdf_edit=None):

@@ -5,13 +5,16 @@ import pinocchio as pin
 import pytest
 from scipy.integrate import solve_ivp
 
-from hzd_cli.model.contact_dynamics import constrained_dynamics, contact_constraints
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.impact import plastic_impact
-from hzd_cli.model.kneed_biped import published_parameters
-from hzd_cli.model.outputs import OUTPUTS
-from hzd_cli.model.robot_kinematics import RobotKinematics
-from hzd_cli.model.robot_library import load_robot
+from hzd_cli.io.published_subjects import published_parameters
+from hzd_cli.io.robot_library import load_robot
+from hzd_cli.model.dynamics.contact_dynamics import (
+    constrained_dynamics,
+    contact_constraints,
+)
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.dynamics.impact import plastic_impact
+from hzd_cli.model.outputs.definitions import OUTPUTS
+from hzd_cli.model.robot.kinematics import RobotKinematics
 
 
 @pytest.fixture(scope="module")

@@ -17,14 +17,17 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.linalg import null_space
 
-from hzd_cli.model.contact_dynamics import constrained_dynamics, contact_constraints
-from hzd_cli.model.hybrid_system import Domain, HybridSystem, swap_role
-from hzd_cli.model.impact import plastic_impact
-from hzd_cli.model.outputs import OUTPUTS
-from hzd_cli.model.robot import Robot
-from hzd_cli.model.robot_description import CONTACT_TYPES
-from hzd_cli.model.robot_kinematics import RobotKinematics
-from hzd_cli.model.robot_library import ROBOTS_DIR, load_robot
+from hzd_cli.io.robot_library import ROBOTS_DIR, load_robot
+from hzd_cli.model.dynamics.contact_dynamics import (
+    constrained_dynamics,
+    contact_constraints,
+)
+from hzd_cli.model.dynamics.hybrid_system import Domain, HybridSystem, swap_role
+from hzd_cli.model.dynamics.impact import plastic_impact
+from hzd_cli.model.outputs.definitions import OUTPUTS
+from hzd_cli.model.robot.description import CONTACT_TYPES
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.robot.robot import Robot
 
 #: Shipped robot -> (domain cycle, documented total mass [kg] from its README.md).
 ROBOTS = {"amber2": ("multi_domain", 70.0), "atrias": ("multi_domain", 58.1876), "bolt": ("under", 1.25387789)}

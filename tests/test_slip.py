@@ -9,9 +9,21 @@ from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.artifact import read_artifact, read_strings
-from hzd_cli.model.slip import (DOUBLE, SINGLE, TOLERANCES, SlipModel, analyse_gait, com_trajectory,
-                                gaits_at_energy, perturbation_check, phase_energies, return_map, section_state,
-                                step_from_vlo, symmetric_apex_heights)
+from hzd_cli.model.slip.spring_mass import (
+    DOUBLE,
+    SINGLE,
+    TOLERANCES,
+    SlipModel,
+    analyse_gait,
+    com_trajectory,
+    gaits_at_energy,
+    perturbation_check,
+    phase_energies,
+    return_map,
+    section_state,
+    step_from_vlo,
+    symmetric_apex_heights,
+)
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 TOL = TOLERANCES

@@ -13,14 +13,14 @@ from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.gait_file import load_gait
-from hzd_cli.model import slip_inspired_optimization as so
-from hzd_cli.model.closed_loop import ClosedLoop
-from hzd_cli.model.contact_dynamics import contact_constraints
-from hzd_cli.model.controller import output_state
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.robot_kinematics import RobotKinematics
-from hzd_cli.model.robot_library import load_robot
-from hzd_cli.model.simulator import Simulator, Tolerances
+from hzd_cli.io.robot_library import load_robot
+from hzd_cli.model.control.human_inspired import output_state
+from hzd_cli.model.dynamics.contact_dynamics import contact_constraints
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization import slip_inspired as so
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.model.simulation.simulator import Simulator, Tolerances
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 
@@ -212,7 +212,7 @@ def test_a_perturbed_start_keeps_the_loop_closures():
     """simulate --perturb on a link of a four-bar leg: the state is projected back onto the closures,
     the stance contact and the guard (the flow keeps closures only at the acceleration level, so a
     violation would stay forever: measured, a walk from a 1e-6 violation had not converged after 60 steps)."""
-    from hzd_cli.model.poincare import Chart, section_point
+    from hzd_cli.model.stability.poincare import Chart, section_point
     from hzd_cli.stages.simulate import closed_loop_of, perturbed, start_state
     spec = load_gait(SHIPPED)
     loop = closed_loop_of(spec, None)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from hzd_cli.model.walking_functions import CWF, ECWF, Linear
+from hzd_cli.model.outputs.walking_functions import CWF, ECWF, Linear
 
 T = np.linspace(0.0, 0.6, 31)
 PARAMS = {

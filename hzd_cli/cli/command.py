@@ -19,8 +19,8 @@ from typing import Any, Protocol
 
 import click
 
-from hzd_cli.config.schema import load_yaml, resolve, section_of
 from hzd_cli.errors import HzdError
+from hzd_cli.io.config import load_yaml, resolve, section_of
 
 
 class StageResult(Protocol):

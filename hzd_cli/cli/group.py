@@ -5,6 +5,7 @@ from __future__ import annotations
 import click
 
 from hzd_cli import __version__
+from hzd_cli.cli.progress import show_progress_on_terminal
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100})
@@ -16,3 +17,4 @@ def hzd() -> None:
     export-trajectory ("hzd run CONFIG" chains them). Every stage writes one
     self-describing HDF5 artifact; "hzd COMMAND --help" explains each option.
     """
+    show_progress_on_terminal()

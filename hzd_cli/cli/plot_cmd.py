@@ -2,7 +2,7 @@
 
 from hzd_cli.cli.command import stage_command
 from hzd_cli.cli.group import hzd
-from hzd_cli.stages.figures import FiguresConfig, run_figures
+from hzd_cli.stages.figures.plot import FiguresConfig, run_figures
 
 stage_command(hzd, "plot", FiguresConfig, "figures", help="""Figures of an artifact, as PNG files.
 

@@ -4,7 +4,11 @@ from __future__ import annotations
 
 from hzd_cli.cli.command import stage_command
 from hzd_cli.cli.group import hzd
-from hzd_cli.stages.prepare_data import PrepareDataConfig, PrepareDataResult, run_prepare_data
+from hzd_cli.stages.prepare_data import (
+    PrepareDataConfig,
+    PrepareDataResult,
+    run_prepare_data,
+)
 
 HELP = """Turn marker trials of one subject into a subject file (one averaged step).
 

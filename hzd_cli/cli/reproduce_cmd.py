@@ -2,7 +2,7 @@
 
 from hzd_cli.cli.command import stage_command
 from hzd_cli.cli.group import hzd
-from hzd_cli.pipelines.reproduce import ReproduceConfig, run_reproduce
+from hzd_cli.pipelines.reproduce.papers import ReproduceConfig, run_reproduce
 
 stage_command(hzd, "reproduce", ReproduceConfig, "reproduce", help="""Reproduce a paper's experiments on the shipped subjects.
 

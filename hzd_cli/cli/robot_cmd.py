@@ -4,7 +4,12 @@
 
 from hzd_cli.cli.command import stage_command
 from hzd_cli.cli.group import hzd
-from hzd_cli.stages.robot_build import RobotBuildConfig, RobotShowConfig, run_robot_build, run_robot_show
+from hzd_cli.stages.robot_build import (
+    RobotBuildConfig,
+    RobotShowConfig,
+    run_robot_build,
+    run_robot_show,
+)
 
 
 @hzd.group("robot")

@@ -32,16 +32,16 @@ from typing import Any
 import numpy as np
 import yaml
 
-from hzd_cli.config.schema import load_yaml
 from hzd_cli.errors import ConfigError, HzdError, InputDataError
 from hzd_cli.io.artifact import read_artifact
-from hzd_cli.model.closed_loop import ClosedLoop
-from hzd_cli.model.gait import Gait
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.phzd import PHZDConstraints
-from hzd_cli.model.outputs import declare_robot_outputs
-from hzd_cli.model.robot_description import load_robot_description
-from hzd_cli.model.robot_library import RobotChoice, robot_yaml_path
+from hzd_cli.io.config import load_yaml
+from hzd_cli.io.robot_file import load_robot_description
+from hzd_cli.io.robot_library import RobotChoice, robot_yaml_path
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.outputs.definitions import declare_robot_outputs
+from hzd_cli.model.outputs.gait import Gait
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 
 GAIT_KEYS = {"robot", "subject", "params", "placement", "actuation", "epsilon", "y1_gain", "velocity_output", "v_hip",
              "outputs", "initial_state", "tau_offset"}

@@ -25,7 +25,6 @@ import csv
 import difflib
 import io
 import math
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -33,6 +32,7 @@ import numpy as np
 import yaml
 
 from hzd_cli.errors import InputDataError
+from hzd_cli.human.subject import Subject
 from hzd_cli.io.artifact import write_text_atomic
 
 REQUIRED_COLUMNS = ("t", "theta_sf", "theta_sk", "theta_hip", "theta_nsk")
@@ -41,49 +41,6 @@ REQUIRED_METADATA = ("subject", "source", "licence", "thigh_length_m", "calf_len
                      "mass_source", "height_m", "height_source", "walking_speed_m_s")
 #: Largest plausible magnitude of a sagittal joint or segment angle in radians (~170 deg).
 MAX_ANGLE_RAD = 3.0
-
-
-@dataclass
-class Subject:
-    """One subject's averaged step.
-
-    Attributes:
-        path: File it was read from (None if built in memory).
-        metadata: The metadata block (see module docstring).
-        t: Sample times from heel strike, shape (K,), [s].
-        angles: Column name -> mean angle over the steps, shape (K,), [rad].
-        sd: Column name -> standard deviation over the steps, shape (K,), [rad].
-    """
-
-    path: Path | None
-    metadata: dict[str, Any]
-    t: np.ndarray
-    angles: dict[str, np.ndarray]
-    sd: dict[str, np.ndarray] = field(default_factory=dict)
-
-    @property
-    def name(self) -> str:
-        return str(self.metadata["subject"])
-
-    @property
-    def thigh_length(self) -> float:
-        """Thigh length L_t in [m]."""
-        return float(self.metadata["thigh_length_m"])
-
-    @property
-    def calf_length(self) -> float:
-        """Calf (shank) length L_c in [m]."""
-        return float(self.metadata["calf_length_m"])
-
-    @property
-    def mass(self) -> float:
-        """Body mass in [kg] (see ``mass_source``: measured or nominal)."""
-        return float(self.metadata["mass_kg"])
-
-    @property
-    def duration(self) -> float:
-        """Duration of the step t^H[K] in [s]."""
-        return float(self.t[-1])
 
 
 def write_subject_csv(path: Path | str, subject: Subject) -> None:

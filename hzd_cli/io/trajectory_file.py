@@ -29,7 +29,7 @@ import yaml
 
 from hzd_cli.errors import InputDataError
 from hzd_cli.io.artifact import read_artifact, read_strings, write_text_atomic
-from hzd_cli.model.phzd_trajectory import JointTrajectory
+from hzd_cli.model.control.joint_trajectory import JointTrajectory
 
 
 def unit_of(coordinate: str) -> tuple[str, str]:

@@ -69,13 +69,23 @@ import h5py
 import numpy as np
 import yaml
 
-from hzd_cli.config.schema import setting
 from hzd_cli.errors import ArtifactError, ConfigError, HzdError
-from hzd_cli.io.artifact import artifact_inputs, read_artifact, read_strings, sha256_of, write_artifact
+from hzd_cli.io.artifact import (
+    artifact_inputs,
+    read_artifact,
+    read_strings,
+    sha256_of,
+    write_artifact,
+)
+from hzd_cli.io.config import setting
 from hzd_cli.io.gait_file import GaitSpec
-from hzd_cli.model.phzd import PHZDConstraints
-from hzd_cli.stages.figures_style import new_figure, paper_style, save
-from hzd_cli.stages.stability import StabilityConfig, StabilityStageResult, run_stability
+from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
+from hzd_cli.stages.figures.style import new_figure, paper_style, save
+from hzd_cli.stages.stability import (
+    StabilityConfig,
+    StabilityStageResult,
+    run_stability,
+)
 
 #: Index columns: name -> (type, unit, description). The option columns are the optimize-phzd options.
 COLUMNS: dict[str, tuple[type, str, str]] = {

@@ -42,12 +42,12 @@ import yaml
 
 import hzd_cli
 from hzd_cli import __version__
-from hzd_cli.config.schema import as_dict, load_yaml, resolve, section_of, setting
 from hzd_cli.errors import ConfigError, HzdError
 from hzd_cli.io.artifact import sha256_of, write_text_atomic
-from hzd_cli.model.robot_library import robot_yaml_path
+from hzd_cli.io.config import as_dict, load_yaml, resolve, section_of, setting
+from hzd_cli.io.robot_library import robot_yaml_path
 from hzd_cli.stages.export import ExportConfig, run_export
-from hzd_cli.stages.figures import FIGURES, FiguresConfig, run_figures
+from hzd_cli.stages.figures.plot import FIGURES, FiguresConfig, run_figures
 from hzd_cli.stages.fit import FitConfig, run_fit
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from hzd_cli.stages.prepare_data import PrepareDataConfig, run_prepare_data

@@ -56,10 +56,16 @@ from typing import Any
 import numpy as np
 
 from hzd_cli import __version__
-from hzd_cli.config.schema import load_yaml, resolve, section_of, setting
 from hzd_cli.errors import ConfigError, HzdError, InfeasibleError
 from hzd_cli.io.artifact import read_artifact, sha256_of
-from hzd_cli.pipelines.library import Entry, Library, LibraryWriter, options_label, varying_options
+from hzd_cli.io.config import load_yaml, resolve, section_of, setting
+from hzd_cli.pipelines.library import (
+    Entry,
+    Library,
+    LibraryWriter,
+    options_label,
+    varying_options,
+)
 from hzd_cli.pipelines.run import _input_fields, _read_files
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from hzd_cli.stages.stability import StabilityConfig, run_stability

@@ -1,7 +1,7 @@
 """Stage ``export-trajectory``: desired joint trajectories of a gait, Zhao Sect. VI (43), (53).
 
 Reconstructs the desired positions, velocities and feed-forward torques over one step from
-the gait's fixed point (see :mod:`hzd_cli.model.phzd_trajectory`), keyed by the URDF's
+the gait's fixed point (see :mod:`hzd_cli.model.zero_dynamics.reconstruction`), keyed by the URDF's
 joint names with the phase variable tau, and writes them as the ``trajectory`` artifact
 and, on request, as CSV or YAML (formats in :mod:`hzd_cli.io.trajectory_file`).
 """
@@ -16,14 +16,15 @@ import h5py
 import numpy as np
 import yaml
 
-from hzd_cli.config.schema import as_dict, setting
 from hzd_cli.errors import ConfigError
 from hzd_cli.io.artifact import write_artifact
+from hzd_cli.io.config import as_dict, setting
 from hzd_cli.io.gait_file import GaitSpec, closed_loop_of, load_gait, start_state
 from hzd_cli.io.trajectory_file import write_csv, write_yaml
-from hzd_cli.model.outputs import output
-from hzd_cli.model.phzd_trajectory import JointTrajectory, integrate_cycle, reconstruct_step
-from hzd_cli.model.robot_kinematics import RobotKinematics
+from hzd_cli.model.control.joint_trajectory import JointTrajectory
+from hzd_cli.model.outputs.definitions import output
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.zero_dynamics.reconstruction import integrate_cycle, reconstruct_step
 
 
 @dataclass

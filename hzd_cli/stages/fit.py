@@ -16,14 +16,20 @@ from typing import Any
 import h5py
 import numpy as np
 
-from hzd_cli.config.schema import as_dict, setting
 from hzd_cli.errors import ConfigError, InputDataError
-from hzd_cli.io.artifact import artifact_inputs, read_artifact, read_strings, write_artifact
-from hzd_cli.io.subject_csv import Subject, read_subject_csv
-from hzd_cli.model.function_fit import fit_function
-from hzd_cli.model.human_outputs import HumanOutputs
-from hzd_cli.model.outputs import output, parse_output_selection
-from hzd_cli.model.walking_functions import WalkingFunction, walking_function
+from hzd_cli.human.subject import Subject
+from hzd_cli.io.artifact import (
+    artifact_inputs,
+    read_artifact,
+    read_strings,
+    write_artifact,
+)
+from hzd_cli.io.config import as_dict, setting
+from hzd_cli.io.subject_csv import read_subject_csv
+from hzd_cli.model.outputs.definitions import output, parse_output_selection
+from hzd_cli.model.outputs.function_fit import fit_function
+from hzd_cli.model.outputs.human_outputs import HumanOutputs
+from hzd_cli.model.outputs.walking_functions import WalkingFunction, walking_function
 
 
 @dataclass

@@ -5,7 +5,7 @@ subject to (C1)-(C3) and tau(vartheta) <= t^H[K] (fully actuated, no simulation 
 or (C2') for full HZD; with the ankle unactuated (Ames Sect. 6) the partial zero
 dynamics are the classical ones, and periodicity of the zero dynamics over the step is
 imposed through the closed-form restricted Poincare map of the zero dynamics (one
-unactuated degree of freedom with a point contact, :mod:`hzd_cli.model.hybrid_zero_dynamics`).
+unactuated degree of freedom with a point contact, :mod:`hzd_cli.model.zero_dynamics.hybrid_zero_dynamics`).
 Writes an ``optimize`` artifact with alpha*, the fixed point and the residuals, and prints a
 table like Ames Table 2.
 """
@@ -20,19 +20,22 @@ import h5py
 import numpy as np
 import yaml
 
-from hzd_cli.config.schema import as_dict, setting
 from hzd_cli.errors import ConfigError, InfeasibleError
 from hzd_cli.io.artifact import write_artifact
+from hzd_cli.io.config import as_dict, setting
 from hzd_cli.io.gait_file import GaitSpec
+from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.io.subject_csv import read_subject_csv
-from hzd_cli.model.gait import Gait
-from hzd_cli.model.human_outputs import HumanOutputs
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.hybrid_zero_dynamics import ClosedFormPeriodicity, HybridZeroDynamics
-from hzd_cli.model.outputs import COMBINATIONS, parse_output_selection
-from hzd_cli.model.phzd import PHZDConstraints
-from hzd_cli.model.phzd_optimization import OptimizationResult, PHZDProblem
-from hzd_cli.model.robot_library import RobotChoice
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization.phzd_problem import OptimizationResult, PHZDProblem
+from hzd_cli.model.outputs.definitions import COMBINATIONS, parse_output_selection
+from hzd_cli.model.outputs.gait import Gait
+from hzd_cli.model.outputs.human_outputs import HumanOutputs
+from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import (
+    ClosedFormPeriodicity,
+    HybridZeroDynamics,
+)
+from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.stages.fit import FitResult, fit_subject
 from hzd_cli.stages.optimize_multi_domain import run_multi_domain
 from hzd_cli.stages.optimize_slip_inspired import run_slip_inspired

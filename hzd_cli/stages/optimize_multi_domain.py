@@ -2,7 +2,7 @@
 
 With the human reference (Appendix A, e.g. AMBER2's three domains) the cost is the
 human-data cost (57) and the constraints RC1-RC11 of
-:mod:`hzd_cli.model.human_inspired_optimization`; the start is the ECWF fit (26) of the
+:mod:`hzd_cli.model.optimization.human_inspired`; the start is the ECWF fit (26) of the
 subject with the hip offset p0 and the heel-lift and foot-flat shares of the step from the
 human data.
 Writes an ``optimize`` artifact that ``simulate``, ``stability`` and
@@ -20,19 +20,23 @@ import h5py
 import numpy as np
 import yaml
 
-from hzd_cli.config.schema import as_dict
 from hzd_cli.errors import ConfigError, InfeasibleError
+from hzd_cli.human.subject import Subject
 from hzd_cli.io.artifact import write_artifact
+from hzd_cli.io.config import as_dict
 from hzd_cli.io.gait_file import GaitSpec, load_gait
-from hzd_cli.io.subject_csv import Subject
-from hzd_cli.model.gait import Gait
-from hzd_cli.model.human_inspired_optimization import COST_EVALUATIONS, HIOProblem, HIOSettings
-from hzd_cli.model.human_kinematics import HumanKinematics
-from hzd_cli.model.human_outputs import HumanOutputs, gait_terms
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.multi_domain_gait import MultiDomainResult
-from hzd_cli.model.outputs import output
-from hzd_cli.model.robot_library import RobotChoice
+from hzd_cli.io.robot_library import RobotChoice
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization.human_inspired import (
+    COST_EVALUATIONS,
+    HIOProblem,
+    HIOSettings,
+)
+from hzd_cli.model.optimization.multi_domain import MultiDomainResult
+from hzd_cli.model.outputs.definitions import output
+from hzd_cli.model.outputs.gait import Gait
+from hzd_cli.model.outputs.human_kinematics import HumanKinematics
+from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.stages.fit import fit_subject
 
 #: Equalities a multi-domain solution must meet (the issue's 1e-6).

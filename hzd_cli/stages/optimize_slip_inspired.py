@@ -3,7 +3,7 @@ Zhao's SLIP-inspired optimization (63), Appendix B.
 
 The reference is the stable SLIP walking gait of ``hzd slip`` with its default parameters
 (ATRIAS's mass, leg stiffness and rest length), written beside the artifact; the start is
-:func:`~hzd_cli.model.slip_inspired_optimization.kinematic_start` (a SLIP-like motion of the
+:func:`~hzd_cli.model.optimization.slip_inspired.kinematic_start` (a SLIP-like motion of the
 legs with ECWF fits of the four motor outputs of Zhao Ex. 10) with ``--from-scratch``, else
 ``--start GAIT`` or the robot's shipped gait (robot YAML ``start:``). The
 artifact is the multi-domain ``optimize`` artifact (:mod:`hzd_cli.stages.optimize_multi_domain`)
@@ -14,13 +14,21 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from hzd_cli.config.schema import as_dict
 from hzd_cli.errors import ConfigError, InfeasibleError
+from hzd_cli.io.config import as_dict
 from hzd_cli.io.gait_file import GaitSpec
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.robot_library import RobotChoice
-from hzd_cli.model.slip_inspired_optimization import OUTPUTS, kinematic_start, optimize_slip_inspired
-from hzd_cli.stages.optimize_multi_domain import MULTI_DOMAIN_TOL, MultiDomainOptimizeResult, warm_start
+from hzd_cli.io.robot_library import RobotChoice
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization.slip_inspired import (
+    OUTPUTS,
+    kinematic_start,
+    optimize_slip_inspired,
+)
+from hzd_cli.stages.optimize_multi_domain import (
+    MULTI_DOMAIN_TOL,
+    MultiDomainOptimizeResult,
+    warm_start,
+)
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 #: Sampling rate of the SLIP's CoM path for the cost (59) [Hz] (about 37 samples over a step).

@@ -15,7 +15,6 @@ from typing import Any
 
 import numpy as np
 
-from hzd_cli.config.schema import as_dict, setting
 from hzd_cli.errors import ConfigError
 from hzd_cli.human import anthropometry, sources
 from hzd_cli.human.filtering import DOUBLE_PASS_CORRECTION, ORDER
@@ -25,9 +24,11 @@ from hzd_cli.human.marker_files import read_marker_trial
 from hzd_cli.human.marker_set import DESCRIPTION as MARKER_SET
 from hzd_cli.human.plate_events import match_strikes
 from hzd_cli.human.steps import AveragedStep, Step, average_steps, event_statistics
+from hzd_cli.human.subject import Subject
 from hzd_cli.human.trial_analysis import TrialAnalysis, TrialOptions, analyse_trial
 from hzd_cli.io.artifact import write_artifact, write_table
-from hzd_cli.io.subject_csv import Subject, write_subject_csv
+from hzd_cli.io.config import as_dict, setting
+from hzd_cli.io.subject_csv import write_subject_csv
 
 #: Nominal body mass when none is given, in [kg].
 NOMINAL_MASS_KG = 70.0

@@ -15,12 +15,12 @@ from typing import Any
 
 import yaml
 
-from hzd_cli.config.schema import as_dict, setting
 from hzd_cli.errors import ConfigError
 from hzd_cli.io.artifact import write_artifact
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.robot import Robot
-from hzd_cli.model.robot_library import RobotChoice, robot_yaml_path
+from hzd_cli.io.config import as_dict, setting
+from hzd_cli.io.robot_library import RobotChoice, robot_yaml_path
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.robot.robot import Robot
 
 
 @dataclass

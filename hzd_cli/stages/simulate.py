@@ -18,16 +18,16 @@ from typing import Any
 import numpy as np
 import yaml
 
-from hzd_cli.config.schema import as_dict, setting
 from hzd_cli.errors import ConfigError, InputDataError
 from hzd_cli.io.artifact import write_artifact
+from hzd_cli.io.config import as_dict, setting
 from hzd_cli.io.gait_file import GaitSpec, closed_loop_of, load_gait, start_state
 from hzd_cli.io.trajectory_file import read_trajectory
-from hzd_cli.model.closed_loop import ClosedLoop
-from hzd_cli.model.pd_controller import PDTracking
-from hzd_cli.model.robot_kinematics import RobotKinematics
-from hzd_cli.model.poincare import Chart, section_point
-from hzd_cli.model.simulator import Simulator, Tolerances, Trajectory
+from hzd_cli.model.control.pd_tracking import PDTracking
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.model.simulation.simulator import Simulator, Tolerances, Trajectory
+from hzd_cli.model.stability.poincare import Chart, section_point
 
 
 @dataclass

@@ -2,7 +2,7 @@
 
 Newton's method finds the fixed point of the return map on the guard, starting from the
 gait's point (the optimizer's (vartheta, vartheta_dot)); central differences give the
-Jacobian there (step justified in :mod:`hzd_cli.model.poincare`). The dominant
+Jacobian there (step justified in :mod:`hzd_cli.model.stability.poincare`). The dominant
 eigenvalue is checked against the step-to-step contraction of a simulation perturbed
 along its eigenvector, the independent check an FD Jacobian needs.
 """
@@ -17,12 +17,17 @@ from typing import Any
 import numpy as np
 import yaml
 
-from hzd_cli.config.schema import as_dict, setting
 from hzd_cli.io.artifact import write_artifact
+from hzd_cli.io.config import as_dict, setting
 from hzd_cli.io.gait_file import GaitSpec, closed_loop_of, load_gait, start_state
-from hzd_cli.model.closed_loop import ClosedLoop
-from hzd_cli.model.poincare import DEFAULT_STEP, StabilityResult, section_point, stability
-from hzd_cli.model.simulator import Simulator, Tolerances
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.model.simulation.simulator import Simulator, Tolerances
+from hzd_cli.model.stability.poincare import (
+    DEFAULT_STEP,
+    StabilityResult,
+    section_point,
+    stability,
+)
 
 
 @dataclass

@@ -1,0 +1,263 @@
+"""Event-driven simulation of the closed-loop hybrid system, Ames (19) / Zhao (3).
+
+Each domain's flow is integrated by ``scipy.integrate.solve_ivp`` (DOP853) until its
+guard crosses zero decreasing (a terminal event located on the dense output); then the
+reset map of the edge (impact, relabelling) is applied and the next domain starts. A
+step ends at the relabelling edge; tau restarts there. The run stops with a
+:class:`SimulationError` where the motion leaves the admissible set (Zhao (15)): a held
+contact pulling on the ground or slipping, a swing foot striking behind the stance
+foot, a fall of the hip, a guard never reached.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from hzd_cli.errors import SimulationError
+from hzd_cli.model.dynamics.contact_dynamics import contact_constraints, normal_index
+from hzd_cli.model.dynamics.impact import ImpactResult
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class Tolerances:
+    """Integration settings: relative and absolute tolerance, longest domain time [s]."""
+
+    rtol: float = 1e-10
+    atol: float = 1e-10
+    max_domain_time: float = 3.0
+
+
+@dataclass
+class Segment:
+    """The flow in one domain.
+
+    Attributes:
+        step: Step index (a step ends at a relabelling reset).
+        domain: Domain index.
+        t: Sample times (N,) [s].
+        x: States (N, 2 nv) at the samples; the last one lies on the guard.
+        tau_start: y_sa at the beginning of the step.
+        impact: Impact at the reset leaving the domain (None if smooth).
+        x_plus: State after that reset.
+        relabels: Whether that reset ends the step (relabelling).
+        min_normal_force: Smallest normal force of a held contact over the samples [N].
+        max_friction_ratio: Largest |F_x| / F_z of a held contact over the samples.
+        samples: Per-sample records (when checked): ``u`` (N, m) [N m], ``wrench`` (N, k) [N],
+            ``tau`` (N,) [s], ``y1`` (N,), ``y2`` and ``dy2`` (N, p), ``actual`` (N, p).
+    """
+
+    step: int
+    domain: int
+    t: np.ndarray
+    x: np.ndarray
+    tau_start: float
+    impact: ImpactResult | None = None
+    x_plus: np.ndarray | None = None
+    relabels: bool = False
+    min_normal_force: float = np.inf
+    max_friction_ratio: float = 0.0
+    samples: dict[str, np.ndarray] = field(default_factory=dict)
+
+
+@dataclass
+class Trajectory:
+    """A simulated run: its segments, and the contact violations recorded with pinned contacts."""
+
+    segments: list[Segment] = field(default_factory=list)
+    violations: list[SimulationError] = field(default_factory=list)
+
+    @property
+    def step_ends(self) -> list[np.ndarray]:
+        """State on the last domain's guard at the end of every step (before the reset)."""
+        return [s.x[-1] for s in self.segments if s.relabels]
+
+    def step_times(self) -> list[float]:
+        ends = [s.t[-1] for s in self.segments if s.relabels]
+        starts = [self.segments[0].t[0]] + ends[:-1]
+        return [e - s for s, e in zip(starts, ends)]
+
+
+class Simulator:
+    """Simulates a :class:`ClosedLoop` step after step.
+
+    Args:
+        loop: The closed-loop system.
+        tolerances: Integration settings.
+        samples_per_second: Density of the recorded samples.
+        enforce_friction: Stop where a contact leaves its friction cone (Zhao (15)); otherwise
+            the largest |F_x|/F_z is only recorded (Ames 2011 models no friction limit).
+        unilateral: Stop where a held contact pulls on the ground (normal force or impulse < 0);
+            otherwise treat contacts as pins, as the pinned model (1) of Ames 2011 does, and
+            record each such event in ``Trajectory.violations``.
+    """
+
+    def __init__(self, loop: ClosedLoop, tolerances: Tolerances = Tolerances(), samples_per_second: float = 500.0,
+                 enforce_friction: bool = False, unilateral: bool = True):
+        self.loop = loop
+        self.tol = tolerances
+        self.rate = samples_per_second
+        self.enforce_friction = enforce_friction
+        self.unilateral = unilateral
+        self._violations: list[SimulationError] = []
+
+    def flow(self, i: int, x0: np.ndarray, t0: float, tau_start: float, step: int, record: bool = True,
+             fractions: np.ndarray | None = None) -> Segment:
+        """Integrate domain i from x0 until its guard; returns the segment (last state on the guard),
+        sampled at ``samples_per_second`` or, with ``fractions`` (from 0 to 1), at those fractions
+        of the domain's duration (samples that move continuously with the state)."""
+        loop = self.loop
+        n = loop.n
+        kin0 = RobotKinematics(loop.robot, x0[:n], x0[n:])
+        _, _, anchor, _ = contact_constraints(kin0, loop.system.domains[i].contacts)
+
+        def rhs(t: float, x: np.ndarray) -> np.ndarray:
+            try:
+                return loop.evaluate(i, x, tau_start, anchor).xdot
+            except (ZeroDivisionError, FloatingPointError, np.linalg.LinAlgError) as error:
+                raise SimulationError(f"the state left the region where the outputs and dynamics are defined "
+                                      f"({error})", step=step, time=float(t), domain=loop.system.domains[i].name,
+                                      reason="undefined") from error
+
+        def guard(_t: float, x: np.ndarray) -> float:
+            return loop.guard(i, x, tau_start, anchor)
+
+        guard.terminal, guard.direction = True, -1.0
+        sol = solve_ivp(rhs, (t0, t0 + self.tol.max_domain_time), x0, method="DOP853", rtol=self.tol.rtol,
+                        atol=self.tol.atol, events=guard, dense_output=record)
+        domain = loop.system.domains[i]
+        if sol.status == -1:
+            raise SimulationError(f"integration failed ({sol.message})", step=step, time=float(sol.t[-1]),
+                                  domain=domain.name, reason="integration")
+        if sol.status != 1 or len(sol.t_events[0]) == 0:
+            raise SimulationError(f"the guard ({domain.spec.guard[0]} of {domain.spec.guard[1]}) was not reached "
+                                  f"within {self.tol.max_domain_time} s", step=step, time=float(sol.t[-1]),
+                                  domain=domain.name, reason="guard_not_reached",
+                                  hint="the gait is not periodic from this state; check the fixed point and eps")
+        t_end = float(sol.t_events[0][0])
+        x_end = sol.y_events[0][0]
+        if record:
+            count = max(2, int(np.ceil((t_end - t0) * self.rate)) + 1)
+            ts = t0 + (t_end - t0) * np.asarray(fractions) if fractions is not None else np.linspace(t0, t_end, count)
+            xs = sol.sol(ts).T
+            xs[-1] = x_end
+        else:
+            ts, xs = np.array([t0, t_end]), np.stack([x0, x_end])
+        return Segment(step, i, ts, xs, tau_start)
+
+    def run(self, x: np.ndarray, steps: int, *, domain: int | None = None, start_with_reset: bool = True,
+            record: bool = True, check: bool = True) -> Trajectory:
+        """Simulate ``steps`` steps.
+
+        Args:
+            x: Initial state (2 nv,): on the guard of the last domain when ``start_with_reset``
+                (a fixed point of Ames Sect. 2), otherwise at the start of ``domain``.
+            steps: Number of steps (relabelling resets) to simulate.
+            domain: Starting domain (default: the first after the last domain's reset).
+            start_with_reset: Apply the reset of the last domain first.
+            record: Keep samples for figures (else only the segment end points).
+            check: Check admissibility along the way (raises SimulationError).
+        """
+        system = self.loop.system
+        last = len(system) - 1
+        trajectory = Trajectory()
+        self._violations = trajectory.violations
+        i = 0 if domain is None else domain
+        t = 0.0
+        if start_with_reset:
+            x, impact = self._reset(last, x, 0, check, 0.0)
+        tau_start = self.loop.tau_start(x)
+        step = 0
+        while step < steps:
+            seg = self.flow(i, x, t, tau_start, step, record)
+            if check:
+                self._check_segment(seg)
+            x_plus, impact = self._reset(i, seg.x[-1], step, check, float(seg.t[-1]))
+            seg.impact, seg.x_plus = impact, x_plus
+            seg.relabels = system.domains[i].spec.relabel
+            trajectory.segments.append(seg)
+            t, x = float(seg.t[-1]), x_plus
+            if system.domains[i].spec.relabel:
+                step += 1
+                tau_start = self.loop.tau_start(x)
+                if record and steps > 2:
+                    log.info(f"simulate: step {step}/{steps} done at t = {t:.3f} s")
+            i = system.next_index(i)
+        return trajectory
+
+    def _reset(self, i: int, x: np.ndarray, step: int, check: bool,
+               time: float) -> tuple[np.ndarray, ImpactResult | None]:
+        n = self.loop.n
+        q, v, impact = self.loop.system.reset(i, x[:n], x[n:])
+        if check and impact is not None:
+            for role in impact.rows:
+                if impact.compressive_margin(role) < 0:
+                    self._violation(SimulationError(f"the impact on '{role}' pulls on the ground (normal impulse "
+                                                    f"{impact.normal_impulse(role):.3g} N s)", step=step, time=time,
+                                                    domain=self.loop.system.domains[i].name, reason="impulse"))
+        return np.concatenate([q, v]), impact
+
+    def _check_segment(self, seg: Segment) -> None:
+        """Record inputs, forces and outputs at the samples and check admissibility (Zhao (15))."""
+        loop = self.loop
+        domain = loop.system.domains[seg.domain]
+        guard_contact = domain.spec.guard[1] if domain.spec.guard[0] == "normal_force" else None
+        rec: dict[str, list] = {k: [] for k in ("u", "wrench", "tau", "y1", "y2", "dy2", "actual")}
+        for k, (t, x) in enumerate(zip(seg.t, seg.x)):
+            ev = loop.evaluate(seg.domain, x, seg.tau_start, None, check=True)
+            out = ev.outputs
+            for key, value in (("u", ev.u), ("wrench", ev.wrench), ("tau", out.tau.value), ("y1", out.y1),
+                               ("y2", [y.value for y in out.y2]), ("dy2", [y.rate for y in out.y2]),
+                               ("actual", [y.value for y in out.actual])):
+                rec[key].append(value)
+            if k < len(seg.t) - 1:
+                self._check_contacts(seg, ev, domain, guard_contact, float(t))
+        seg.samples = {k: np.asarray(v, dtype=float) for k, v in rec.items()}
+        self._check_strike(seg, domain)
+
+    def _check_contacts(self, seg: Segment, ev, domain, guard_contact: str | None, t: float) -> None:
+        desc = self.loop.robot.description
+        for role in domain.contacts:
+            if role == guard_contact:
+                continue
+            force = ev.wrench[ev.dynamics.contact_rows[role]]
+            fz = force[normal_index(self.loop.robot, role)]
+            if fz < 0:
+                self._violation(SimulationError(f"contact '{role}' pulls on the ground (normal force {fz:.3g} N)",
+                                                step=seg.step, time=t, domain=domain.name, reason="normal_force"))
+            seg.min_normal_force = min(seg.min_normal_force, float(fz))
+            if desc.contacts[role].type == "vertical":
+                continue
+            ratio = abs(force[0]) / fz if fz > 0 else np.inf
+            seg.max_friction_ratio = max(seg.max_friction_ratio, float(ratio))
+            mu = desc.contacts[role].friction
+            if self.enforce_friction and ratio > mu:
+                raise SimulationError(f"contact '{role}' slips: |F_x| = {abs(force[0]):.3g} N > mu F_z = "
+                                      f"{mu * fz:.3g} N (mu = {mu})", step=seg.step, time=t,
+                                      domain=domain.name, reason="friction")
+
+    def _violation(self, error: SimulationError) -> None:
+        """Raise a contact violation, or record it where contacts are pins."""
+        if self.unilateral:
+            raise error
+        self._violations.append(error)
+
+    def _check_strike(self, seg: Segment, domain) -> None:
+        """A heel or foot strike must land ahead of the stance contacts (else it is a scuff)."""
+        if domain.spec.guard[0] != "height" or not domain.spec.impact:
+            return
+        loop, desc = self.loop, self.loop.robot.description
+        kin = RobotKinematics(loop.robot, seg.x[-1][:loop.n], seg.x[-1][loop.n:])
+        strike = kin.point(domain.spec.guard[1])[0].value
+        stance = [kin.point(desc.contacts[c].point)[0].value for c in domain.contacts]
+        if strike <= max(stance) + 1e-6:
+            raise SimulationError(f"'{domain.spec.guard[1]}' struck the ground behind the stance contact "
+                                  "(scuffing)", step=seg.step, time=float(seg.t[-1]), domain=domain.name,
+                                  reason="scuff", hint="the swing foot does not clear the ground")
