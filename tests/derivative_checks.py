@@ -17,8 +17,9 @@ from hzd_cli.model.robot import Robot
 from hzd_cli.model.robot_description import ContactSpec
 from hzd_cli.model.robot_library import load_robot
 
-#: Central-difference step for coordinates, velocities and accelerations of order one.
-STEP = 1e-6
+#: Central-difference step for coordinates, velocities and accelerations of order one: it balances
+#: the truncation error STEP^2 |f'''| / 6 against the rounding error 1e-16 |f| / STEP.
+STEP = 1e-5
 #: Largest accepted relative error of an exact derivative against central differences.
 TOLERANCE = 1e-6
 
@@ -37,17 +38,23 @@ def central_difference(f: Callable[[np.ndarray], np.ndarray], x: np.ndarray, h: 
     return np.stack(columns, axis=-1)
 
 
-def relative_error(exact: np.ndarray, approx: np.ndarray) -> float:
-    """|exact - approx| / |approx| in the Frobenius norm (the absolute error where approx is 0)."""
-    scale = np.linalg.norm(approx)
+#: Norm below which a derivative counts as zero: there the error is taken relative to this floor,
+#: since central differences of a derivative that vanishes return their rounding noise
+#: (about 1e-16 |f| / STEP, i.e. 1e-9 for |f| of ten).
+FLOOR = 1e-2
+
+
+def relative_error(exact: np.ndarray, approx: np.ndarray, floor: float = FLOOR) -> float:
+    """|exact - approx| / max(|approx|, floor), Frobenius norms."""
     error = np.linalg.norm(np.asarray(exact) - np.asarray(approx))
-    return float(error / scale) if scale > 0.0 else float(error)
+    return float(error / max(np.linalg.norm(approx), floor))
 
 
-def check(label: str, exact: np.ndarray, approx: np.ndarray, tolerance: float = TOLERANCE) -> float:
+def check(label: str, exact: np.ndarray, approx: np.ndarray, tolerance: float = TOLERANCE,
+          floor: float = FLOOR) -> float:
     """Assert that exact and approx agree to ``tolerance`` (relative_error) and print the error."""
-    error = relative_error(exact, approx)
-    print(f"FD {label} {error:.2e}")
+    error = relative_error(exact, approx, floor)
+    print(f"FD {label} {error:.2e} (|fd| {np.linalg.norm(approx):.1e})")
     assert error < tolerance, f"{label}: relative error {error:.3e}"
     return error
 
