@@ -1,0 +1,121 @@
+"""MotionKinematics: Taylor jets of points, pitches, outputs, centre of mass and contact rows.
+
+Two independent checks on every shipped robot (and AMBER2 with flat toe contacts):
+the jets agree with RobotKinematics' Jets (value, J, rate, drift = acc - J a), and their
+state derivatives (J, rate_q, acc_q, acc_v) are central differences of RobotKinematics'
+plain values y(q), J(q) v and J(q) a + drift(q, v), which come from Pinocchio's
+composite-base model without any derivative algorithm.
+"""
+
+import numpy as np
+import pinocchio as pin
+import pytest
+from derivative_checks import ROBOT_NAMES, central_difference, check, random_state, robot_named
+
+from hzd_cli.model.contact_dynamics import contact_constraints
+from hzd_cli.model.derivative_model import derivative_model
+from hzd_cli.model.motion_kinematics import MotionKinematics
+from hzd_cli.model.outputs import DECLARED, OUTPUTS, output
+from hzd_cli.model.robot_kinematics import RobotKinematics
+
+
+def output_names(robot) -> list[str]:
+    """The outputs defined on a robot (those whose segments it has), declared ones included."""
+    kin = RobotKinematics(robot, robot.neutral, np.zeros(robot.nv))
+    names = []
+    for name in [*OUTPUTS, *(n for n in DECLARED if n in robot.description.outputs)]:
+        try:
+            output(name)(kin)
+        except KeyError:
+            continue
+        names.append(name)
+    return names
+
+
+def jets(kin, robot, names):
+    """The outputs, every point's x and z and the centre of mass's x and z, as a list of jets."""
+    points = [c for role in robot.point_frames for c in kin.point(role)]
+    return [output(n)(kin) for n in names] + points + list(kin.center_of_mass())
+
+
+def plain(robot, names, q, v, a):
+    """(values, rates, accelerations) from RobotKinematics' Jets: no derivative algorithm."""
+    found = jets(RobotKinematics(robot, q, v), robot, names)
+    return (np.array([j.value for j in found]), np.array([j.rate for j in found]),
+            np.array([j.J @ a + j.drift for j in found]))
+
+
+@pytest.fixture(params=ROBOT_NAMES)
+def name(request):
+    return request.param
+
+
+def test_chain_base_model_reproduces_the_robot(name):
+    robot = robot_named(name)
+    dm = derivative_model(robot)
+    q, v, a = random_state(robot, 11)
+    np.testing.assert_allclose(pin.rnea(dm.model, dm.model.createData(), q, v, a),
+                               pin.rnea(robot.model, robot.model.createData(), q, v, a), rtol=1e-12, atol=1e-10)
+    np.testing.assert_allclose(pin.crba(dm.model, dm.model.createData(), q),
+                               pin.crba(robot.model, robot.model.createData(), q), rtol=1e-12, atol=1e-12)
+    ours, theirs = dm.model.createData(), robot.model.createData()
+    pin.framesForwardKinematics(dm.model, ours, q)
+    pin.framesForwardKinematics(robot.model, theirs, q)
+    for role, fid in dm.frames.items():
+        np.testing.assert_allclose(ours.oMf[fid].homogeneous, theirs.oMf[robot.point_frames[role]].homogeneous,
+                                   atol=1e-13)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_jets_agree_with_robot_kinematics(name, seed):
+    robot = robot_named(name)
+    names = output_names(robot)
+    q, v, a = random_state(robot, seed)
+    for ours, theirs in zip(jets(MotionKinematics(robot, q, v, a), robot, names),
+                            jets(RobotKinematics(robot, q, v), robot, names)):
+        assert abs(ours.value - theirs.value) < 1e-12
+        np.testing.assert_allclose(ours.J, theirs.J, atol=1e-12)
+        assert abs(ours.rate - theirs.rate) < 1e-11
+        assert abs(ours.drift(a) - theirs.drift) < 1e-10 * max(1.0, abs(theirs.drift))
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_jet_derivatives_match_central_differences(name, seed):
+    robot = robot_named(name)
+    names = output_names(robot)
+    labels = names + [f"{role}.{c}" for role in robot.point_frames for c in "xz"] + ["com.x", "com.z"]
+    q, v, a = random_state(robot, seed)
+    found = jets(MotionKinematics(robot, q, v, a), robot, names)
+    references = {"J": central_difference(lambda x: plain(robot, names, x, v, a)[0], q),
+                  "rate_q": central_difference(lambda x: plain(robot, names, x, v, a)[1], q),
+                  "acc_q": central_difference(lambda x: plain(robot, names, x, v, a)[2], q),
+                  "acc_v": central_difference(lambda x: plain(robot, names, q, x, a)[2], v)}
+    for field, fd in references.items():      # row by row, so that a small row is not hidden by the others
+        for label, jet, row in zip(labels, found, fd):
+            check(f"{name} {label} {field}", getattr(jet, field), row)
+
+
+def plain_contacts(robot, contacts, q, v, a):
+    J, drift, position, _ = contact_constraints(RobotKinematics(robot, q, v), contacts)
+    return position, J @ v, J @ a + drift
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_contact_terms_match_contact_constraints_and_central_differences(name, seed):
+    robot = robot_named(name)
+    contacts = tuple(robot.description.contacts)          # every contact of the robot at once
+    q, v, a = random_state(robot, seed)
+    terms = MotionKinematics(robot, q, v, a).contact_terms(contacts)
+    J, drift, position, rows = contact_constraints(RobotKinematics(robot, q, v), contacts)
+    assert terms.rows == rows
+    np.testing.assert_allclose(terms.position, position, atol=1e-13)
+    np.testing.assert_allclose(terms.jacobian, J, atol=1e-13)
+    np.testing.assert_allclose(terms.velocity, J @ v, atol=1e-12)
+    np.testing.assert_allclose(terms.acceleration, J @ a + drift, atol=1e-10)
+    check(f"{name} contacts Jc", terms.jacobian, central_difference(lambda x: plain_contacts(robot, contacts, x, v, a)[0], q))
+    check(f"{name} contacts d(Jc v)/dq", terms.velocity_q,
+          central_difference(lambda x: plain_contacts(robot, contacts, x, v, a)[1], q))
+    check(f"{name} contacts d(Jc a + Jcdot v)/dq", terms.acceleration_q,
+          central_difference(lambda x: plain_contacts(robot, contacts, x, v, a)[2], q))
+    check(f"{name} contacts d(Jc a + Jcdot v)/dv", terms.acceleration_v,
+          central_difference(lambda x: plain_contacts(robot, contacts, q, x, a)[2], v))
