@@ -9,6 +9,9 @@
   with ``kappa = 2 a4 a5 a6 / (a2^2 + a4^2 + a6^2)``.
 
 Each has analytic first and second time derivatives and a gradient in its parameters.
+For direct collocation each also has its third time derivative and the closed-form
+parameter Jacobians of y, dy/dt and d2y/dt2 (the virtual constraints y_a(q) - y_d(tau, a)
+of Ames (16) / Zhao (32) and their time derivatives, differentiated in a).
 Times ``t`` are in [s] (scalar or array, shape (K,)); parameters ``a`` have shape (n,).
 """
 
@@ -55,8 +58,16 @@ class WalkingFunction(ABC):
         """d^2y/dt^2 in [unit/s^2]."""
 
     @abstractmethod
+    def d3(self, t: ArrayLike, a: np.ndarray) -> np.ndarray:
+        """d^3y/dt^3 in [unit/s^3]."""
+
+    @abstractmethod
     def gradient(self, t: ArrayLike, a: np.ndarray) -> np.ndarray:
         """dy/da, shape (K, n_params) (or (n_params,) for scalar t)."""
+
+    @abstractmethod
+    def parameter_jacobians(self, t: ArrayLike, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(dy/da, d(dy/dt)/da, d(d2y/dt2)/da), each (K, n_params) (or (n_params,) for scalar t)."""
 
     @property
     @abstractmethod
@@ -96,8 +107,16 @@ class Linear(WalkingFunction):
     def d2(self, t: ArrayLike, a: np.ndarray) -> np.ndarray:
         return np.zeros_like(np.asarray(t, dtype=float))
 
+    def d3(self, t: ArrayLike, a: np.ndarray) -> np.ndarray:
+        return np.zeros_like(np.asarray(t, dtype=float))
+
     def gradient(self, t: ArrayLike, a: np.ndarray) -> np.ndarray:
         return np.asarray(t, dtype=float)[..., None]
+
+    def parameter_jacobians(self, t: ArrayLike, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(t, 1, 0): y = v t, dy/dt = v, d2y/dt2 = 0."""
+        t = np.asarray(t, dtype=float)[..., None]
+        return t, np.ones_like(t), np.zeros_like(t)
 
     def derivatives(self, t: float, a: np.ndarray) -> tuple[float, float, float]:
         return float(a[0]) * t, float(a[0]), 0.0
@@ -128,6 +147,32 @@ def _damped(t: np.ndarray, a2: float, a4: float, p: float, q: float, order: int)
     return np.exp(-a4 * t) * (p * np.cos(a2 * t) + q * np.sin(a2 * t))
 
 
+def _damped_coefficients(a2: float, a4: float, p: float, q: float, order: int) -> tuple[float, float]:
+    """(p, q) of the order-th time derivative of exp(-a4 t)(p cos(a2 t) + q sin(a2 t))."""
+    for _ in range(order):
+        p, q = a2 * q - a4 * p, -a2 * p - a4 * q
+    return p, q
+
+
+def _damped_parameter_jacobian(t: np.ndarray, a: np.ndarray, order: int) -> list[np.ndarray]:
+    """d/d(a1, a2, a3, a4) of D_n, the order-th time derivative of exp(-a4 t)(a1 cos(a2 t) + a3 sin(a2 t)).
+
+    Differentiation multiplies (p, q) by T = -a4 I + a2 K with K (p, q) = (q, -p); I and K
+    commute, so dT^n/da2 = n T^(n-1) K and dT^n/da4 = -n T^(n-1), and with c = cos(a2 t),
+    s = sin(a2 t), (p_n, q_n) = T^n (a1, a3):
+    dD_n/da1 = D_n(1, 0), dD_n/da3 = D_n(0, 1),
+    dD_n/da2 = n D_(n-1)(a3, -a1) + t exp(-a4 t)(q_n c - p_n s), dD_n/da4 = -t D_n - n D_(n-1)(a1, a3).
+    """
+    a1, a2, a3, a4 = a[0], a[1], a[2], a[3]
+    p_n, q_n = _damped_coefficients(a2, a4, a1, a3, order)
+    d_a2 = t * _damped(t, a2, a4, q_n, -p_n, 0)
+    d_a4 = -t * _damped(t, a2, a4, a1, a3, order)
+    if order > 0:
+        d_a2 = d_a2 + order * _damped(t, a2, a4, a3, -a1, order - 1)
+        d_a4 = d_a4 - order * _damped(t, a2, a4, a1, a3, order - 1)
+    return [_damped(t, a2, a4, 1.0, 0.0, order), d_a2, _damped(t, a2, a4, 0.0, 1.0, order), d_a4]
+
+
 class CWF(WalkingFunction):
     """Canonical walking function, Ames (9) / Jiang (2): a1 = c0, a2 = omega_d,
     a3 = c1, a4 = zeta omega_n, a5 = constant forcing (Jiang (3))."""
@@ -145,9 +190,18 @@ class CWF(WalkingFunction):
     def d2(self, t: ArrayLike, a: np.ndarray) -> np.ndarray:
         return _damped(np.asarray(t, dtype=float), a[1], a[3], a[0], a[2], 2)
 
+    def d3(self, t: ArrayLike, a: np.ndarray) -> np.ndarray:
+        return _damped(np.asarray(t, dtype=float), a[1], a[3], a[0], a[2], 3)
+
     def derivatives(self, t: float, a: np.ndarray) -> tuple[float, float, float]:
         y, d1, d2 = _damped_scalar(t, a[1], a[3], a[0], a[2])
         return y + a[4], d1, d2
+
+    def parameter_jacobians(self, t: ArrayLike, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Closed form of :func:`_damped_parameter_jacobian`; the constant a5 enters y only."""
+        t = np.asarray(t, dtype=float)
+        return tuple(np.stack(_damped_parameter_jacobian(t, a, n) + [np.full_like(t, 1.0 if n == 0 else 0.0)],
+                              axis=-1) for n in range(3))
 
     def gradient(self, t: ArrayLike, a: np.ndarray) -> np.ndarray:
         t = np.asarray(t, dtype=float)
@@ -202,6 +256,11 @@ class ECWF(WalkingFunction):
         t = np.asarray(t, dtype=float)
         return _damped(t, a[1], a[3], a[0], a[2], 2) + self._forced(t, a, 2)
 
+    def d3(self, t: ArrayLike, a: np.ndarray) -> np.ndarray:
+        t = np.asarray(t, dtype=float)
+        kappa = a[4] * self.kappa_factor(a[1], a[3], a[5])
+        return _damped(t, a[1], a[3], a[0], a[2], 3) + _forced_partials(t, a[4], kappa, a[5], 3)[0]
+
     def derivatives(self, t: float, a: np.ndarray) -> tuple[float, float, float]:
         y, d1, d2 = _damped_scalar(t, a[1], a[3], a[0], a[2])
         kappa = a[4] * self.kappa_factor(a[1], a[3], a[5])
@@ -226,6 +285,27 @@ class ECWF(WalkingFunction):
                 np.ones_like(t)]
         return np.stack(cols, axis=-1)
 
+    def kappa_gradient(self, a: np.ndarray) -> tuple[float, float, float, float]:
+        """d kappa / d(a2, a4, a5, a6) of kappa = 2 a4 a5 a6 / (a2^2 + a4^2 + a6^2), Zhao (26)."""
+        a2, a4, a5, a6 = a[1], a[3], a[4], a[5]
+        den = a2 * a2 + a4 * a4 + a6 * a6
+        kappa = a5 * self.kappa_factor(a2, a4, a6)
+        return (-2.0 * a2 * kappa / den, 2.0 * a5 * a6 / den - 2.0 * a4 * kappa / den,
+                self.kappa_factor(a2, a4, a6), 2.0 * a4 * a5 / den - 2.0 * a6 * kappa / den)
+
+    def parameter_jacobians(self, t: ArrayLike, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The CWF part's closed form plus the forced response's, with kappa's dependence on a2, a4, a5, a6."""
+        t = np.asarray(t, dtype=float)
+        kappa = a[4] * self.kappa_factor(a[1], a[3], a[5])
+        k2, k4, k5, k6 = self.kappa_gradient(a)
+        result = []
+        for n in range(3):
+            d1, d2, d3, d4 = _damped_parameter_jacobian(t, a, n)
+            _, f_a5, f_kappa, f_w = _forced_partials(t, a[4], kappa, a[5], n)
+            result.append(np.stack([d1, d2 + f_kappa * k2, d3, d4 + f_kappa * k4, f_a5 + f_kappa * k5,
+                                    f_w + f_kappa * k6, np.full_like(t, 1.0 if n == 0 else 0.0)], axis=-1))
+        return tuple(result)
+
     @property
     def nonlinear_index(self) -> tuple[int, ...]:
         return (1, 3, 5)
@@ -235,6 +315,22 @@ class ECWF(WalkingFunction):
         e = np.exp(-a4 * t)
         forced = np.cos(a6 * t) + self.kappa_factor(a2, a4, a6) * np.sin(a6 * t)
         return np.stack([e * np.cos(a2 * t), e * np.sin(a2 * t), forced, np.ones_like(e)], axis=-1)
+
+
+def _forced_partials(t: np.ndarray, a5: float, kappa: float, w: float,
+                     order: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """F_n, the order-th time derivative of a5 cos(w t) + kappa sin(w t), and dF_n/da5, dF_n/dkappa,
+    dF_n/dw at fixed kappa.
+
+    F_n = Re((a5 - i kappa) (i w)^n exp(i w t)), so dF_n/da5 = Re((i w)^n e), dF_n/dkappa =
+    Re(-i (i w)^n e) and dF_n/dw = Re((a5 - i kappa) (n i^n w^(n-1) + i t (i w)^n) e), e = exp(i w t).
+    """
+    e = np.exp(1j * w * t)
+    power = (1j * w) ** order
+    dpower = order * 1j ** order * w ** (order - 1) if order > 0 else 0.0
+    amplitude = a5 - 1j * kappa
+    return ((amplitude * power * e).real, (power * e).real, (-1j * power * e).real,
+            (amplitude * (dpower + 1j * t * power) * e).real)
 
 
 #: Walking functions by config name.
