@@ -85,7 +85,7 @@ def test_floats_on_either_side_and_unary_minus():
     x = TaylorJet.linear(C[0], q, v, a) * TaylorJet.linear(C[1], q, v, a) + 2.0
     for combined, expected in [(2.0 - x, -(x - 2.0)), (3.0 / x, x.reciprocal() * 3.0), (x / 4.0, 0.25 * x),
                                (1.0 + x, x + 1.0), (x * 2.0, x + x)]:
-        for field in TaylorJet.__slots__:
+        for field in TaylorJet.FIELDS:
             np.testing.assert_allclose(getattr(combined, field), getattr(expected, field), rtol=1e-14, atol=1e-14)
     unit = x / x
     assert abs(unit.value - 1.0) < 1e-15
@@ -93,16 +93,21 @@ def test_floats_on_either_side_and_unary_minus():
         assert np.abs(getattr(unit, field)).max() < 1e-13
 
 
-def test_chain_reproduces_the_product_and_constant_and_linear_are_exact():
+def test_product_follows_the_written_out_formulas_and_constant_and_linear_are_exact():
     rng = np.random.default_rng(5)
     q, v, a = rng.standard_normal(NV), rng.standard_normal(NV), rng.standard_normal(NV)
     x = taylor_jet.sin(TaylorJet.linear(C[0], q, v, a))
     w = taylor_jet.cos(TaylorJet.linear(C[1], q, v, a))
-    zero3 = [[[0.0] * 2] * 2] * 2
-    via_chain = chain((x, w), x.value * w.value, (w.value, x.value), ((0.0, 1.0), (1.0, 0.0)), zero3)
     product = x * w
-    for field in TaylorJet.__slots__:
-        np.testing.assert_allclose(getattr(via_chain, field), getattr(product, field), rtol=1e-13, atol=1e-14)
+    expected = {"value": x.value * w.value, "J": w.value * x.J + x.value * w.J,
+                "rate": w.value * x.rate + x.value * w.rate,
+                "rate_q": w.value * x.rate_q + x.value * w.rate_q + w.rate * x.J + x.rate * w.J,
+                "acc": w.value * x.acc + x.value * w.acc + 2.0 * x.rate * w.rate,
+                "acc_q": w.value * x.acc_q + x.value * w.acc_q + w.acc * x.J + x.acc * w.J
+                + 2.0 * (w.rate * x.rate_q + x.rate * w.rate_q),
+                "acc_v": w.value * x.acc_v + x.value * w.acc_v + 2.0 * (w.rate * x.J + x.rate * w.J)}
+    for field in TaylorJet.FIELDS:
+        np.testing.assert_allclose(getattr(product, field), expected[field], rtol=1e-13, atol=1e-14)
     line = TaylorJet.linear(C[2], q, v, a)
     assert (line.value, line.rate, line.acc) == (C[2] @ q, C[2] @ v, C[2] @ a)
     assert not line.rate_q.any() and not line.acc_q.any() and not line.acc_v.any()
@@ -115,3 +120,16 @@ def test_functions_pass_numbers_through():
     np.testing.assert_array_equal(taylor_jet.sin(t), np.sin(t))
     np.testing.assert_array_equal(taylor_jet.cos(t), np.cos(t))
     np.testing.assert_array_equal(taylor_jet.atan2(t, 1.0 + t * t), np.arctan2(t, 1.0 + t * t))
+
+
+def test_chain_of_three_arguments_matches_the_operators():
+    """chain for g = x1 x2 x3 (its only third derivative g_123 = 1) against two products."""
+    rng = np.random.default_rng(6)
+    q, v, a = rng.standard_normal(NV), rng.standard_normal(NV), rng.standard_normal(NV)
+    x1, x2, x3 = (taylor_jet.sin(TaylorJet.linear(c, q, v, a)) for c in C)
+    u1, u2, u3 = x1.value, x2.value, x3.value
+    hess = ((0.0, u3, u2), (u3, 0.0, u1), (u2, u1, 0.0))
+    third = [[[1.0 if {i, j, k} == {0, 1, 2} else 0.0 for k in range(3)] for j in range(3)] for i in range(3)]
+    via_chain = chain((x1, x2, x3), u1 * u2 * u3, (u2 * u3, u1 * u3, u1 * u2), hess, third)
+    for field in TaylorJet.FIELDS:
+        np.testing.assert_allclose(getattr(via_chain, field), getattr(x1 * x2 * x3, field), rtol=1e-13, atol=1e-14)

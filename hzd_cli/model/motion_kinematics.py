@@ -101,13 +101,14 @@ class MotionKinematics:
         self._pitches: dict[str, TaylorJet] = {}
 
     def _read_point(self, fid: int) -> tuple[np.ndarray, ...]:
-        """Position, J, J v, d(Jv)/dq, classical acceleration and its q, v derivatives (3 rows)."""
+        """Position, J v, classical acceleration (3,) and the rows J, d(Jv)/dq and the
+        acceleration's q and v derivatives stacked as (4, 3, nv)."""
         model, data = self._dm.model, self._dm.kinematics_data
         frame = model.frames[fid]
         v_q, a_q, a_v, J = pin.getPointClassicAccelerationDerivatives(model, data, frame.parentJoint,
                                                                        frame.placement, _LWA)
         acc = pin.getFrameClassicalAcceleration(model, data, fid, _LWA).linear
-        return data.oMf[fid].translation.copy(), J, J @ self.v, v_q, acc.copy(), a_q, a_v
+        return data.oMf[fid].translation.copy(), J @ self.v, acc.copy(), np.stack((J, v_q, a_q, a_v))
 
     def _read_pitch(self, fid: int) -> tuple[np.ndarray, ...]:
         """The same for the counter-clockwise pitch of a frame (scalars and (nv,) rows)."""
@@ -124,9 +125,9 @@ class MotionKinematics:
         """(x, z) jets of a point role, world frame [m]."""
         cached = self._points.get(name)
         if cached is None:
-            pos, J, vel, v_q, acc, a_q, a_v = self._linear[name]
+            pos, vel, acc, rows = self._linear[name]
             cached = self._points[name] = tuple(
-                TaylorJet(float(pos[r]), J[r], float(vel[r]), v_q[r], float(acc[r]), a_q[r], a_v[r]) for r in (0, 2))
+                TaylorJet.of_rows(float(pos[r]), float(vel[r]), float(acc[r]), rows[:, r]) for r in (0, 2))
         return cached
 
     def pitch(self, segment: str) -> TaylorJet:
@@ -195,10 +196,11 @@ class MotionKinematics:
 
     def _contact_block(self, point: str, components: list[int], signs: np.ndarray) -> tuple[np.ndarray, ...]:
         """The 7 stacked quantities of one contact's rows (world x, z from the point, pitch)."""
-        linear = self._linear[point]
+        pos, vel, acc, rows = self._linear[point]
         out = [[], [], [], [], [], [], []]
         for r, sign in zip(components, signs):
-            values = self._angular[point] if r == 4 else tuple(x[r] for x in linear)
+            values = self._angular[point] if r == 4 else (pos[r], rows[0, r], vel[r], rows[1, r], acc[r], rows[2, r],
+                                                         rows[3, r])
             for i, value in enumerate(values):
                 out[i].append(value if r == 4 else sign * value)
         return tuple(np.array(o, dtype=float) for o in out)

@@ -34,24 +34,59 @@ import numpy as np
 Number = Union[float, np.ndarray]
 
 
+
 class TaylorJet:
     """y with dy/dq, its first two time derivatives and their state derivatives (module docstring).
 
-    A plain slotted class (created in the inner loop of every NLP evaluation); the arrays
-    may be shared between jets and are never modified in place.
+    A plain slotted class (created in the inner loop of every NLP evaluation). The four
+    (nv,) rows J, rate_q, acc_q, acc_v are held as one array ``rows`` (4, nv), so that an
+    operation is a few small matrix products: for y = g(x), rows_y = A(g', h, s) rows_x with
+    h = g'' r_x, s = g'' a_x + g''' r_x^2 and
+
+        A(g, h, s) = [[g, 0, 0, 0], [h, g, 0, 0], [s, 2 h, g, 0], [2 h, 0, 0, g]],
+
+    and for several arguments the sum of such products (:func:`chain`). The arrays may be
+    shared between jets and are never modified in place.
     """
 
-    __slots__ = ("value", "J", "rate", "rate_q", "acc", "acc_q", "acc_v")
+    __slots__ = ("value", "rate", "acc", "rows")
+
+    #: The jet's quantities, in the constructor's order.
+    FIELDS = ("value", "J", "rate", "rate_q", "acc", "acc_q", "acc_v")
 
     def __init__(self, value: float, J: np.ndarray, rate: float, rate_q: np.ndarray, acc: float,
                  acc_q: np.ndarray, acc_v: np.ndarray) -> None:
         self.value = value
-        self.J = J
         self.rate = rate
-        self.rate_q = rate_q
         self.acc = acc
-        self.acc_q = acc_q
-        self.acc_v = acc_v
+        self.rows = np.stack((J, rate_q, acc_q, acc_v))
+
+    @classmethod
+    def of_rows(cls, value: float, rate: float, acc: float, rows: np.ndarray) -> "TaylorJet":
+        """A jet from its scalars and its rows (J, rate_q, acc_q, acc_v) stacked as (4, nv)."""
+        jet = cls.__new__(cls)
+        jet.value, jet.rate, jet.acc, jet.rows = value, rate, acc, rows
+        return jet
+
+    @property
+    def J(self) -> np.ndarray:
+        """dy/dq (nv,)."""
+        return self.rows[0]
+
+    @property
+    def rate_q(self) -> np.ndarray:
+        """d(ydot)/dq (nv,)."""
+        return self.rows[1]
+
+    @property
+    def acc_q(self) -> np.ndarray:
+        """d(yddot)/dq (nv,)."""
+        return self.rows[2]
+
+    @property
+    def acc_v(self) -> np.ndarray:
+        """d(yddot)/dv (nv,)."""
+        return self.rows[3]
 
     def __repr__(self) -> str:
         return f"TaylorJet(value={self.value!r}, rate={self.rate!r}, acc={self.acc!r})"
@@ -59,50 +94,47 @@ class TaylorJet:
     @staticmethod
     def constant(value: float, nv: int) -> "TaylorJet":
         """A constant: every derivative zero."""
-        zero = np.zeros(nv)
-        return TaylorJet(float(value), zero, 0.0, zero, 0.0, zero, zero)
+        return TaylorJet.of_rows(float(value), 0.0, 0.0, np.zeros((4, nv)))
 
     @staticmethod
     def linear(c: np.ndarray, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> "TaylorJet":
         """y = c . q (c, q, v, a of shape (nv,)): J = c, rate = c . v, acc = c . a."""
         c = np.asarray(c, dtype=float)
-        zero = np.zeros(c.size)
-        return TaylorJet(float(c @ q), c, float(c @ v), zero, float(c @ a), zero, zero)
+        rows = np.zeros((4, c.size))
+        rows[0] = c
+        return TaylorJet.of_rows(float(c @ q), float(c @ v), float(c @ a), rows)
 
     def drift(self, a: np.ndarray) -> float:
         """Jdot v = acc - J a, the drift of :class:`hzd_cli.model.jet.Jet` [unit/s^2]."""
         return float(self.acc - self.J @ a)
 
-    def _lift(self, other: Union["TaylorJet", float]) -> "TaylorJet":
-        return other if isinstance(other, TaylorJet) else TaylorJet.constant(other, self.J.size)
-
     def __add__(self, other: Union["TaylorJet", float]) -> "TaylorJet":
         if not isinstance(other, TaylorJet):
-            return TaylorJet(self.value + float(other), self.J, self.rate, self.rate_q, self.acc, self.acc_q,
-                             self.acc_v)
-        return TaylorJet(self.value + other.value, self.J + other.J, self.rate + other.rate,
-                         self.rate_q + other.rate_q, self.acc + other.acc, self.acc_q + other.acc_q,
-                         self.acc_v + other.acc_v)
+            return TaylorJet.of_rows(self.value + float(other), self.rate, self.acc, self.rows)
+        return TaylorJet.of_rows(self.value + other.value, self.rate + other.rate, self.acc + other.acc,
+                                 self.rows + other.rows)
 
     __radd__ = __add__
 
     def __neg__(self) -> "TaylorJet":
-        return TaylorJet(-self.value, -self.J, -self.rate, -self.rate_q, -self.acc, -self.acc_q, -self.acc_v)
+        return TaylorJet.of_rows(-self.value, -self.rate, -self.acc, -self.rows)
 
     def __sub__(self, other: Union["TaylorJet", float]) -> "TaylorJet":
         if not isinstance(other, TaylorJet):
-            return self + (-float(other))
-        return self + (-other)
+            return TaylorJet.of_rows(self.value - float(other), self.rate, self.acc, self.rows)
+        return TaylorJet.of_rows(self.value - other.value, self.rate - other.rate, self.acc - other.acc,
+                                 self.rows - other.rows)
 
     def __rsub__(self, other: float) -> "TaylorJet":
-        return (-self) + float(other)
+        return TaylorJet.of_rows(float(other) - self.value, -self.rate, -self.acc, -self.rows)
 
     def __mul__(self, other: Union["TaylorJet", float]) -> "TaylorJet":
         if not isinstance(other, TaylorJet):
             k = float(other)
-            return TaylorJet(k * self.value, k * self.J, k * self.rate, k * self.rate_q, k * self.acc,
-                             k * self.acc_q, k * self.acc_v)
-        return _product(self, other)
+            return TaylorJet.of_rows(k * self.value, k * self.rate, k * self.acc, k * self.rows)
+        # chain with gradient (w, x), Hessian [[0, 1], [1, 0]]: h = (r_w, r_x), s = (a_w, a_x)
+        return _combine((self, other), self.value * other.value, (other.value, self.value),
+                        (other.rate, self.rate), (other.acc, self.acc))
 
     __rmul__ = __mul__
 
@@ -120,29 +152,20 @@ class TaylorJet:
         return apply(self, 1.0 / y, -1.0 / y**2, 2.0 / y**3, -6.0 / y**4)
 
 
-def _product(x: TaylorJet, w: TaylorJet) -> TaylorJet:
-    """x w: :func:`chain` with gradient (w, x), Hessian [[0, 1], [1, 0]], no third derivatives."""
-    return TaylorJet(x.value * w.value,
-                     w.value * x.J + x.value * w.J,
-                     w.value * x.rate + x.value * w.rate,
-                     w.value * x.rate_q + x.value * w.rate_q + w.rate * x.J + x.rate * w.J,
-                     w.value * x.acc + x.value * w.acc + 2.0 * x.rate * w.rate,
-                     w.value * x.acc_q + x.value * w.acc_q + w.acc * x.J + x.acc * w.J
-                     + 2.0 * (w.rate * x.rate_q + x.rate * w.rate_q),
-                     w.value * x.acc_v + x.value * w.acc_v + 2.0 * (w.rate * x.J + x.rate * w.J))
+def _lifted(g: float, h: float, s: float) -> np.ndarray:
+    """A(g, h, s) (4, 4) of the class docstring: how an argument's rows enter the result's."""
+    return np.array(((g, 0.0, 0.0, 0.0), (h, g, 0.0, 0.0), (s, 2.0 * h, g, 0.0), (2.0 * h, 0.0, 0.0, g)))
 
 
 def apply(x: TaylorJet, g: float, g1: float, g2: float, g3: float) -> TaylorJet:
     """Chain rule for a scalar function with value g and derivatives g1, g2, g3 at x.value."""
     r = x.rate
-    return TaylorJet(float(g), g1 * x.J, g1 * r, g1 * x.rate_q + (g2 * r) * x.J,
-                     g1 * x.acc + g2 * r * r,
-                     g1 * x.acc_q + (g2 * x.acc + g3 * r * r) * x.J + (2.0 * g2 * r) * x.rate_q,
-                     g1 * x.acc_v + (2.0 * g2 * r) * x.J)
+    h = g2 * r
+    return TaylorJet.of_rows(float(g), g1 * r, g1 * x.acc + h * r, _lifted(g1, h, g2 * x.acc + g3 * r * r) @ x.rows)
 
 
 def chain(xs: Sequence[TaylorJet], g: float, grad: Sequence[float], hess: Sequence[Sequence[float]],
-          third: Sequence[Sequence[Sequence[float]]]) -> TaylorJet:
+          third: Sequence[Sequence[Sequence[float]]] | None = None) -> TaylorJet:
     """Multivariate chain rule for y = g(x_1, ..., x_n) with its derivatives at the jets' values.
 
     Args:
@@ -150,24 +173,37 @@ def chain(xs: Sequence[TaylorJet], g: float, grad: Sequence[float], hess: Sequen
         g: g at the values.
         grad: dg/dx_i, (n,).
         hess: d2g/dx_i dx_j, (n, n), symmetric.
-        third: d3g/dx_i dx_j dx_k, (n, n, n), symmetric.
+        third: d3g/dx_i dx_j dx_k, (n, n, n), symmetric (None: all zero).
 
     With h_i = sum_j g_ij r_j, s_i = sum_j g_ij a_j + sum_jk g_ijk r_j r_k:
     J = sum g_i J_i, rate = sum g_i r_i, rate_q = sum g_i r_i,q + h_i J_i,
     acc = sum g_i a_i + h_i r_i, acc_q = sum g_i a_i,q + s_i J_i + 2 h_i r_i,q,
-    acc_v = sum g_i a_i,v + 2 h_i J_i.
+    acc_v = sum g_i a_i,v + 2 h_i J_i; that is rows = sum_i A(g_i, h_i, s_i) rows_i.
     """
     n = len(xs)
     r = [x.rate for x in xs]
     h = [sum(hess[i][j] * r[j] for j in range(n)) for i in range(n)]
-    s = [sum(hess[i][j] * xs[j].acc + sum(third[i][j][k] * r[j] * r[k] for k in range(n)) for j in range(n))
-         for i in range(n)]
-    J = sum(grad[i] * xs[i].J for i in range(n))
-    rate_q = sum(grad[i] * xs[i].rate_q + h[i] * xs[i].J for i in range(n))
-    acc_q = sum(grad[i] * xs[i].acc_q + s[i] * xs[i].J + 2.0 * h[i] * xs[i].rate_q for i in range(n))
-    acc_v = sum(grad[i] * xs[i].acc_v + 2.0 * h[i] * xs[i].J for i in range(n))
-    return TaylorJet(float(g), J, float(sum(grad[i] * r[i] for i in range(n))), rate_q,
-                     float(sum(grad[i] * xs[i].acc + h[i] * r[i] for i in range(n))), acc_q, acc_v)
+    s = [sum(hess[i][j] * xs[j].acc for j in range(n)) for i in range(n)]
+    if third is not None:
+        s = [s[i] + sum(third[i][j][k] * r[j] * r[k] for j in range(n) for k in range(n)) for i in range(n)]
+    return _combine(xs, g, grad, h, s)
+
+
+def _combine(xs: Sequence[TaylorJet], g: float, grad: Sequence[float], h: Sequence[float],
+             s: Sequence[float]) -> TaylorJet:
+    """The sums of :func:`chain` from g_i, h_i and s_i."""
+    rate = sum(gi * x.rate for gi, x in zip(grad, xs))
+    acc = sum(gi * x.acc + hi * x.rate for gi, hi, x in zip(grad, h, xs))
+    A = np.hstack([_lifted(gi, hi, si) for gi, hi, si in zip(grad, h, s)]) if len(xs) > 2 else \
+        _lifted_pair(grad, h, s)
+    return TaylorJet.of_rows(float(g), float(rate), float(acc), A @ np.concatenate([x.rows for x in xs]))
+
+
+def _lifted_pair(g: Sequence[float], h: Sequence[float], s: Sequence[float]) -> np.ndarray:
+    """[A(g_1, h_1, s_1), A(g_2, h_2, s_2)] (4, 8) in one array (products and atan2: the hot path)."""
+    (g1, g2), (h1, h2), (s1, s2) = g, h, s
+    return np.array(((g1, 0.0, 0.0, 0.0, g2, 0.0, 0.0, 0.0), (h1, g1, 0.0, 0.0, h2, g2, 0.0, 0.0),
+                     (s1, 2.0 * h1, g1, 0.0, s2, 2.0 * h2, g2, 0.0), (2.0 * h1, 0.0, 0.0, g1, 2.0 * h2, 0.0, 0.0, g2)))
 
 
 def sin(x: Union[TaylorJet, Number]) -> Union[TaylorJet, Number]:
@@ -196,11 +232,13 @@ def atan2(y: Union[TaylorJet, Number], x: Union[TaylorJet, Number]) -> Union[Tay
         return np.arctan2(y, x)
     w = 1.0 / complex(x.value, y.value)
     d1, d2, d3 = w, -w * w, 2.0 * w * w * w     # d^n log z / dz^n
-    grad = [(1j * d1).imag, d1.imag]             # (d/dy, d/dx)
-    hess = [[(-d2).imag, (1j * d2).imag], [(1j * d2).imag, d2.imag]]
-    third = [[[(-1j * d3).imag, (-d3).imag], [(-d3).imag, (1j * d3).imag]],
-             [[(-d3).imag, (1j * d3).imag], [(1j * d3).imag, d3.imag]]]
-    return chain((y, x), float(np.arctan2(y.value, x.value)), grad, hess, third)
+    gyy, gyx, gxx = (-d2).imag, (1j * d2).imag, d2.imag
+    gyyy, gyyx, gyxx, gxxx = (-1j * d3).imag, (-d3).imag, (1j * d3).imag, d3.imag
+    ry, rx = y.rate, x.rate
+    h = (gyy * ry + gyx * rx, gyx * ry + gxx * rx)
+    s = (gyy * y.acc + gyx * x.acc + gyyy * ry * ry + 2.0 * gyyx * ry * rx + gyxx * rx * rx,
+         gyx * y.acc + gxx * x.acc + gyyx * ry * ry + 2.0 * gyxx * ry * rx + gxxx * rx * rx)
+    return _combine((y, x), float(np.arctan2(y.value, x.value)), ((1j * d1).imag, d1.imag), h, s)
 
 
 def value_of(x: Union[TaylorJet, Number]) -> Number:
