@@ -12,11 +12,15 @@ import pinocchio as pin
 import pytest
 from derivative_checks import ROBOT_NAMES, central_difference, check, random_state, robot_named
 
+from hzd_cli.io.gait_file import load_gait
 from hzd_cli.model.contact_dynamics import contact_constraints
+from hzd_cli.model.controller import output_state
 from hzd_cli.model.derivative_model import derivative_model
 from hzd_cli.model.motion_kinematics import MotionKinematics
 from hzd_cli.model.outputs import DECLARED, OUTPUTS, output
 from hzd_cli.model.robot_kinematics import RobotKinematics
+from hzd_cli.model.robot_library import ROBOTS_DIR
+from hzd_cli.model.taylor_jet import apply
 
 
 def output_names(robot) -> list[str]:
@@ -119,3 +123,39 @@ def test_contact_terms_match_contact_constraints_and_central_differences(name, s
           central_difference(lambda x: plain_contacts(robot, contacts, x, v, a)[2], q))
     check(f"{name} contacts d(Jc a + Jcdot v)/dv", terms.acceleration_v,
           central_difference(lambda x: plain_contacts(robot, contacts, q, x, a)[2], v))
+
+
+def test_virtual_constraints_of_the_shipped_amber2_gait():
+    """y2 = y_a(q) - y_d(tau(q)) of Ames (16) as Taylor jets: apply() with the walking function's
+    value and three time derivatives (d3) against controller.output_state's Jets and central
+    differences of their rates and accelerations."""
+    robot = robot_named("amber2")
+    gait = load_gait(ROBOTS_DIR / "amber2" / "gait_subject_mean.yaml").gait
+    names, p0 = gait.outputs, -0.15
+    q, v, a = random_state(robot, 4)
+
+    def taylor(q, v, a):
+        kin = MotionKinematics(robot, q, v, a)
+        tau = (output(gait.velocity_output)(kin) - p0) * (1.0 / gait.v_hip)
+        result = []
+        for n in names:
+            f, alpha = gait.function(n), gait.params[n]
+            t = tau.value
+            result.append(output(n)(kin) - apply(tau, f.value(t, alpha), f.d1(t, alpha), f.d2(t, alpha),
+                                                 f.d3(t, alpha)))
+        return result
+
+    def reference(q, v):
+        return output_state(RobotKinematics(robot, q, v), gait, names, p0).y2
+
+    found = taylor(q, v, a)
+    for ours, theirs in zip(found, reference(q, v)):
+        assert abs(ours.value - theirs.value) < 1e-12 and abs(ours.rate - theirs.rate) < 1e-11
+        np.testing.assert_allclose(ours.J, theirs.J, atol=1e-12)
+        assert abs(ours.drift(a) - theirs.drift) < 1e-10 * max(1.0, abs(theirs.drift))
+    rates = lambda q_, v_: np.array([y.rate for y in reference(q_, v_)])                     # noqa: E731
+    accelerations = lambda q_, v_: np.array([y.J @ a + y.drift for y in reference(q_, v_)])  # noqa: E731
+    for i, n in enumerate(names):
+        check(f"amber2 y2 {n} rate_q", found[i].rate_q, central_difference(lambda x: rates(x, v), q)[i])
+        check(f"amber2 y2 {n} acc_q", found[i].acc_q, central_difference(lambda x: accelerations(x, v), q)[i])
+        check(f"amber2 y2 {n} acc_v", found[i].acc_v, central_difference(lambda x: accelerations(q, x), v)[i])

@@ -15,6 +15,9 @@ d(J a + Jdot v)/dv come from its analytical algorithms on the chain-base model
   ``getFrameAccelerationDerivatives`` (angular spatial and classical accelerations agree);
 * centre of mass: ``computeCentroidalDynamicsDerivatives``, whose linear rows divided by
   the total mass are d(vcom)/dq and the derivatives of acom = d(m vcom)/dt / m.
+  (``getCenterOfMassVelocityDerivatives`` divides by subtree masses and returns NaN on
+  ATRIAS, whose motor and rotor bodies carry rotational inertia only; it has no
+  acceleration counterpart.)
 
 Segment pitches are atan2 jets of their two points, as in RobotKinematics, so outputs
 (:mod:`hzd_cli.model.outputs`) evaluate to Taylor jets unchanged.
