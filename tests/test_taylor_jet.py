@@ -122,8 +122,8 @@ def test_functions_pass_numbers_through():
     np.testing.assert_array_equal(taylor_jet.atan2(t, 1.0 + t * t), np.arctan2(t, 1.0 + t * t))
 
 
-def test_chain_of_three_arguments_matches_the_operators():
-    """chain for g = x1 x2 x3 (its only third derivative g_123 = 1) against two products."""
+def test_chain_of_one_and_three_arguments_matches_the_operators():
+    """chain for g = x1 x2 x3 (its only third derivative g_123 = 1) and for g = x1^3 against products."""
     rng = np.random.default_rng(6)
     q, v, a = rng.standard_normal(NV), rng.standard_normal(NV), rng.standard_normal(NV)
     x1, x2, x3 = (taylor_jet.sin(TaylorJet.linear(c, q, v, a)) for c in C)
@@ -133,3 +133,6 @@ def test_chain_of_three_arguments_matches_the_operators():
     via_chain = chain((x1, x2, x3), u1 * u2 * u3, (u2 * u3, u1 * u3, u1 * u2), hess, third)
     for field in TaylorJet.FIELDS:
         np.testing.assert_allclose(getattr(via_chain, field), getattr(x1 * x2 * x3, field), rtol=1e-13, atol=1e-14)
+    cube = chain((x1,), u1**3, (3.0 * u1**2,), ((6.0 * u1,),), (((6.0,),),))     # one argument: apply
+    for field in TaylorJet.FIELDS:
+        np.testing.assert_allclose(getattr(cube, field), getattr(x1 * x1 * x1, field), rtol=1e-13, atol=1e-14)

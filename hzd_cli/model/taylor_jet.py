@@ -194,8 +194,7 @@ def _combine(xs: Sequence[TaylorJet], g: float, grad: Sequence[float], h: Sequen
     """The sums of :func:`chain` from g_i, h_i and s_i."""
     rate = sum(gi * x.rate for gi, x in zip(grad, xs))
     acc = sum(gi * x.acc + hi * x.rate for gi, hi, x in zip(grad, h, xs))
-    A = np.hstack([_lifted(gi, hi, si) for gi, hi, si in zip(grad, h, s)]) if len(xs) > 2 else \
-        _lifted_pair(grad, h, s)
+    A = _lifted_pair(grad, h, s) if len(xs) == 2 else np.hstack([_lifted(*c) for c in zip(grad, h, s)])
     return TaylorJet.of_rows(float(g), float(rate), float(acc), A @ np.concatenate([x.rows for x in xs]))
 
 
