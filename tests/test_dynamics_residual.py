@@ -102,7 +102,8 @@ def test_impact_residual_derivatives_match_central_differences(name, seed):
     check(f"{name} impact dr/dq", res.dr_dq, central_difference(lambda x: f(x, v_minus, v_plus, impulse), q))
     check(f"{name} impact dr/dv-", res.dr_dv_minus, central_difference(lambda x: f(q, x, v_plus, impulse), v_minus))
     check(f"{name} impact dr/dv+", res.dr_dv_plus, central_difference(lambda x: f(q, v_minus, x, impulse), v_plus))
-    check(f"{name} impact dr/dimpulse", res.dr_dimpulse, central_difference(lambda x: f(q, v_minus, v_plus, x), impulse))
+    check(f"{name} impact dr/dimpulse", res.dr_dimpulse,
+          central_difference(lambda x: f(q, v_minus, v_plus, x), impulse))
 
 
 def test_passive_jacobians_reproduce_the_springs_and_dampers():

@@ -116,7 +116,8 @@ def test_contact_terms_match_contact_constraints_and_central_differences(name, s
     np.testing.assert_allclose(terms.jacobian, J, atol=1e-13)
     np.testing.assert_allclose(terms.velocity, J @ v, atol=1e-12)
     np.testing.assert_allclose(terms.acceleration, J @ a + drift, atol=1e-10)
-    check(f"{name} contacts Jc", terms.jacobian, central_difference(lambda x: plain_contacts(robot, contacts, x, v, a)[0], q))
+    check(f"{name} contacts Jc", terms.jacobian,
+          central_difference(lambda x: plain_contacts(robot, contacts, x, v, a)[0], q))
     check(f"{name} contacts d(Jc v)/dq", terms.velocity_q,
           central_difference(lambda x: plain_contacts(robot, contacts, x, v, a)[1], q))
     check(f"{name} contacts d(Jc a + Jcdot v)/dq", terms.acceleration_q,
