@@ -25,13 +25,13 @@ import numpy as np
 import pinocchio as pin
 import yaml
 
-from hzd_cli.model.contact_dynamics import contact_constraints
-from hzd_cli.model.dynamics_residual import dynamics_residual
-from hzd_cli.model.hybrid_system import HybridSystem
-from hzd_cli.model.motion_kinematics import MotionKinematics
-from hzd_cli.model.outputs import output
-from hzd_cli.model.robot_kinematics import RobotKinematics
-from hzd_cli.model.robot_library import load_robot
+from hzd_cli.io.robot_library import load_robot
+from hzd_cli.model.dynamics.contact_dynamics import contact_constraints
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.dynamics.residuals import dynamics_residual
+from hzd_cli.model.outputs.definitions import output
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.robot.motion_kinematics import MotionKinematics
 
 
 def exact_node(robot, names, contacts, B, q, v, a, u, lam) -> None:

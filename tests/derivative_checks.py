@@ -12,10 +12,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from hzd_cli.model.kneed_biped import published_parameters
-from hzd_cli.model.robot import Robot
-from hzd_cli.model.robot_description import ContactSpec
-from hzd_cli.model.robot_library import load_robot
+from hzd_cli.io.published_subjects import published_parameters
+from hzd_cli.io.robot_library import load_robot
+from hzd_cli.model.robot.description import ContactSpec
+from hzd_cli.model.robot.robot import Robot
 
 #: Central-difference step for coordinates, velocities and accelerations of order one: it balances
 #: the truncation error STEP^2 |f'''| / 6 against the rounding error 1e-16 |f| / STEP.

@@ -8,15 +8,29 @@ model of the exact derivatives.
 import numpy as np
 import pinocchio as pin
 import pytest
-from derivative_checks import ROBOT_NAMES, central_difference, check, contact_sets, random_state, robot_named
+from derivative_checks import (
+    ROBOT_NAMES,
+    central_difference,
+    check,
+    contact_sets,
+    random_state,
+    robot_named,
+)
 
-from hzd_cli.model.contact_dynamics import constrained_dynamics, contact_constraints
-from hzd_cli.model.derivative_model import derivative_model
-from hzd_cli.model.dynamics_residual import (constraint_jacobian_and_hessian, dynamics_residual, impact_residual,
-                                             passive_jacobians)
-from hzd_cli.model.impact import plastic_impact
-from hzd_cli.model.motion_kinematics import MotionKinematics
-from hzd_cli.model.robot_kinematics import RobotKinematics
+from hzd_cli.model.dynamics.contact_dynamics import (
+    constrained_dynamics,
+    contact_constraints,
+)
+from hzd_cli.model.dynamics.impact import plastic_impact
+from hzd_cli.model.dynamics.residuals import (
+    constraint_jacobian_and_hessian,
+    dynamics_residual,
+    impact_residual,
+    passive_jacobians,
+)
+from hzd_cli.model.robot.derivative_model import derivative_model
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.robot.motion_kinematics import MotionKinematics
 
 
 def actuation(robot):

@@ -10,17 +10,23 @@ composite-base model without any derivative algorithm.
 import numpy as np
 import pinocchio as pin
 import pytest
-from derivative_checks import ROBOT_NAMES, central_difference, check, random_state, robot_named
+from derivative_checks import (
+    ROBOT_NAMES,
+    central_difference,
+    check,
+    random_state,
+    robot_named,
+)
 
 from hzd_cli.io.gait_file import load_gait
-from hzd_cli.model.contact_dynamics import contact_constraints
-from hzd_cli.model.controller import output_state
-from hzd_cli.model.derivative_model import derivative_model
-from hzd_cli.model.motion_kinematics import MotionKinematics
-from hzd_cli.model.outputs import DECLARED, OUTPUTS, output
-from hzd_cli.model.robot_kinematics import RobotKinematics
-from hzd_cli.model.robot_library import ROBOTS_DIR
-from hzd_cli.model.taylor_jet import apply
+from hzd_cli.io.robot_library import ROBOTS_DIR
+from hzd_cli.model.control.human_inspired import output_state
+from hzd_cli.model.dynamics.contact_dynamics import contact_constraints
+from hzd_cli.model.outputs.definitions import DECLARED, OUTPUTS, output
+from hzd_cli.model.outputs.taylor_jet import apply
+from hzd_cli.model.robot.derivative_model import derivative_model
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.robot.motion_kinematics import MotionKinematics
 
 
 def output_names(robot) -> list[str]:

@@ -1,6 +1,6 @@
 """TaylorJet: every derivative against central differences of second-order Jet evaluations.
 
-The plain value functions are the same expressions evaluated on :class:`hzd_cli.model.jet.Jet`
+The plain value functions are the same expressions evaluated on :class:`hzd_cli.model.outputs.jet.Jet`
 (an independent implementation that gives the value, J v and J a + drift exactly): the
 Taylor jet's rate_q, acc_q and acc_v must be their central differences in q and v.
 """
@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from derivative_checks import central_difference, check
 
-from hzd_cli.model import jet, taylor_jet
-from hzd_cli.model.jet import Jet
-from hzd_cli.model.taylor_jet import TaylorJet, apply, chain
+from hzd_cli.model.outputs import jet, taylor_jet
+from hzd_cli.model.outputs.jet import Jet
+from hzd_cli.model.outputs.taylor_jet import TaylorJet, apply, chain
 
 NV = 5
 C = np.random.default_rng(7).standard_normal((3, NV)) / np.sqrt(NV)

@@ -5,7 +5,7 @@ import pytest
 from conftest import KNOWN
 from derivative_checks import central_difference, check
 
-from hzd_cli.model.walking_functions import CWF, ECWF, Linear
+from hzd_cli.model.outputs.walking_functions import CWF, ECWF, Linear
 
 #: (function, parameters): Jiang Table II magnitudes; the ECWF adds a forced response (a5, a6).
 CASES = {"linear": (Linear(), np.array([0.95])),

@@ -20,10 +20,7 @@ import numpy as np
 import pinocchio as pin
 
 from hzd_cli.model.robot.description import CONTACT_TYPES
-from hzd_cli.model.robot.kinematics import RobotKinematics
-
-#: Jacobian rows of a world component: 0 = x, 2 = z, 4 = pitch.
-COMPONENT_ROWS = {"x": 0, "z": 2, "pitch": 4}
+from hzd_cli.model.robot.kinematics import COMPONENT_ROWS, RobotKinematics
 
 
 @dataclass(frozen=True)

@@ -15,6 +15,8 @@ import pinocchio as pin
 from hzd_cli.model.outputs.jet import Jet, atan2
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+#: Rows of a frame Jacobian for a world component: 0 = x, 2 = z, 4 = pitch (about y).
+COMPONENT_ROWS = {"x": 0, "z": 2, "pitch": 4}
 
 
 class RobotKinematics:

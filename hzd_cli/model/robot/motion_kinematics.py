@@ -1,11 +1,11 @@
 """The robot's kinematics along a motion (q, v, a) as Taylor jets, with exact derivatives.
 
-The counterpart of :class:`hzd_cli.model.robot_kinematics.RobotKinematics` for a
+The counterpart of :class:`hzd_cli.model.robot.kinematics.RobotKinematics` for a
 direct-collocation NLP: every point coordinate is a
-:class:`~hzd_cli.model.taylor_jet.TaylorJet` whose value, Jacobian, velocity and classical
+:class:`~hzd_cli.model.outputs.taylor_jet.TaylorJet` whose value, Jacobian, velocity and classical
 acceleration come from Pinocchio, and whose derivatives d(J v)/dq, d(J a + Jdot v)/dq and
 d(J a + Jdot v)/dv come from its analytical algorithms on the chain-base model
-(:mod:`hzd_cli.model.derivative_model`):
+(:mod:`hzd_cli.model.robot.derivative_model`):
 
 * points: ``getPointClassicAccelerationDerivatives`` (LOCAL_WORLD_ALIGNED) after
   ``computeForwardKinematicsDerivatives(q, v, a)``: the derivatives of the *classical*
@@ -20,7 +20,7 @@ d(J a + Jdot v)/dv come from its analytical algorithms on the chain-base model
   acceleration counterpart.)
 
 Segment pitches are atan2 jets of their two points, as in RobotKinematics, so outputs
-(:mod:`hzd_cli.model.outputs`) evaluate to Taylor jets unchanged.
+(:mod:`hzd_cli.model.outputs.definitions`) evaluate to Taylor jets unchanged.
 """
 
 from __future__ import annotations
@@ -30,10 +30,10 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from hzd_cli.model.contact_dynamics import COMPONENT_ROWS
-from hzd_cli.model.derivative_model import derivative_model
-from hzd_cli.model.robot_description import CONTACT_TYPES
-from hzd_cli.model.taylor_jet import TaylorJet, atan2
+from hzd_cli.model.outputs.taylor_jet import TaylorJet, atan2
+from hzd_cli.model.robot.derivative_model import derivative_model
+from hzd_cli.model.robot.description import CONTACT_TYPES
+from hzd_cli.model.robot.kinematics import COMPONENT_ROWS
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
@@ -42,7 +42,7 @@ _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 class ContactTerms:
     """Stacked holonomic constraints c(q) along a motion: loop closures, then contacts.
 
-    Rows are ordered as :func:`hzd_cli.model.contact_dynamics.contact_constraints` orders
+    Rows are ordered as :func:`hzd_cli.model.dynamics.contact_dynamics.contact_constraints` orders
     them (Zhao (12)-(13)): the closure rows C q, then per contact its world x, z and
     counter-clockwise pitch rows as its type declares. k rows in all.
 
@@ -81,7 +81,7 @@ class MotionKinematics:
     """Kinematics of ``robot`` along (q, v, a); implements the outputs' Kinematics protocol.
 
     Args:
-        robot: The robot (:class:`hzd_cli.model.robot.Robot`).
+        robot: The robot (:class:`hzd_cli.model.robot.robot.Robot`).
         q: Configuration (nq,).
         v: Velocity (nv,).
         a: Acceleration (nv,).

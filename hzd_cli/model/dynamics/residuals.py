@@ -5,11 +5,11 @@ every node,
     r = M(q) a + h(q, v) - tau_passive(q, v) - B u - Jc(q)^T lam = 0   (nv,),
 and the plastic impact, Ames (4) / Zhao (18), as
     r = M(q) (v+ - v-) - Jc(q)^T Lambda = 0   (nv,),
-with lam, Lambda stacked like :func:`hzd_cli.model.contact_dynamics.contact_constraints`
+with lam, Lambda stacked like :func:`hzd_cli.model.dynamics.contact_dynamics.contact_constraints`
 (loop closures, then the contacts' world x, z[, pitch] rows).
 
 Where the derivatives come from (all on the chain-base model,
-:mod:`hzd_cli.model.derivative_model`):
+:mod:`hzd_cli.model.robot.derivative_model`):
 
 * M a + h and d/dq, d/dv, d/da = M: ``computeRNEADerivatives``;
 * d(M(q) w)/dq: ``computeRNEADerivatives`` at (q, 0, w), which differentiates
@@ -19,7 +19,7 @@ Where the derivatives come from (all on the chain-base model,
   the closure rows are constant. The Python binding hands the (6, nv, nv) Hessian tensor
   over with C strides on Eigen's column-major buffer: read in Fortran order it is
   H[i, j, l] = dJ[i, j]/dq_l (:func:`frame_hessian`);
-* tau_passive (springs and dampers, :meth:`hzd_cli.model.robot.Robot.passive_forces`) is
+* tau_passive (springs and dampers, :meth:`hzd_cli.model.robot.robot.Robot.passive_forces`) is
   linear in (q, v); its constant Jacobians are its values at unit vectors.
 """
 
@@ -31,8 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from hzd_cli.model.derivative_model import DerivativeModel, derivative_model
-from hzd_cli.model.motion_kinematics import contact_components
+from hzd_cli.model.robot.derivative_model import DerivativeModel, derivative_model
+from hzd_cli.model.robot.motion_kinematics import contact_components
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 

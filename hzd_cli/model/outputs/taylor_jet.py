@@ -11,7 +11,7 @@ acceleration a (each (nv,)), a :class:`TaylorJet` holds
 
 These are the exact first derivatives that a direct-collocation NLP needs for the
 virtual constraints y2 = y_a(q) - y_d(tau(q)) and their first two time derivatives
-(Ames (16)-(18); Zhao (32)). The drift of :class:`hzd_cli.model.jet.Jet` is
+(Ames (16)-(18); Zhao (32)). The drift of :class:`hzd_cli.model.outputs.jet.Jet` is
 ``acc - J a`` (:meth:`TaylorJet.drift`).
 
 Jets combine by the chain rule: for y = g(x),
@@ -20,8 +20,8 @@ Jets combine by the chain rule: for y = g(x),
     acc_q = g' a_x,q + g'' a_x J_x + g''' r_x^2 J_x + 2 g'' r_x r_x,q,
     acc_v = g' a_x,v + 2 g'' r_x J_x,
 and for functions of several jets the sums of :func:`chain`. Outputs written once with
-``+ - * /`` (:mod:`hzd_cli.model.outputs`) therefore evaluate to Taylor jets on
-:class:`hzd_cli.model.motion_kinematics.MotionKinematics`.
+``+ - * /`` (:mod:`hzd_cli.model.outputs.definitions`) therefore evaluate to Taylor jets on
+:class:`hzd_cli.model.robot.motion_kinematics.MotionKinematics`.
 """
 
 from __future__ import annotations
@@ -105,7 +105,7 @@ class TaylorJet:
         return TaylorJet.of_rows(float(c @ q), float(c @ v), float(c @ a), rows)
 
     def drift(self, a: np.ndarray) -> float:
-        """Jdot v = acc - J a, the drift of :class:`hzd_cli.model.jet.Jet` [unit/s^2]."""
+        """Jdot v = acc - J a, the drift of :class:`hzd_cli.model.outputs.jet.Jet` [unit/s^2]."""
         return float(self.acc - self.J @ a)
 
     def __add__(self, other: Union["TaylorJet", float]) -> "TaylorJet":

@@ -1,6 +1,6 @@
 """The robot's Pinocchio model rebuilt for the analytical derivative algorithms.
 
-:class:`~hzd_cli.model.robot.Robot` mounts the URDF on one composite base joint
+:class:`~hzd_cli.model.robot.robot.Robot` mounts the URDF on one composite base joint
 (PX, PZ[, revolute about -y]). Pinocchio's derivative algorithms
 (``computeForwardKinematicsDerivatives``, ``computeRNEADerivatives``, the centroidal and
 kinematic-Hessian ones) treat a joint's motion subspace as constant in the joint's own
@@ -21,7 +21,7 @@ import numpy as np
 import pinocchio as pin
 
 from hzd_cli.errors import RobotModelError
-from hzd_cli.model.robot import BASE_NAMES
+from hzd_cli.model.robot.robot import BASE_NAMES
 
 
 @dataclass(frozen=True)
