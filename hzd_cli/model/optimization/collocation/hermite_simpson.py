@@ -1,7 +1,9 @@
 """Hermite-Simpson collocation of a second-order system, in separated form.
 
-A domain of duration T is cut into K intervals of length h = T / K; each interval has its
-ends and its midpoint as collocation points (2 K + 1 points, midpoints at odd indices), and
+A domain of duration T is cut into K intervals of lengths h_j = T f_j (fractions f_j summing
+to one: uniform, or graded to be finest where an impact starts the domain and the outputs'
+transients are fastest); each interval has its ends and its midpoint as collocation points
+(2 K + 1 points, midpoints at odd indices), and
 at every point the configuration q, velocity v and acceleration a are variables. On
 interval j (points L = 2 j, M = 2 j + 1, R = 2 j + 2) the defects are
 
@@ -33,13 +35,24 @@ def points(intervals: int) -> int:
     return 2 * intervals + 1
 
 
-def point_times(duration: float, intervals: int) -> np.ndarray:
-    """Times of the collocation points from the domain's start, (2 K + 1,) [s]."""
-    return np.linspace(0.0, duration, points(intervals))
+def interval_fractions(intervals: int, grading: float = 0.0) -> np.ndarray:
+    """Interval lengths as fractions of the domain (K,): growing linearly from the first to
+    the last, which is (1 + grading) times longer (0: uniform)."""
+    w = 1.0 + grading * np.linspace(0.0, 1.0, intervals)
+    return w / w.sum()
+
+
+def point_fractions(fractions: np.ndarray) -> np.ndarray:
+    """The collocation points' fractions of the domain (2 K + 1,): interval ends and midpoints."""
+    ends = np.concatenate([[0.0], np.cumsum(fractions)])
+    ends[-1] = 1.0
+    out = np.empty(2 * fractions.size + 1)
+    out[0::2], out[1::2] = ends, 0.5 * (ends[:-1] + ends[1:])
+    return out
 
 
 def defects(name: str, values: dict[str, np.ndarray], index: dict[str, np.ndarray], duration: float,
-            duration_index: int) -> RowGroup:
+            duration_index: int, fractions: np.ndarray) -> RowGroup:
     """The defects of one domain and their derivatives.
 
     Args:
@@ -48,13 +61,14 @@ def defects(name: str, values: dict[str, np.ndarray], index: dict[str, np.ndarra
         index: The variables' indices, same keys and shapes.
         duration: T [s].
         duration_index: Index of T.
+        fractions: The intervals' fractions of T (K,).
 
     Returns:
         Rows ordered (interval, defect, coordinate): 4 nv K rows.
     """
     P, nv = values["q"].shape
     K = (P - 1) // 2
-    h = duration / K
+    h = duration * fractions[:, None]
     L, M, R = np.arange(0, P - 1, 2), np.arange(1, P, 2), np.arange(2, P, 2)
     residual = np.empty((K, len(DEFECTS), nv))
     group_rows = np.arange(K * len(DEFECTS) * nv).reshape(K, len(DEFECTS), nv)
@@ -68,7 +82,7 @@ def defects(name: str, values: dict[str, np.ndarray], index: dict[str, np.ndarra
             if w_state:
                 group.diagonal(rows, index[state][points_], w_state)
             if w_rate:
-                group.diagonal(rows, index[rate][points_], h * w_rate)
-        group.diagonal(rows, np.full(rows.shape, duration_index), rate_sum / K)
+                group.diagonal(rows, index[rate][points_], np.broadcast_to(h * w_rate, rows.shape))
+        group.diagonal(rows, np.full(rows.shape, duration_index), rate_sum * fractions[:, None])
     group.values = residual.ravel()
     return group

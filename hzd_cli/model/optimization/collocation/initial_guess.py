@@ -60,9 +60,10 @@ class Guess:
     impulses: list[np.ndarray | None]
 
 
-def from_closed_loop(loop: ClosedLoop, x_minus: np.ndarray, intervals: list[int],
+def from_closed_loop(loop: ClosedLoop, x_minus: np.ndarray, fractions: list[np.ndarray],
                      tolerances: Tolerances = Tolerances(rtol=1e-10, atol=1e-10, max_domain_time=3.0)) -> Guess:
-    """Sample one simulated step from x^- (the state on the last domain's guard) at the points."""
+    """Sample one simulated step from x^- (the state on the last domain's guard) at the points of
+    domains cut into intervals of the given fractions (each (K,))."""
     system = loop.system
     sim = Simulator(loop, tolerances)
     last = len(system) - 1
@@ -71,8 +72,8 @@ def from_closed_loop(loop: ClosedLoop, x_minus: np.ndarray, intervals: list[int]
     p0 = loop.tau_start(x)
     domains, v_plus, impulses = [], [], []
     t = 0.0
-    for i, K in enumerate(intervals):
-        seg = sim.flow(i, x, t, p0, 0, record=True, fractions=np.linspace(0.0, 1.0, hs.points(K)))
+    for i, f in enumerate(fractions):
+        seg = sim.flow(i, x, t, p0, 0, record=True, fractions=hs.point_fractions(f))
         evals = [loop.evaluate(i, xs, p0, None) for xs in seg.x]
         domains.append(DomainGuess(float(seg.t[-1] - seg.t[0]), seg.x[:, :loop.n].copy(), seg.x[:, loop.n:].copy(),
                                    np.array([e.xdot[loop.n:] for e in evals]), np.array([e.u for e in evals]),
@@ -81,18 +82,28 @@ def from_closed_loop(loop: ClosedLoop, x_minus: np.ndarray, intervals: list[int]
         v_plus.append(None if impact is None else impact.v_plus.copy())
         impulses.append(None if impact is None else impact.impulse.copy())
         x, t = np.concatenate([qe, ve]), float(seg.t[-1])
-    return Guess(loop.gait, p0, domains, v_plus, impulses)
+    return anchored(Guess(loop.gait, p0, domains, v_plus, impulses), system)
+
+
+def anchored(guess: Guess, system: HybridSystem) -> Guess:
+    """The guess moved along x so that the first domain's first contact starts at x = 0."""
+    robot = system.robot
+    point = robot.description.contacts[system.domains[0].contacts[0]].point
+    dx = float(robot.point_position(guess.domains[0].q[0], point)[0])
+    for d in guess.domains:
+        d.q[:, robot.coordinate_index("base_x")] -= dx
+    return guess
 
 
 def from_walking_functions(system: HybridSystem, gait: Gait, p0: float, durations: list[float],
-                           intervals: list[int], q_start: np.ndarray) -> Guess:
+                           fractions: list[np.ndarray], q_start: np.ndarray) -> Guess:
     """Reconstruct a step from the walking functions (module docstring); ``q_start`` seeds the
     first Gauss-Newton solve (e.g. the robot's guard seed relabelled)."""
     robot = system.robot
     domains, q_prev, t0 = [], np.asarray(q_start, float), 0.0
     names = (gait.velocity_output, *gait.outputs)
-    for i, (T, K) in enumerate(zip(durations, intervals)):
-        times = t0 + hs.point_times(T, K)
+    for i, (T, f) in enumerate(zip(durations, fractions)):
+        times = t0 + T * hs.point_fractions(f)
         contacts = system.domains[i].contacts
         point = robot.description.contacts[contacts[0]].point
         anchor = 0.0 if i == 0 else float(robot.point_position(q_prev, point)[0])

@@ -1,0 +1,67 @@
+"""The user constants of a transcribed gait problem (Zhao Appendix A and B)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from hzd_cli.model.optimization.collocation import hermite_simpson as hs
+
+#: Intervals per domain when a robot or the user does not say (Hermite-Simpson: 2 K + 1 points).
+DEFAULT_INTERVALS = 8
+
+
+@dataclass(frozen=True)
+class TranscriptionSettings:
+    """Constants of the gait problem.
+
+    Attributes:
+        epsilon: Controller gain eps [1/s] of the closed loop the problem designs (Zhao (32), (34)).
+        y1_gain: k1 of the relative degree one row [1/s]; None: 2 eps (Ames (17)).
+        intervals: Hermite-Simpson intervals per domain (empty: DEFAULT_INTERVALS each).
+        sigma: Bound on the output rates after a minor impact, Zhao (RC6) [rad/s].
+        h_max: Peak of the swing-foot clearance quadratic h_quad, Zhao (RC9-10) [m].
+        min_step_length: MIN_steplength of Zhao (RC11) [m].
+        max_step_time: Upper bound on tau at the end of the step [s].
+        torque_scale: Fraction of the actuators' bounds the gait may use (RC8).
+        force_margin: Smallest normal force of a held contact, as a fraction of the robot's weight.
+        impulse_tolerance: Tensile normal impulse a held contact may take at an impact, relative to
+            the striking contact's (the boundary between held and released).
+        min_duration, max_duration: Bounds on each domain's duration [s].
+        transversality: Smallest downward speed of a height guard's point at its strike [m/s].
+        grading: Interval growth in domains that an impact starts: the last interval is
+            (1 + grading) times the first (the outputs' transients after an impact are fastest).
+    """
+
+    epsilon: float = 20.0
+    y1_gain: float | None = None
+    intervals: tuple[int, ...] = ()
+    sigma: float = 0.1
+    h_max: float = 0.01
+    min_step_length: float = 0.0
+    max_step_time: float = 2.0
+    torque_scale: float = 1.0
+    force_margin: float = 0.005
+    impulse_tolerance: float = 1e-3
+    min_duration: float = 0.005
+    max_duration: float = 2.0
+    transversality: float = 0.01
+    grading: float = 3.0
+
+    @property
+    def k1(self) -> float:
+        return 2.0 * self.epsilon if self.y1_gain is None else float(self.y1_gain)
+
+    def fractions_of(self, system) -> list[np.ndarray]:
+        """Each domain's interval fractions (K,): graded where an impact enters the domain."""
+        n = len(system)
+        return [hs.interval_fractions(K, self.grading if system.domains[(i - 1) % n].spec.impact else 0.0)
+                for i, K in enumerate(self.intervals_of(n))]
+
+    def intervals_of(self, domains: int) -> list[int]:
+        if not self.intervals:
+            return [DEFAULT_INTERVALS] * domains
+        if len(self.intervals) != domains:
+            raise ValueError(f"{len(self.intervals)} interval counts for {domains} domains")
+        return list(self.intervals)
