@@ -201,15 +201,17 @@ def test_no_problem_method_is_called_twice_at_one_point(make):
     assert sum(result.evaluations.values()) == len(nlp.calls)
 
 
-def test_a_problem_error_comes_out_as_itself():
+def test_a_problem_error_comes_out_as_itself(capsys):
     class ModelError(Exception):
         pass
 
     nlp = Recording(HS071(), fail="constraints", on_call=3, error=ModelError("contact force negative at node 7"))
     with pytest.raises(ModelError, match="contact force negative at node 7"):
         solve(nlp, QUIET)
-    # IPOPT stopped at the failure: no evaluation after it.
+    # IPOPT stopped at the failure: no evaluation after it, and nothing printed by casadi
+    # (no traceback of its own, no warning about the interrupt that stopped IPOPT).
     assert nlp.calls[-1][0] == "constraints"
+    assert capsys.readouterr().err == ""
 
 
 def test_a_wrong_output_shape_is_named():
@@ -219,11 +221,12 @@ def test_a_wrong_output_shape_is_named():
         solve(nlp, QUIET)
 
 
-def test_keyboard_interrupt_in_a_callback_propagates():
+def test_keyboard_interrupt_in_a_callback_propagates(capsys):
     nlp = Recording(HS071(), fail="gradient", on_call=4, error=KeyboardInterrupt())
     with pytest.raises(KeyboardInterrupt):
         solve(nlp, QUIET)
     assert nlp.calls[-1][0] == "gradient"
+    assert capsys.readouterr().err == ""
 
 
 def test_ctrl_c_during_the_solve_propagates():

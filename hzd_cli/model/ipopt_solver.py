@@ -208,7 +208,11 @@ class _Function(casadi.Callback):
 
 
 class _Progress(casadi.Callback):
-    """casadi's iteration callback: one log line every ``every`` IPOPT iterations."""
+    """casadi's iteration callback, called every ``every`` IPOPT iterations: one log line each.
+
+    casadi keeps IPOPT's per-iteration numbers (inf_pr, mu, ...) only for the iterations it
+    calls back on, so that reading them (solver.stats()) costs O(iterations / every) per line.
+    """
 
     def __init__(self, n: int, m: int, every: int, evaluator: _Evaluator) -> None:
         casadi.Callback.__init__(self)
@@ -216,7 +220,7 @@ class _Progress(casadi.Callback):
         self.every = every
         self.evaluator = evaluator
         self.solver: casadi.Function | None = None
-        self.iteration = -1
+        self.calls = 0
         self.construct("progress", {})
 
     def get_n_in(self) -> int:
@@ -238,25 +242,26 @@ class _Progress(casadi.Callback):
         return True
 
     def eval_buffer(self, arg: tuple[memoryview, ...], res: tuple[memoryview, ...]) -> int:
-        """Log this iteration if it is an every-th one; ask IPOPT to stop (1) after an error."""
-        self.iteration += 1
+        """Log this iteration; ask IPOPT to stop (1) after an error."""
+        iteration = self.calls * self.every
+        self.calls += 1
         stop = np.frombuffer(res[0], dtype=np.float64)
         stop[0] = 0.0
         try:
-            if self.evaluator.error is None and self.iteration % self.every == 0:
-                self.log(float(np.frombuffer(arg[1], dtype=np.float64)[0]))
+            if self.evaluator.error is None:
+                self.log(iteration, float(np.frombuffer(arg[1], dtype=np.float64)[0]))
         except BaseException as error:  # noqa: BLE001 - re-raised by solve()
             self.evaluator.error = self.evaluator.error or error
         if self.evaluator.error is not None:
             stop[0] = 1.0
         return 0
 
-    def log(self, f: float) -> None:
+    def log(self, iteration: int, f: float) -> None:
         """One line from IPOPT's statistics of this iteration (kept by casadi as it goes)."""
         history = self.solver.stats().get("iterations", {}) if self.solver is not None else {}
         last = {key: values[-1] for key, values in history.items() if len(values)}
         logger.info("ipopt iter %5d  f %+.8e  inf_pr %.2e  inf_du %.2e  lg(mu) %5.1f  alpha_pr %.2e",
-                    self.iteration, f, last.get("inf_pr", np.nan), last.get("inf_du", np.nan),
+                    iteration, f, last.get("inf_pr", np.nan), last.get("inf_du", np.nan),
                     np.log10(last["mu"]) if last.get("mu", 0) > 0 else np.nan, last.get("alpha_pr", np.nan))
 
 
@@ -351,6 +356,7 @@ def solve(nlp: SparseNLP, options: IpoptOptions | None = None) -> NLPResult:
     start = time.perf_counter()
     rows, cols = checked_structure(nlp)
     evaluator = _Evaluator(nlp, rows.size)
+    logger.info("ipopt: %d variables, %d constraints, %d Jacobian nonzeros", nlp.n, nlp.m, rows.size)
     callbacks, pattern = _callbacks(nlp, evaluator, rows, cols)
     x = casadi.MX.sym("x", nlp.n)
     problem = {"x": x, "f": callbacks[0](x)}
@@ -360,7 +366,7 @@ def solve(nlp: SparseNLP, options: IpoptOptions | None = None) -> NLPResult:
     solver_options: dict[str, Any] = {f"ipopt.{key}": value for key, value in options.ipopt().items()}
     solver_options.update(print_time=False, error_on_fail=False)
     if progress is not None:
-        solver_options["iteration_callback"] = progress
+        solver_options.update(iteration_callback=progress, iteration_callback_step=options.progress_every)
     try:
         solver = casadi.nlpsol("ipopt", "ipopt", problem, solver_options)
     except RuntimeError as error:
