@@ -56,7 +56,8 @@ class IpoptOptions:
         max_seconds: Wall-time limit [s] (IPOPT's max_wall_time), None for none.
         limited_memory_max_history: Pairs kept by the L-BFGS Hessian approximation.
         mu_strategy: 'monotone' (IPOPT's default) or 'adaptive' barrier update.
-        nlp_scaling_method: 'gradient-based', 'none', 'equilibration-based' (needs HSL mc19).
+        nlp_scaling_method: 'gradient-based' or 'none' ('equilibration-based' needs HSL's mc19,
+            which casadi does not bundle).
         linear_solver: One of :data:`BUNDLED_LINEAR_SOLVERS`, or an HSL one if installed.
         print_level: IPOPT's own output, 0 (none) to 12; our progress goes through logging.
         progress_every: Log one progress line every this many iterations (0: none).
@@ -333,7 +334,8 @@ def _unavailable_option(options: IpoptOptions, detail: str) -> ConfigError:
                            key="ipopt.linear_solver",
                            hint=f"use one of {', '.join(BUNDLED_LINEAR_SOLVERS)} (bundled with casadi)")
     return ConfigError(f"IPOPT rejected an option ({detail})", key="ipopt",
-                       hint="check the names and values in IpoptOptions.extra against IPOPT's option list")
+                       hint="check the option names and values against IPOPT's option list; choices "
+                            "that use HSL (equilibration-based scaling) need libhsl, not bundled with casadi")
 
 
 def solve(nlp: SparseNLP, options: IpoptOptions | None = None) -> NLPResult:
