@@ -1,4 +1,4 @@
-"""IPOPT (through hzd_cli.model.ipopt_solver) against scipy's trust-constr on one collocation problem.
+"""IPOPT (through hzd_cli.model.optimization.ipopt_solver) against scipy's trust-constr on one collocation problem.
 
 The problem is the tests' pendulum swing-up (tests/nlp_problems.py): trapezoidal collocation
 with ``--nodes`` nodes (1667: 5001 variables, 4999 rows: 3332 defects and 1667 two-sided power
@@ -27,9 +27,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the te
 
 from nlp_problems import PendulumSwingUp  # noqa: E402
 
-from hzd_cli.model import ipopt_solver  # noqa: E402
-from hzd_cli.model.ipopt_solver import IpoptOptions, solve  # noqa: E402
-from hzd_cli.model.sparse_nlp import bound_violations  # noqa: E402
+from hzd_cli.model.optimization import ipopt_solver  # noqa: E402
+from hzd_cli.model.optimization.ipopt_solver import IpoptOptions, solve  # noqa: E402
+from hzd_cli.model.optimization.sparse_nlp import bound_violations  # noqa: E402
 
 
 def timed_progress() -> list[float]:

@@ -12,12 +12,16 @@ from collections import Counter
 import numpy as np
 import pytest
 import scipy.sparse as sp
+from nlp_problems import HS071, INF, HangingChain, PendulumSwingUp
 
 from hzd_cli.errors import ConfigError, InfeasibleError
-from hzd_cli.model.nlp_solver import (BUNDLED_LINEAR_SOLVERS, IpoptOptions, NLPResult, SparseNLP,
-                                      check_derivatives, solve)
-from hzd_cli.model.derivative_check import column_groups
-from nlp_problems import HS071, INF, HangingChain, PendulumSwingUp
+from hzd_cli.model.optimization.derivative_check import check_derivatives, column_groups
+from hzd_cli.model.optimization.ipopt_solver import (
+    BUNDLED_LINEAR_SOLVERS,
+    IpoptOptions,
+    solve,
+)
+from hzd_cli.model.optimization.sparse_nlp import NLPResult, SparseNLP
 
 QUIET = IpoptOptions(progress_every=0)
 
@@ -246,7 +250,7 @@ def test_ctrl_c_during_the_solve_propagates():
 
 
 def test_progress_lines_go_to_the_logger(caplog):
-    with caplog.at_level(logging.INFO, logger="hzd_cli.model.ipopt_solver"):
+    with caplog.at_level(logging.INFO, logger="hzd_cli.model.optimization.ipopt_solver"):
         result = solve(HS071(), IpoptOptions(progress_every=3))
     lines = [r.getMessage() for r in caplog.records if r.getMessage().startswith("ipopt iter")]
     assert [int(line.split()[2]) for line in lines] == list(range(0, result.iterations + 1, 3))
@@ -254,7 +258,7 @@ def test_progress_lines_go_to_the_logger(caplog):
     assert first[first.index("inf_pr") + 1] == "1.12e+01"      # IPOPT's own first line for HS071
     assert "Solve_Succeeded" in caplog.records[-1].getMessage()
     caplog.clear()
-    with caplog.at_level(logging.INFO, logger="hzd_cli.model.ipopt_solver"):
+    with caplog.at_level(logging.INFO, logger="hzd_cli.model.optimization.ipopt_solver"):
         solve(HS071(), QUIET)
     assert not [r for r in caplog.records if r.getMessage().startswith("ipopt iter")]
 

@@ -31,7 +31,11 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from hzd_cli.model.robot.derivative_model import DerivativeModel, derivative_model
+from hzd_cli.model.robot.derivative_model import (
+    DerivativeModel,
+    derivative_model,
+    frame_hessian,
+)
 from hzd_cli.model.robot.motion_kinematics import contact_components
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
@@ -118,16 +122,6 @@ def constraint_jacobian_and_hessian(robot, dm: DerivativeModel, q: np.ndarray, c
         blocks.append(J)
         start += len(rows)
     return np.vstack(blocks), dJtlam_dq
-
-
-def frame_hessian(model: pin.Model, data: pin.Data, fid: int) -> np.ndarray:
-    """H (6, nv, nv) with H[i, j, l] = dJ[i, j]/dq_l of the LOCAL_WORLD_ALIGNED frame Jacobian J.
-
-    Needs computeJointJacobians and computeJointKinematicHessians first. The binding's array
-    has C strides over a column-major buffer, so it is re-read in Fortran order.
-    """
-    H = np.asarray(pin.getFrameKinematicHessian(model, data, fid, _LWA))
-    return np.ascontiguousarray(H).reshape(-1).reshape(H.shape, order="F")
 
 
 _PASSIVE: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()

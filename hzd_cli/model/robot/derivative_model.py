@@ -87,3 +87,13 @@ def chain_base_model(robot) -> pin.Model:
         raise RobotModelError("the chain-base model for the derivatives does not reproduce the robot's coordinates",
                               file=description.path, name="base")
     return model
+
+
+def frame_hessian(model: pin.Model, data: pin.Data, fid: int) -> np.ndarray:
+    """H (6, nv, nv) with H[i, j, l] = dJ[i, j]/dq_l of the LOCAL_WORLD_ALIGNED frame Jacobian J.
+
+    Needs computeJointJacobians and computeJointKinematicHessians first. The binding's array
+    has C strides over a column-major buffer, so it is re-read in Fortran order.
+    """
+    H = np.asarray(pin.getFrameKinematicHessian(model, data, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED))
+    return np.ascontiguousarray(H).reshape(-1).reshape(H.shape, order="F")

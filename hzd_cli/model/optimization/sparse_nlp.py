@@ -7,7 +7,7 @@ The problem is
 with x of size n and g of size m; a row with lbg == ubg is an equality, an infinite bound is
 no bound. The Jacobian of g has a fixed sparsity pattern, given once as COO (rows, cols) and
 evaluated as the values in that order, so that a solver can factor the same structure at
-every iteration. Solvers: :mod:`hzd_cli.model.ipopt_solver`.
+every iteration. Solvers: :mod:`hzd_cli.model.optimization.ipopt_solver`.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""IPOPT on a :class:`~hzd_cli.model.sparse_nlp.SparseNLP`, through the IPOPT bundled in casadi.
+"""IPOPT on a :class:`~hzd_cli.model.optimization.sparse_nlp.SparseNLP`, through the IPOPT bundled in casadi.
 
 The problem stays numpy: four ``casadi.Callback`` objects hand IPOPT the objective, its
 gradient, the constraints and their sparse Jacobian, each through casadi's copy-free buffer
@@ -28,7 +28,11 @@ import casadi
 import numpy as np
 
 from hzd_cli.errors import ConfigError
-from hzd_cli.model.sparse_nlp import NLPResult, SparseNLP, checked_structure
+from hzd_cli.model.optimization.sparse_nlp import (
+    NLPResult,
+    SparseNLP,
+    checked_structure,
+)
 
 logger = logging.getLogger(__name__)
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hzd_cli.model.sparse_nlp import SparseNLP, checked_structure
+from hzd_cli.model.optimization.sparse_nlp import SparseNLP, checked_structure
 
 #: Central-difference step relative to max(1, |x_j|): eps^(1/3), which balances the
 #: truncation error (step^2) against rounding (eps / step).
