@@ -47,7 +47,7 @@ def force_rows(robot, plans: list[DomainPlan], i: int, pts: list[PointData],
             if not (kind == "normal_force" and role == target and k == last):
                 forces.diagonal([len(f_values)], [p.index["lam"][n]], 1.0 / W)
                 f_values.append(p.lam[n] / W)
-        for role, t in plan.tangential_rows.items():
+        for role, t in (plan.tangential_rows.items() if settings.friction else ()):
             if lifting and role == target and k == last:
                 liftoff.diagonal([len(l_values)], [p.index["lam"][t]], 1.0 / W)
                 l_values.append(p.lam[t] / W)

@@ -11,11 +11,6 @@ picks u so that they hold), whatever state a domain is entered in. Derivatives: 
 through Taylor jets; in the gait's parameters (v_hip, each output's walking-function
 parameters alpha_o) and in p0 by the chain rule through tau and the walking functions'
 parameter Jacobians.
-
-Where the rows are fewer than the inputs (an over-actuated domain, Zhao (32) with a
-pseudo-inverse), the controller's input is the least-norm one; :func:`row_jacobians` gives
-the rows' Jacobians in a, J_r (r, nv), and the q- and parameter-derivatives of J_r^T w that
-its stationarity condition needs (through Hessian jets).
 """
 
 from __future__ import annotations
@@ -26,10 +21,7 @@ import numpy as np
 
 from hzd_cli.model.outputs.definitions import output
 from hzd_cli.model.outputs.gait import Gait
-from hzd_cli.model.outputs.hessian_jet import HessianJet
-from hzd_cli.model.outputs.hessian_jet import apply as hessian_apply
 from hzd_cli.model.outputs.taylor_jet import apply
-from hzd_cli.model.robot.hessian_kinematics import HessianKinematics
 from hzd_cli.model.robot.motion_kinematics import MotionKinematics
 
 
@@ -55,79 +47,41 @@ class RowDerivatives:
     dp0: np.ndarray
 
 
-def controlled_rows(kin: MotionKinematics, gait: Gait, names: tuple[str, ...], p0: float, epsilon: float,
-                    k1: float, uses_y1: bool) -> RowDerivatives:
-    """The rows of the module docstring at kin's (q, v, a), y1 first when used, then ``names``."""
-    nv, slices = kin.robot.nv, parameter_slices(gait)
-    V, eps = gait.v_hip, epsilon
-    s = output(gait.velocity_output)(kin)
-    tau = (s - p0) * (1.0 / V)
-    t, td, tdd = tau.value, tau.rate, tau.acc
-    count = int(uses_y1) + len(names)
-    out = RowDerivatives(np.zeros(count), np.zeros((count, nv)), np.zeros((count, nv)), np.zeros((count, nv)),
-                         np.zeros((count, gait.vector().size)), np.zeros(count))
-    k = 0
+def controlled_rows(kins: list[MotionKinematics], gait: Gait, names: tuple[str, ...], p0: float, epsilon: float,
+                    k1: float, uses_y1: bool) -> list[RowDerivatives]:
+    """The rows of the module docstring at each kinematics' (q, v, a), y1 first when used, then
+    ``names``; the walking functions are evaluated at all points at once."""
+    nv, slices, V, eps = kins[0].robot.nv, parameter_slices(gait), gait.v_hip, epsilon
+    s = [output(gait.velocity_output)(kin) for kin in kins]
+    tau = [(sk - p0) * (1.0 / V) for sk in s]
+    t = np.array([tk.value for tk in tau])
+    td, tdd = np.array([tk.rate for tk in tau]), np.array([tk.acc for tk in tau])
+    count, na = int(uses_y1) + len(names), gait.vector().size
+    out = [RowDerivatives(np.zeros(count), np.zeros((count, nv)), np.zeros((count, nv)), np.zeros((count, nv)),
+                          np.zeros((count, na)), np.zeros(count)) for _ in kins]
     if uses_y1:
-        out.values[0] = s.acc + k1 * (s.rate - V)
-        out.dq[0], out.dv[0], out.da[0] = s.acc_q + k1 * s.rate_q, s.acc_v + k1 * s.J, s.J
-        out.dalpha[0, 0] = -k1
-        k = 1
-    for name in names:
+        for o, sk in zip(out, s):
+            o.values[0] = sk.acc + k1 * (sk.rate - V)
+            o.dq[0], o.dv[0], o.da[0] = sk.acc_q + k1 * sk.rate_q, sk.acc_v + k1 * sk.J, sk.J
+            o.dalpha[0, 0] = -k1
+    for row, name in enumerate(names, start=int(uses_y1)):
         fn, a = gait.function(name), gait.params[name]
-        f0, f1, f2 = fn.derivatives(t, a)
-        f3 = float(fn.d3(t, a))
-        y = output(name)(kin) - apply(tau, f0, f1, f2, f3)
-        out.values[k] = y.acc + 2.0 * eps * y.rate + eps * eps * y.value
-        out.dq[k] = y.acc_q + 2.0 * eps * y.rate_q + eps * eps * y.J
-        out.dv[k], out.da[k] = y.acc_v + 2.0 * eps * y.J, y.J
+        f0, f1, f2, f3 = fn.value(t, a), fn.d1(t, a), fn.d2(t, a), fn.d3(t, a)
         G0, G1, G2 = fn.parameter_jacobians(t, a)
-        out.dalpha[k, slices[name]] = -(G2 * td * td + G1 * tdd) - 2.0 * eps * G1 * td - eps * eps * G0
-        out.dp0[k] = (f3 * td * td + f2 * tdd + 2.0 * eps * f2 * td + eps * eps * f1) / V
-        dyd = -f1 * t / V
-        dydd = -(f2 * t * td + f1 * td) / V
+        dalpha = -(G2 * (td * td)[:, None] + G1 * tdd[:, None]) - 2.0 * eps * G1 * td[:, None] - eps * eps * G0
+        dp0 = (f3 * td * td + f2 * tdd + 2.0 * eps * f2 * td + eps * eps * f1) / V
+        dyd, dydd = -f1 * t / V, -(f2 * t * td + f1 * td) / V
         dyddd = -(f3 * t * td * td + 2.0 * f2 * td * td + f2 * t * tdd + f1 * tdd) / V
-        out.dalpha[k, 0] = -(dyddd + 2.0 * eps * dydd + eps * eps * dyd)
-        k += 1
+        dV = -(dyddd + 2.0 * eps * dydd + eps * eps * dyd)
+        for k, (o, kin) in enumerate(zip(out, kins)):
+            y = output(name)(kin) - apply(tau[k], f0[k], f1[k], f2[k], f3[k])
+            o.values[row] = y.acc + 2.0 * eps * y.rate + eps * eps * y.value
+            o.dq[row] = y.acc_q + 2.0 * eps * y.rate_q + eps * eps * y.J
+            o.dv[row], o.da[row] = y.acc_v + 2.0 * eps * y.J, y.J
+            o.dalpha[row, slices[name]] = dalpha[k]
+            o.dalpha[row, 0] = dV[k]
+            o.dp0[row] = dp0[k]
     return out
-
-
-@dataclass
-class RowJacobians:
-    """J_r (r, nv), the rows' Jacobians in a, and for a weight vector w (r,) the derivatives of
-    J_r^T w (nv,): in q (nv, nv), in the gait vector (nv, n_alpha), in p0 (nv,)."""
-
-    J: np.ndarray
-    dq: np.ndarray
-    dalpha: np.ndarray
-    dp0: np.ndarray
-
-
-def row_jacobians(robot, q: np.ndarray, gait: Gait, names: tuple[str, ...], p0: float, uses_y1: bool,
-                  w: np.ndarray) -> RowJacobians:
-    """J_r and the derivatives of J_r^T w at configuration q (the y2 rows' J_r = J_a - y_d'(tau) grad tau)."""
-    kin, slices, V = HessianKinematics(robot, q), parameter_slices(gait), gait.v_hip
-    s = output(gait.velocity_output)(kin)
-    tau = (s - p0) * (1.0 / V)
-    t, grad = tau.value, tau.J
-    rows, dq = [], np.zeros((robot.nv, robot.nv))
-    dalpha, dp0 = np.zeros((robot.nv, gait.vector().size)), np.zeros(robot.nv)
-    k = 0
-    if uses_y1:
-        rows.append(s.J)
-        dq += w[0] * s.H
-        k = 1
-    for name in names:
-        fn, a = gait.function(name), gait.params[name]
-        f0, f1, f2 = fn.derivatives(t, a)
-        y: HessianJet = output(name)(kin) - hessian_apply(tau, f0, f1, f2)
-        rows.append(y.J)
-        dq += w[k] * y.H
-        _, G1, _ = fn.parameter_jacobians(t, a)
-        dalpha[:, slices[name]] += -w[k] * np.outer(grad, G1)
-        dp0 += w[k] * f2 * grad / V
-        dalpha[:, 0] += w[k] * (f2 * t + f1) * s.J / (V * V)
-        k += 1
-    return RowJacobians(np.array(rows), dq, dalpha, dp0)
 
 
 def surface_rows(kin: MotionKinematics, gait: Gait, names: tuple[str, ...], p0: float) -> tuple[RowDerivatives,

@@ -55,6 +55,7 @@ class DomainPlan:
 
     @property
     def over_actuated(self) -> bool:
+        """More inputs than degrees of freedom (Zhao Sect. III-B): the input is the least-norm one."""
         return self.domain.actuation == "over"
 
     @property

@@ -72,6 +72,12 @@ class VariableLayout:
     def upper(self) -> np.ndarray:
         return np.concatenate(self._upper) if self._upper else np.zeros(0)
 
+    def rescale(self, name: str, scale: np.ndarray) -> None:
+        """Set a block's scales (broadcast to its shape), e.g. from the magnitudes of a start."""
+        block = self.blocks[name]
+        k = list(self.blocks).index(name)
+        self._scale[k] = np.broadcast_to(np.asarray(scale, dtype=float), block.shape).ravel().copy()
+
     def values(self, z: np.ndarray, name: str) -> np.ndarray:
         """A block of the physical vector z, in its shape (a view)."""
         block = self.blocks[name]

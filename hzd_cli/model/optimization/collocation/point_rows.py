@@ -2,10 +2,8 @@
 
 At every point of domain v: the equations of motion (Zhao (12)), the held contacts at the
 acceleration level (Zhao (13); their positions and velocities follow from the domain's entry
-state through the collocation), the closed loop's controlled rows (Zhao (32)/(34)), the
-least-norm input where the rows are fewer than the inputs, and admissibility (Zhao (15)):
-compressive normal forces, friction cones, and the swing points above the clearance
-quadratic (RC9-10).
+state through the collocation), the closed loop's controlled rows (Zhao (32)/(34)) and, where
+the inputs outnumber the degrees of freedom, the least-norm input.
 """
 
 from __future__ import annotations
@@ -13,13 +11,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pinocchio as pin
 
-from hzd_cli.model.dynamics.residuals import dynamics_residual, impact_residual
+from hzd_cli.model.dynamics.residuals import dynamics_residual
 from hzd_cli.model.optimization.collocation.closed_loop_rows import (
     RowDerivatives,
     controlled_rows,
-    row_jacobians,
 )
 from hzd_cli.model.optimization.collocation.domain_plan import DomainPlan
 from hzd_cli.model.optimization.collocation.layout import VariableLayout
@@ -91,8 +87,9 @@ def closed_loop_rows(plan: DomainPlan, pts: list[PointData], gait: Gait, p0: flo
     """Zhao (32)/(34): the controlled rows at every point, divided by eps^2 [rad]."""
     r, scale = plan.rows, 1.0 / max(settings.epsilon ** 2, 1.0)
     group = RowGroup.equal(f"closed-loop outputs (Zhao (32)/(34)) in {plan.name}", np.zeros(len(pts) * r))
-    for k, p in enumerate(pts):
-        d = controlled_rows(p.kin, gait, plan.outputs, p0, settings.epsilon, settings.k1, plan.uses_y1)
+    derivatives = controlled_rows([p.kin for p in pts], gait, plan.outputs, p0, settings.epsilon, settings.k1,
+                                  plan.uses_y1)
+    for k, (p, d) in enumerate(zip(pts, derivatives)):
         rows = np.arange(k * r, (k + 1) * r)
         group.values[rows] = scale * d.values
         for name, block in (("q", d.dq), ("v", d.dv), ("a", d.da)):
@@ -101,50 +98,34 @@ def closed_loop_rows(plan: DomainPlan, pts: list[PointData], gait: Gait, p0: flo
     return group
 
 
-def least_norm_rows(robot, plan: DomainPlan, pts: list[PointData], gait: Gait, p0: float, lay: VariableLayout,
-                    z: np.ndarray) -> RowGroup:
-    """The least-norm input (Zhao (32) with a pseudo-inverse): u = argmin |u|^2 over the inputs that
-    realize the controlled rows, as its stationarity conditions with multipliers z, mu, w:
-    M z + Jc^T mu - J_r^T w = 0, Jc z = 0, u - B^T z = 0, with J_r the rows' Jacobians in a."""
+def least_norm_rows(robot, plan: DomainPlan, pts: list[PointData], lay: VariableLayout, z: np.ndarray) -> RowGroup:
+    """The least-norm input of an over-actuated domain (Zhao (32) with a pseudo-inverse).
+
+    With as many controlled rows as degrees of freedom, an input changes the motion only through
+    B u modulo range(Jc^T): the inputs that leave every row's acceleration unchanged are those with
+    B n = Jc^T nu (they only load the contacts). The least-norm input is orthogonal to them, which
+    holds exactly when u = B^T y for some y with Jc y = 0 (then u . n = y^T Jc^T nu = 0). Rows:
+    u - B^T y = 0 (m), Jc y = 0 (k), with y (nv,) a variable per point.
+    """
     i, nv, k_c, m = plan.index, robot.nv, plan.constraint_rows, plan.domain.B.shape[1]
-    zs, mus, ws = (lay.values(z, f"{n}[{i}]") for n in ("z", "mu", "w"))
-    idx = {n: lay[f"{n}[{i}]"].indices for n in ("z", "mu", "w")}
-    size = nv + k_c + m
+    ys, y_idx = lay.values(z, f"y[{i}]"), lay[f"y[{i}]"].indices
+    size = m + k_c
     group = RowGroup.equal(f"least-norm inputs (Zhao (32)) in {plan.name}", np.zeros(len(pts) * size))
     for k, p in enumerate(pts):
-        imp = impact_residual(robot, p.q, np.zeros(nv), zs[k], -mus[k], plan.domain.contacts)
-        R = row_jacobians(robot, p.q, gait, plan.outputs, p0, plan.uses_y1, ws[k])
-        c = MotionKinematics(robot, p.q, zs[k], np.zeros(nv)).contact_terms(plan.domain.contacts)
-        first, second, third = (np.arange(k * size, k * size + nv), np.arange(k * size + nv, k * size + nv + k_c),
-                                np.arange(k * size + nv + k_c, (k + 1) * size))
-        group.values[first] = imp.r - R.J.T @ ws[k]
-        group.derivative(first, p.index["q"], imp.dr_dq - R.dq)
-        group.derivative(first, idx["z"][k], imp.dr_dv_plus)
-        group.derivative(first, idx["mu"][k], -imp.dr_dimpulse)
-        group.derivative(first, idx["w"][k], -R.J.T)
-        group.derivative(first, lay["alpha"].indices, -R.dalpha)
-        group.derivative(first, [lay["p0"].start], -R.dp0[:, None])
+        c = MotionKinematics(robot, p.q, ys[k], np.zeros(nv)).contact_terms(plan.domain.contacts)
+        first, second = np.arange(k * size, k * size + m), np.arange(k * size + m, (k + 1) * size)
+        group.values[first] = p.u - plan.domain.B.T @ ys[k]
+        group.diagonal(first, p.index["u"], 1.0)
+        group.derivative(first, y_idx[k], -plan.domain.B.T)
         group.values[second] = c.velocity
         group.derivative(second, p.index["q"], c.velocity_q)
-        group.derivative(second, idx["z"][k], c.jacobian)
-        group.values[third] = p.u - plan.domain.B.T @ zs[k]
-        group.diagonal(third, p.index["u"], 1.0)
-        group.derivative(third, idx["z"][k], -plan.domain.B.T)
+        group.derivative(second, y_idx[k], c.jacobian)
     return group
 
 
-def least_norm_multipliers(robot, plan: DomainPlan, q: np.ndarray, u: np.ndarray, gait: Gait,
-                           p0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """z, mu, w of :func:`least_norm_rows` for a given input, in least squares (exact where u is
-    the least-norm input): a start for the multipliers."""
-    nv, k_c, r = robot.nv, plan.constraint_rows, plan.rows
-    M = pin.crba(robot.model, robot.dynamics_data, q)
-    M = np.triu(M) + np.triu(M, 1).T
-    c = MotionKinematics(robot, q, np.zeros(nv), np.zeros(nv)).contact_terms(plan.domain.contacts)
-    J_r = row_jacobians(robot, q, gait, plan.outputs, p0, plan.uses_y1, np.zeros(r)).J
-    m = plan.domain.B.shape[1]
-    A = np.block([[plan.domain.B.T, np.zeros((m, k_c)), np.zeros((m, r))],
-                  [M, c.jacobian.T, -J_r.T],
-                  [c.jacobian, np.zeros((k_c, k_c)), np.zeros((k_c, r))]])
-    sol = np.linalg.lstsq(A, np.concatenate([u, np.zeros(nv + k_c)]), rcond=None)[0]
-    return sol[:nv], sol[nv:nv + k_c], sol[nv + k_c:]
+def least_norm_multipliers(robot, plan: DomainPlan, q: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """y of :func:`least_norm_rows` for a given input, in least squares (exact where u is the
+    least-norm input): a start for the multipliers."""
+    c = MotionKinematics(robot, q, np.zeros(robot.nv), np.zeros(robot.nv)).contact_terms(plan.domain.contacts)
+    A = np.vstack([plan.domain.B.T, c.jacobian])
+    return np.linalg.lstsq(A, np.concatenate([u, np.zeros(c.jacobian.shape[0])]), rcond=None)[0]

@@ -21,8 +21,9 @@ class RowGroup:
         name: Family name as reported to the user (with the paper's label).
         values: Constraint values (r,).
         lower, upper: Bounds (r,) (equal for equalities).
-        parts: Derivative entries as flat (rows within the group, columns of the physical
-            variable vector, values), each (e,): d values[row] / d z[col] = value.
+        parts: Derivative blocks (rows (a,) within the group, columns (b,) of the physical
+            variable vector, values): dense (a, b) blocks, d values[rows] / d z[cols] = block, or
+            elementwise entries (a = b, values (a,)), d values[rows[e]] / d z[cols[e]] = values[e].
     """
 
     name: str
@@ -45,19 +46,16 @@ class RowGroup:
 
     def derivative(self, rows, cols, block) -> "RowGroup":
         """Add the dense block d values[rows] / d z[cols] = block (a, b) (returns self)."""
-        rows = np.atleast_1d(np.asarray(rows, dtype=np.int64)).ravel()
-        cols = np.atleast_1d(np.asarray(cols, dtype=np.int64)).ravel()
-        block = np.asarray(block, dtype=float).reshape(rows.size, cols.size)
-        self.parts.append((np.repeat(rows, cols.size), np.tile(cols, rows.size), block.ravel()))
+        block = np.asarray(block, dtype=float)
+        self.parts.append((rows, cols, block, True))
         return self
 
     def diagonal(self, rows, cols, values) -> "RowGroup":
         """Add entries d values[rows[e]] / d z[cols[e]] = values[e], elementwise (returns self)."""
-        rows = np.atleast_1d(np.asarray(rows, dtype=np.int64)).ravel()
-        cols = np.atleast_1d(np.asarray(cols, dtype=np.int64)).ravel()
         values = np.asarray(values, dtype=float)
-        values = values.ravel() if values.size == rows.size else np.broadcast_to(values, rows.shape).ravel()
-        self.parts.append((rows, cols, values))
+        if values.shape != np.shape(rows):
+            values = np.broadcast_to(values, np.shape(rows))
+        self.parts.append((rows, cols, values, False))
         return self
 
     @property
@@ -76,16 +74,26 @@ class Assembly:
         self.m = int(offsets[-1])
         self.lower = np.concatenate([g.lower for g in groups]) if groups else np.zeros(0)
         self.upper = np.concatenate([g.upper for g in groups]) if groups else np.zeros(0)
-        rows = [offset + r for offset, g in zip(self.offsets, groups) for r, _, _ in g.parts]
+        rows, cols = [], []
+        for offset, g in zip(self.offsets, groups):
+            for r, c, _, dense in g.parts:
+                r = np.atleast_1d(np.asarray(r, dtype=np.int64)).ravel()
+                c = np.atleast_1d(np.asarray(c, dtype=np.int64)).ravel()
+                rows.append(offset + (np.repeat(r, c.size) if dense else r))
+                cols.append(np.tile(c, r.size) if dense else c)
         self.rows = np.concatenate(rows) if rows else np.zeros(0, np.int64)
-        self.cols = np.concatenate([c for g in groups for _, c, _ in g.parts]) if rows else np.zeros(0, np.int64)
+        self.cols = np.concatenate(cols) if cols else np.zeros(0, np.int64)
+        self._sizes = [_entries(r, c, dense) for g in groups for r, c, _, dense in g.parts]
 
     def values(self, groups: list[RowGroup]) -> np.ndarray:
         return np.concatenate([g.values for g in groups]) if groups else np.zeros(0)
 
     def jacobian(self, groups: list[RowGroup]) -> np.ndarray:
         """Jacobian entries (nnz,) in the pattern (rows, cols) fixed at construction."""
-        values = np.concatenate([v for g in groups for _, _, v in g.parts]) if groups else np.zeros(0)
+        parts = [(v, size) for g in groups for (r, c, v, dense), size in zip(g.parts, self._sizes)] if groups else []
+        if len(parts) != len(self._sizes):
+            raise RuntimeError("the constraints' derivative pattern changed between evaluations")
+        values = np.concatenate([np.ravel(v) for v, _ in parts]) if parts else np.zeros(0)
         if values.size != self.rows.size:
             raise RuntimeError("the constraints' derivative pattern changed between evaluations")
         return values
@@ -93,3 +101,9 @@ class Assembly:
     def named(self, g: np.ndarray) -> dict[str, np.ndarray]:
         """Constraint values by family name."""
         return {n: g[o:o + s] for n, o, s in zip(self.names, self.offsets, self.sizes)}
+
+
+def _entries(rows, cols, dense: bool) -> int:
+    """Number of Jacobian entries of a part."""
+    a, b = np.size(rows), np.size(cols)
+    return a * b if dense else a

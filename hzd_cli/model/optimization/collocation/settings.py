@@ -30,6 +30,7 @@ class TranscriptionSettings:
             the striking contact's (the boundary between held and released).
         min_duration, max_duration: Bounds on each domain's duration [s].
         transversality: Smallest downward speed of a height guard's point at its strike [m/s].
+        friction: Impose the friction cones (Zhao (15)); Ames 2011's pinned point feet have none.
         grading: Interval growth in domains that an impact starts: the last interval is
             (1 + grading) times the first (the outputs' transients after an impact are fastest).
     """
@@ -47,7 +48,9 @@ class TranscriptionSettings:
     min_duration: float = 0.005
     max_duration: float = 2.0
     transversality: float = 0.01
+    friction: bool = True
     grading: float = 3.0
+    scale_by_start: bool = False
 
     @property
     def k1(self) -> float:

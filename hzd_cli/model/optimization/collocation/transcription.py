@@ -28,7 +28,12 @@ from hzd_cli.model.optimization.collocation.initial_guess import Guess
 from hzd_cli.model.optimization.collocation.rows import Assembly, RowGroup
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.optimization.collocation.step_rows import step_rows
-from hzd_cli.model.optimization.collocation.variables import guess_vector, step_layout
+from hzd_cli.model.optimization.collocation.variables import (
+    SCALE_FLOORS,
+    guess_vector,
+    scale_by_start,
+    step_layout,
+)
 from hzd_cli.model.outputs.gait import Gait
 
 #: A cost of the physical variables: (value, gradient (n,)).
@@ -64,19 +69,18 @@ class GaitTranscription:
         self.layout = step_layout(self.robot, self.plans, self.template.vector().size, guess.gait.vector(), settings)
         self.z0 = guess_vector(self.layout, self.plans, guess)
         self._start_multipliers(guess)
+        if settings.scale_by_start:
+            scale_by_start(self.layout, self.z0, tuple(SCALE_FLOORS))
         self._cached: tuple[bytes, list[RowGroup]] | None = None
         self._cached_cost: tuple[bytes, tuple[float, np.ndarray]] | None = None
         self.assembly = Assembly(self.groups(self.z0))
 
     def _start_multipliers(self, guess: Guess) -> None:
-        """The least-norm inputs' multipliers at the guess's inputs (least squares)."""
-        gait = guess.gait if guess.gait.domain_outputs else self.system.gait_for(guess.gait)
+        """The least-norm inputs' y at the guess's inputs (least squares)."""
         for p, d in zip(self.plans, guess.domains):
-            if f"z[{p.index}]" not in self.layout:
-                continue
-            values = [pts.least_norm_multipliers(self.robot, p, q, u, gait, guess.p0) for q, u in zip(d.q, d.u)]
-            for k, name in enumerate(("z", "mu", "w")):
-                self.layout.values(self.z0, f"{name}[{p.index}]")[:] = np.array([v[k] for v in values])
+            if f"y[{p.index}]" in self.layout:
+                self.layout.values(self.z0, f"y[{p.index}]")[:] = np.array(
+                    [pts.least_norm_multipliers(self.robot, p, q, u) for q, u in zip(d.q, d.u)])
 
     # -- evaluation -------------------------------------------------------------
     def gait(self, z: np.ndarray) -> Gait:
@@ -128,8 +132,8 @@ class GaitTranscription:
                   pts.closed_loop_rows(p, domain_points, gait, p0, lay, s),
                   hs.defects(f"Hermite-Simpson defects in {p.name}", values, index, float(lay.values(z, f"T[{i}]")),
                              lay[f"T[{i}]"].start, self.fractions[i])]
-        if f"z[{i}]" in lay:
-            groups.append(pts.least_norm_rows(robot, p, domain_points, gait, p0, lay, z))
+        if f"y[{i}]" in lay:
+            groups.append(pts.least_norm_rows(robot, p, domain_points, lay, z))
         groups += adm.force_rows(robot, self.plans, i, domain_points, s)
         groups.append(adm.clearance_rows(robot, self.plans, i, domain_points, hs.point_fractions(self.fractions[i]),
                                          lay, z, s))

@@ -2,9 +2,8 @@
 
 Per domain i (its 2 K + 1 points): ``T[i]`` the duration [s]; ``q[i]``, ``v[i]``, ``a[i]``
 (P, nv); ``u[i]`` (P, m) [N m]; ``lam[i]`` (P, k) the constraint forces [N, N m] (closures,
-then contacts, as :func:`~hzd_cli.model.dynamics.contact_dynamics.contact_constraints`). In a
-domain with fewer controlled rows than inputs, the least-norm input's multipliers ``z[i]``
-(P, nv), ``mu[i]`` (P, k), ``w[i]`` (P, rows). After each impact: ``v_plus[i]`` (nv,) and
+then contacts, as :func:`~hzd_cli.model.dynamics.contact_dynamics.contact_constraints`). In an
+over-actuated domain, the least-norm input's y[i] (P, nv) (u = B^T y, Jc y = 0). After each impact: ``v_plus[i]`` (nv,) and
 ``impulse[i]`` (k_held,) [N s]. Shared: ``alpha`` (the gait vector: v_hip, then each output's
 walking-function parameters) and ``p0``, the tau offset y_sa(theta+) [m] (Zhao (28)).
 """
@@ -45,10 +44,8 @@ def step_layout(robot, plans: list[DomainPlan], n_alpha: int, alpha0: np.ndarray
         lay.add(f"a[{i}]", (P, nv), ACCELERATION_SCALE)
         lay.add(f"u[{i}]", (P, m), np.maximum(np.minimum(limits, 1e3) / 4.0, 1e-3), -limits, limits)
         lay.add(f"lam[{i}]", (P, p.constraint_rows), weight / 2.0)
-        if p.rows < m:
-            lay.add(f"z[{i}]", (P, nv), 1.0)
-            lay.add(f"mu[{i}]", (P, p.constraint_rows), 1.0)
-            lay.add(f"w[{i}]", (P, p.rows), 1.0)
+        if p.over_actuated:
+            lay.add(f"y[{i}]", (P, nv), 1.0)
         if p.impact:
             lay.add(f"v_plus[{i}]", (nv,), VELOCITY_SCALE)
             lay.add(f"impulse[{i}]", (robot.closure_matrix.shape[0] + _held_rows(robot, p.held_after),),
@@ -67,10 +64,23 @@ def guess_vector(lay: VariableLayout, plans: list[DomainPlan], guess: Guess) -> 
         i = p.index
         values.update({f"T[{i}]": np.array(d.duration), f"q[{i}]": d.q, f"v[{i}]": d.v, f"a[{i}]": d.a,
                        f"u[{i}]": d.u, f"lam[{i}]": d.lam})
-        for name in (f"z[{i}]", f"mu[{i}]", f"w[{i}]"):
-            if name in lay:
-                values[name] = np.zeros(lay[name].shape)
+        if f"y[{i}]" in lay:
+            values[f"y[{i}]"] = np.zeros(lay[f"y[{i}]"].shape)
         if p.impact:
             values[f"v_plus[{i}]"] = guess.v_plus[i]
             values[f"impulse[{i}]"] = guess.impulses[i]
     return lay.pack(values)
+
+
+#: Smallest scale of a block scaled by its start's magnitudes (physical units of the block).
+SCALE_FLOORS = {"q": 0.1, "v": 0.1, "a": 1.0, "u": 1.0, "lam": 1.0, "y": 1.0}
+
+
+def scale_by_start(lay: VariableLayout, z0: np.ndarray, kinds: tuple[str, ...] = tuple(SCALE_FLOORS)) -> None:
+    """Scale each per-point block column of the given kinds by the largest magnitude the start gives
+    it (at least its floor): the solver's variables are then of order one whatever the robot's size."""
+    for name, block in lay.blocks.items():
+        kind = name.split("[")[0]
+        if kind in kinds and len(block.shape) == 2:
+            magnitude = np.max(np.abs(lay.values(z0, name)), axis=0)
+            lay.rescale(name, np.maximum(magnitude, SCALE_FLOORS[kind])[None, :])
