@@ -21,7 +21,8 @@ from hzd_cli.cli.main import hzd
 from hzd_cli.errors import ConfigError, InfeasibleError
 from hzd_cli.io.gait_file import load_gait
 from hzd_cli.pipelines import sweep
-from hzd_cli.pipelines.library import Library, LibraryConfig, run_library
+from hzd_cli.pipelines.library.command import LibraryConfig, run_library
+from hzd_cli.pipelines.library.library_file import Library
 from hzd_cli.pipelines.sweep import SweepConfig, plan_sweep, run_item, run_sweep
 
 # The wrapped item functions below run on the workers: ship them by value (workers cannot import tests).

@@ -2,7 +2,7 @@
 
 from hzd_cli.cli.command import stage_command
 from hzd_cli.cli.group import hzd
-from hzd_cli.pipelines.library import LibraryConfig, run_library
+from hzd_cli.pipelines.library.command import LibraryConfig, run_library
 
 stage_command(hzd, "library", LibraryConfig, "library", help="""Summarize a gait library and pick a gait for a speed.
 

@@ -31,7 +31,7 @@ processes (one thread each) is started and stopped; with --scheduler
 tcp://HOST:PORT the items go to that cluster (its workers need hzd
 installed and the input files at the same absolute paths).
 Each result is written to the library as it arrives (one index row per
-item, one group per gait; layout in hzd_cli/pipelines/library.py). An
+item, one group per gait; layout in hzd_cli/pipelines/library/library_file.py). An
 infeasible, unstable or failing item is recorded with its reason and the
 sweep goes on; a task that raised is retried twice, an item whose worker
 died is rescheduled. Run the command again to resume an interrupted sweep:

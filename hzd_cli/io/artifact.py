@@ -62,6 +62,11 @@ def write_text_atomic(path: Path | str, text: str) -> None:
             tmp.unlink()
 
 
+def utc_timestamp() -> str:
+    """The time now in ISO 8601, UTC, to the second (the artifacts' and libraries' time stamps)."""
+    return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+
+
 def sha256_of(path: Path | str) -> str:
     """Return the sha256 hex digest of a file's bytes."""
     digest = hashlib.sha256()
@@ -101,7 +106,7 @@ def write_artifact(path: Path | str, kind: str, *, config: Mapping[str, Any],
             h5.attrs["command_line"] = command_line if command_line is not None else " ".join(sys.argv)
             h5.attrs["config_yaml"] = yaml.safe_dump(_plain(dict(config)), sort_keys=False)
             h5.attrs["inputs_json"] = json.dumps(hashes, sort_keys=True)
-            h5.attrs["created"] = _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+            h5.attrs["created"] = utc_timestamp()
             yield h5
         os.replace(tmp, target)
     finally:

@@ -21,7 +21,7 @@ starts, seed). Each item runs :func:`run_item` on a Dask worker: the optimize st
 stability stage on its artifact in a temporary folder, returning a small plain dict. The
 driver submits every item (``retries`` re-runs an item whose task raised; an item whose
 worker died is rescheduled by Dask up to ``distributed.scheduler.allowed-failures`` times),
-writes each result to the library as it arrives (:mod:`hzd_cli.pipelines.library`) and
+writes each result to the library as it arrives (:mod:`hzd_cli.pipelines.library.library_file`) and
 prints one progress line per result on stderr.
 
 Resume: an item's key is the sha256 of its resolved optimize-phzd and stability options,
@@ -59,13 +59,9 @@ from hzd_cli import __version__
 from hzd_cli.errors import ConfigError, HzdError, InfeasibleError
 from hzd_cli.io.artifact import read_artifact, sha256_of
 from hzd_cli.io.config import load_yaml, resolve, section_of, setting
-from hzd_cli.pipelines.library import (
-    Entry,
-    Library,
-    LibraryWriter,
-    options_label,
-    varying_options,
-)
+from hzd_cli.pipelines.library.entry import Entry
+from hzd_cli.pipelines.library.families import options_label, varying_options
+from hzd_cli.pipelines.library.library_file import Library, LibraryWriter
 from hzd_cli.pipelines.run import _input_fields, _read_files
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from hzd_cli.stages.stability import StabilityConfig, run_stability
