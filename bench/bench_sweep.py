@@ -22,7 +22,9 @@ from typing import Any
 
 import yaml
 
-from hzd_cli.pipelines.sweep import SweepConfig, SweepResult, dask_client, run_sweep
+from hzd_cli.pipelines.sweep.cluster import dask_client
+from hzd_cli.pipelines.sweep.command import SweepResult, run_sweep
+from hzd_cli.pipelines.sweep.plan import SweepConfig
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -46,7 +48,7 @@ def cluster_seconds(workers: int) -> float:
     """Time to start a local cluster, run one trivial task (the workers' imports) and stop it."""
     start = time.perf_counter()
     with dask_client(None, workers) as (client, _):
-        client.run(lambda: __import__("hzd_cli.pipelines.sweep"))
+        client.run(lambda: __import__("hzd_cli.pipelines.sweep.worker"))
     return time.perf_counter() - start
 
 

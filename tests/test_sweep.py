@@ -20,10 +20,12 @@ from conftest import REPO
 from hzd_cli.cli.main import hzd
 from hzd_cli.errors import ConfigError, InfeasibleError
 from hzd_cli.io.gait_file import load_gait
-from hzd_cli.pipelines import sweep
 from hzd_cli.pipelines.library.command import LibraryConfig, run_library
 from hzd_cli.pipelines.library.library_file import Library
-from hzd_cli.pipelines.sweep import SweepConfig, plan_sweep, run_item, run_sweep
+from hzd_cli.pipelines.sweep import worker
+from hzd_cli.pipelines.sweep.command import run_sweep
+from hzd_cli.pipelines.sweep.plan import SweepConfig, plan_sweep
+from hzd_cli.pipelines.sweep.worker import run_item
 
 # The wrapped item functions below run on the workers: ship them by value (workers cannot import tests).
 cloudpickle.register_pickle_by_value(sys.modules[__name__])
@@ -203,7 +205,7 @@ def test_an_infeasible_optimization_is_an_outcome_not_an_exception(monkeypatch, 
     def infeasible(config):
         raise InfeasibleError("no start satisfied the PHZD constraints", domain="single_support")
 
-    monkeypatch.setattr(sweep, "run_optimize", infeasible)
+    monkeypatch.setattr(worker, "run_optimize", infeasible)
     _, plan = plan_sweep(SweepConfig(config=sweep_yaml(tmp_path / "s.yaml", axes={"subject": [subject(1)]})))
     result = run_item(plan.items[0].task())
     assert result["status"] == "infeasible" and "no start satisfied" in result["reason"]

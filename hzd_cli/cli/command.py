@@ -20,7 +20,7 @@ from typing import Any, Protocol
 import click
 
 from hzd_cli.errors import HzdError
-from hzd_cli.io.config import load_yaml, resolve, section_of
+from hzd_cli.io.config import is_required, load_yaml, resolve, section_of
 
 
 class StageResult(Protocol):
@@ -65,7 +65,7 @@ def _params_for(cls: type) -> list[click.Parameter]:
         meta = fld.metadata
         ptype, multiple = _click_type(hints[fld.name], fld)
         dashed = fld.name.replace("_", "-")
-        has_default = not (fld.default is dataclasses.MISSING and fld.default_factory is dataclasses.MISSING)
+        has_default = not is_required(fld)
         default = fld.default if fld.default is not dataclasses.MISSING else (
             fld.default_factory() if fld.default_factory is not dataclasses.MISSING else None)
         text = meta.get("help", "")

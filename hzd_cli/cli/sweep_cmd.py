@@ -10,7 +10,8 @@ import click
 
 from hzd_cli.cli.command import run_guarded
 from hzd_cli.cli.group import hzd
-from hzd_cli.pipelines.sweep import SweepConfig, run_sweep
+from hzd_cli.pipelines.sweep.command import run_sweep
+from hzd_cli.pipelines.sweep.plan import SweepConfig
 
 HELP = """Build a library of gaits: optimize + stability for every item of a sweep.
 

@@ -50,6 +50,11 @@ def setting(default: Any = _MISSING, help: str = "", *, choices: tuple[str, ...]
     return dataclasses.field(default=default, metadata=meta)
 
 
+def is_required(fld: dataclasses.Field) -> bool:
+    """True for an option declared without a default (``setting()`` without one)."""
+    return fld.default is _MISSING and fld.default_factory is _MISSING
+
+
 def load_yaml(path: Path | str) -> dict[str, Any]:
     """Read a YAML mapping with ``safe_load``; errors name the file."""
     p = Path(path)
@@ -112,8 +117,7 @@ def resolve(cls: type[T], *, file_values: dict[str, Any] | None = None, file: Pa
     for name, raw in (flags or {}).items():
         values[name] = coerce(raw, hints[name], fields[name], file=None,
                               key="--" + name.replace("_", "-"))
-    missing = [n for n, f in fields.items() if n not in values and f.default is _MISSING
-               and f.default_factory is _MISSING]
+    missing = [n for n, f in fields.items() if n not in values and is_required(f)]
     if missing:
         name = missing[0]
         raise ConfigError("required option not given (as a flag or in the YAML file)",

@@ -27,12 +27,8 @@ changes the keys of the stages that read it, so they re-run.
 from __future__ import annotations
 
 import dataclasses
-import functools
-import hashlib
 import json
-import sys
 import time
-import typing
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -40,12 +36,13 @@ from typing import Any
 
 import yaml
 
-import hzd_cli
 from hzd_cli import __version__
 from hzd_cli.errors import ConfigError, HzdError
 from hzd_cli.io.artifact import sha256_of, write_text_atomic
-from hzd_cli.io.config import as_dict, load_yaml, resolve, section_of, setting
-from hzd_cli.io.robot_library import robot_yaml_path
+from hzd_cli.io.config import is_required, load_yaml, resolve, section_of, setting
+from hzd_cli.pipelines.keys import code_version, work_key
+from hzd_cli.pipelines.progress import print_stderr
+from hzd_cli.pipelines.stage_options import input_files, plain_config, reject_reserved
 from hzd_cli.stages.export import ExportConfig, run_export
 from hzd_cli.stages.figures.plot import FIGURES, FiguresConfig, run_figures
 from hzd_cli.stages.fit import FitConfig, run_fit
@@ -214,7 +211,7 @@ def run_pipeline(config: RunConfig, progress: Callable[[str], None] | None = Non
         ConfigError: the YAML is wrong (nothing is written then).
         HzdError: a stage failed; the files of the stages before it stay, none of its own.
     """
-    say = progress or _print_stderr
+    say = progress or print_stderr
     start = time.perf_counter()
     path = Path(config.config)
     run, jobs = plan(load_yaml(path), path, config)
@@ -278,7 +275,7 @@ def plan(data: dict[str, Any], file: Path, flags: RunConfig) -> tuple[RunConfig,
 def _resolve_run(data: dict[str, Any], file: Path, flags: RunConfig) -> RunConfig:
     """The run's options: defaults, then the ``run`` section, then the command line."""
     values, prefix = section_of(data, RUN_SECTION, file) if RUN_SECTION in data else ({}, "")
-    _reject(values, {"config": "the configuration file is the one being read"}, file, RUN_SECTION)
+    reject_reserved(values, {"config": "the configuration file is the one being read"}, file, f"{RUN_SECTION}.")
     given = {"config": flags.config} | ({"output": flags.output} if flags.output is not None else {}) \
         | ({"force": True} if flags.force else {})
     run = resolve(RunConfig, file_values=values, file=file, prefix=prefix, flags=given)
@@ -301,9 +298,8 @@ def _stage_job(stage: Stage, data: dict[str, Any], file: Path, folder: Path, cha
     if stage.subject and getattr(config, stage.subject) is not None:
         chain["subject"] = Path(getattr(config, stage.subject))
     files = list(dict.fromkeys([*paths.values(), artifact]))
-    saved = {k: v for k, v in _plain(config).items() if k.replace("-", "_") not in {*passed, *written}}
-    reads = _input_fields(stage.cls, written)
-    return Job(stage.name, stage.name, config, stage.run, lambda c=config: _read_files(c, reads),
+    saved = {k: v for k, v in plain_config(config).items() if k.replace("-", "_") not in {*passed, *written}}
+    return Job(stage.name, stage.name, config, stage.run, lambda c=config: input_files(c, written),
                lambda result, f=files: f, artifact, saved)
 
 
@@ -315,17 +311,16 @@ def _passed_in(stage: Stage, values: dict[str, Any], file: Path, folder: Path,
         ConfigError: the section sets an option the run sets, or lacks an input nothing passes in.
     """
     chained = {f: chain[src] for f, src in stage.chained.items() if src in chain}
-    _reject(values, {f: f"hzd run sets it to the {stage.chained[f]} artifact ({p}); remove it, or the "
-                        f"{stage.chained[f]} section" for f, p in chained.items()}
-            | {f: f"hzd run writes this stage's files into its folder ({folder}); remove it and choose the "
-                  "folder with 'run: output:' or -o" for f in stage.writes}, file, stage.name)
+    reject_reserved(values, {f: f"hzd run sets it to the {stage.chained[f]} artifact ({p}); remove it, or the "
+                                f"{stage.chained[f]} section" for f, p in chained.items()}
+                    | {f: f"hzd run writes this stage's files into its folder ({folder}); remove it and choose the "
+                          "folder with 'run: output:' or -o" for f in stage.writes}, file, f"{stage.name}.")
     given = {str(k).replace("-", "_") for k in values}
     fields = {f.name: f for f in dataclasses.fields(stage.cls)}
     defaults = {"subject": chain["subject"]} if "subject" in chain and "subject" in fields \
         and "subject" not in given else {}
     for name, source in ({"subject": "prepare-data"} | dict(stage.chained)).items():
-        required = name in fields and fields[name].default is dataclasses.MISSING \
-            and fields[name].default_factory is dataclasses.MISSING
+        required = name in fields and is_required(fields[name])
         if required and name not in {*given, *chained, *defaults}:
             raise ConfigError(f"required option not given: name the file here, or add the '{source}' section "
                               "(hzd run passes its output in)", file=file, key=f"{stage.name}.{name}")
@@ -336,10 +331,10 @@ def _figure_jobs(data: dict[str, Any], file: Path, folder: Path, stage_jobs: lis
     """One figures job per artifact that has figures, with the options of the ``figures`` section."""
     values, prefix = section_of(data, FIGURES_SECTION, file)
     reason = "hzd run draws the figures of every artifact it writes into <output>/figures/<stage>/; remove it"
-    _reject(values, {"artifact": reason, "output": reason}, file, FIGURES_SECTION)
+    reject_reserved(values, {"artifact": reason, "output": reason}, file, f"{FIGURES_SECTION}.")
     base = resolve(FiguresConfig, file_values=values, file=file, prefix=prefix,
                    flags={"artifact": folder, "output": folder})
-    saved = {k: v for k, v in _plain(base).items() if k not in ("artifact", "output")}
+    saved = {k: v for k, v in plain_config(base).items() if k not in ("artifact", "output")}
     jobs = []
     for job in stage_jobs:
         config = dataclasses.replace(base, artifact=job.artifact, output=folder / "figures" / job.name,
@@ -351,36 +346,6 @@ def _figure_jobs(data: dict[str, Any], file: Path, folder: Path, stage_jobs: lis
 
 def _kind_of(stage_name: str) -> str:
     return next(s.kind for s in STAGES if s.name == stage_name)
-
-
-def _reject(values: dict[str, Any], reserved: dict[str, str], file: Path, section: str) -> None:
-    """A ConfigError for the first key of a section that the run sets itself."""
-    for key in values:
-        reason = reserved.get(str(key).replace("-", "_"))
-        if reason:
-            raise ConfigError(reason, file=file, key=f"{section}.{key}")
-
-
-def _input_fields(cls: type, written: tuple[str, ...]) -> tuple[str, ...]:
-    """Fields of a stage's config naming files it reads: its path options (and ``robot``) but those it writes."""
-    hints = typing.get_type_hints(cls)
-    paths = {Path, Path | None, list[Path]}
-    return tuple(f.name for f in dataclasses.fields(cls)
-                 if f.name not in written and (hints[f.name] in paths or f.name == "robot"))
-
-
-def _read_files(config: Any, fields: tuple[str, ...]) -> list[Path]:
-    """The files a stage reads; a robot given by name or file counts with every file of its folder."""
-    files: list[Path] = []
-    for name in fields:
-        value = getattr(config, name)
-        if value is None:
-            continue
-        if name == "robot":
-            files += sorted(p for p in robot_yaml_path(value).parent.iterdir() if p.is_file())
-        else:
-            files += [Path(v) for v in value] if isinstance(value, list) else [Path(value)]
-    return files
 
 
 def _run_stage(job: Job, file: Path) -> Any:
@@ -399,19 +364,8 @@ def _run_stage(job: Job, file: Path) -> Any:
 def run_key(job: Job) -> str:
     """sha256 of the job's name, resolved section, input files, package version and sources."""
     inputs = {str(p): sha256_of(p) if p.is_file() else "missing" for p in job.reads()}
-    payload = {"stage": job.name, "config": yaml.safe_dump(_plain(job.config), sort_keys=True), "inputs": inputs,
-               "version": __version__, "code": code_version()}
-    return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()
-
-
-@functools.lru_cache(maxsize=1)
-def code_version() -> str:
-    """sha256 of the hzd_cli package's .py sources (read once per process: the code that runs)."""
-    root = Path(hzd_cli.__file__).parent
-    digest = hashlib.sha256()
-    for path in sorted(root.rglob("*.py")):
-        digest.update(path.relative_to(root).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
-    return digest.hexdigest()
+    return work_key({"stage": job.name, "config": yaml.safe_dump(plain_config(job.config), sort_keys=True),
+                     "inputs": inputs, "code": code_version()})
 
 
 @dataclass
@@ -470,15 +424,6 @@ def _run_yaml_text(file: Path, run: RunConfig, jobs: list[Job]) -> str:
     return head + yaml.safe_dump(sections, sort_keys=False)
 
 
-def _plain(config: Any) -> dict[str, Any]:
-    """A config as a YAML-safe mapping with dashed keys (paths, also in lists, as strings)."""
-    return {k: [str(x) if isinstance(x, Path) else x for x in v] if isinstance(v, list) else v
-            for k, v in as_dict(config).items()}
-
-
 def _json_default(value: Any) -> Any:
     return value.tolist() if hasattr(value, "tolist") else str(value)
 
-
-def _print_stderr(line: str) -> None:
-    print(line, file=sys.stderr, flush=True)
