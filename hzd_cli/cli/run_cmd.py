@@ -10,7 +10,8 @@ import click
 
 from hzd_cli.cli.command import run_guarded
 from hzd_cli.cli.group import hzd
-from hzd_cli.pipelines.run import RunConfig, run_pipeline
+from hzd_cli.pipelines.run.command import run_pipeline
+from hzd_cli.pipelines.run.plan import RunConfig
 
 HELP = """Run the pipeline of a YAML configuration, stage after stage.
 
