@@ -9,21 +9,12 @@ from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.artifact import read_artifact, read_strings
-from hzd_cli.model.slip.spring_mass import (
-    DOUBLE,
-    SINGLE,
-    TOLERANCES,
-    SlipModel,
-    analyse_gait,
-    com_trajectory,
-    gaits_at_energy,
-    perturbation_check,
-    phase_energies,
-    return_map,
-    section_state,
-    step_from_vlo,
-    symmetric_apex_heights,
-)
+from hzd_cli.model.slip.com_trajectory import com_trajectory
+from hzd_cli.model.slip.domains import DOUBLE, SINGLE, TOLERANCES, phase_energies
+from hzd_cli.model.slip.gait import analyse_gait, gaits_at_energy
+from hzd_cli.model.slip.model import SlipModel
+from hzd_cli.model.slip.perturbation import perturbation_check
+from hzd_cli.model.slip.return_map import return_map, section_state, step_from_vlo, symmetric_apex_heights
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 TOL = TOLERANCES

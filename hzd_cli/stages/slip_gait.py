@@ -4,9 +4,9 @@ For the given mass, leg stiffness and rest length it finds the symmetric periodi
 the bipedal spring-mass model (Geyer et al. 2006) at one touch-down angle, or at each angle
 of a grid with ``search`` (keeping the most stable), at a given energy or mean speed; checks
 stability by the eigenvalues of the 2 x 2 Jacobian of the VLO return map and a perturbed
-multi-step walk (:mod:`hzd_cli.model.slip.spring_mass`); and samples the centre-of-mass trajectory of
-one step, touch-down to touch-down: the reference of the SLIP-inspired optimization's cost
-(Zhao (59)).
+multi-step walk (:mod:`hzd_cli.model.slip.gait`, :mod:`hzd_cli.model.slip.perturbation`); and
+samples the centre-of-mass trajectory of one step, touch-down to touch-down: the reference of
+the SLIP-inspired optimization's cost (Zhao (59)).
 
 Defaults approximate ATRIAS (robots/atrias/README.md): mass 58.19 kg (the robot's total;
 the legs, 2.3 kg each, are light, as the model assumes); rest length 0.9 m, the straight
@@ -46,17 +46,11 @@ from hzd_cli.errors import ConfigError, InfeasibleError
 from hzd_cli.io.artifact import write_artifact, write_table
 from hzd_cli.io.config import as_dict, setting
 from hzd_cli.model.simulation.simulator import Tolerances
-from hzd_cli.model.slip.spring_mass import (
-    TOLERANCES,
-    ComTrajectory,
-    PerturbationCheck,
-    SlipGait,
-    SlipModel,
-    com_trajectory,
-    gaits_at_energy,
-    gaits_at_speed,
-    perturbation_check,
-)
+from hzd_cli.model.slip.com_trajectory import ComTrajectory, com_trajectory
+from hzd_cli.model.slip.domains import TOLERANCES
+from hzd_cli.model.slip.gait import SlipGait, gaits_at_energy, gaits_at_speed
+from hzd_cli.model.slip.model import SlipModel
+from hzd_cli.model.slip.perturbation import PerturbationCheck, perturbation_check
 
 #: ATRIAS series-spring stiffness [N m/rad] (robots/atrias/README.md, [S] k_leg_spring).
 ATRIAS_SPRING = 4118.3
