@@ -12,6 +12,7 @@ import pytest
 from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
+from hzd_cli.errors import SimulationError
 from hzd_cli.io.gait_file import load_gait
 from hzd_cli.model import slip_inspired_optimization as so
 from hzd_cli.model.closed_loop import ClosedLoop
@@ -135,6 +136,29 @@ def test_single_support_runs_to_the_strike_when_the_foot_dips_at_lift_off(setup)
     eq, ineq = dict(zip(ev.eq_names, ev.eq)), dict(zip(ev.ineq_names, ev.ineq))
     assert abs(eq["SC7_liftoff_tangential_force"]) > 0.1
     assert min(v for k, v in ineq.items() if k.startswith("SC8_swing_foot_height_early")) < 0.0
+
+
+def test_simulated_lift_off_does_not_depend_on_the_rounding_of_the_foot_height(setup):
+    """At the kinematic start the trailing foot is driven into the ground at lift-off, where its
+    height is the held contact's rounding: the Simulator arms the strike guard once the foot
+    has risen (Tolerances.clearance), so single support runs on to the strike whatever that
+    rounding's sign, and a checked run reports the foot going into the ground."""
+    robot, system, _, start, problem = setup
+    ev = problem.evaluate(problem.beta(*start))
+    double, _ = ev.segments
+    sim = Simulator(ClosedLoop(system, ev.gait, 100.0), Tolerances(1e-9, 1e-9, 1.5))
+    n, x = robot.nq, double.x[-1]
+    J = RobotKinematics(robot, x[:n], x[n:]).point("swing_ankle")[1].J
+    ends = []
+    for shift in (-1e-12, 0.0, 1e-12):
+        seg = sim.flow(1, x + np.concatenate([shift * J / (J @ J), np.zeros(n)]), double.t[-1],
+                       ev.gait.tau_offset, 0, record=False)
+        assert seg.below_ground is not None
+        ends.append(seg.t[-1])
+    assert ends[0] - double.t[-1] > 0.1 and np.ptp(ends) < 1e-8
+    with pytest.raises(SimulationError, match="into the ground") as error:
+        sim.run(ev.x_minus, 1, record=False, check=True)
+    assert error.value.reason == "foot_below_ground"
 
 
 @pytest.fixture(scope="module")

@@ -3,10 +3,14 @@
 Each domain's flow is integrated by ``scipy.integrate.solve_ivp`` (DOP853) until its
 guard crosses zero decreasing (a terminal event located on the dense output); then the
 reset map of the edge (impact, relabelling) is applied and the next domain starts. A
-step ends at the relabelling edge; tau restarts there. The run stops with a
-:class:`SimulationError` where the motion leaves the admissible set (Zhao (15)): a held
-contact pulling on the ground or slipping, a swing foot striking behind the stance
-foot, a fall of the hip, a guard never reached.
+height guard whose point starts on the ground (a foot lifting off, the trailing foot after
+an impact) is armed once the point has risen ``Tolerances.clearance`` above it: armed at
+once, whether it fires at the domain's first instant would depend on the sign of the
+rounding of the point's height there. A step ends at the relabelling edge; tau restarts
+there. The run stops with a :class:`SimulationError` where the motion leaves the
+admissible set (Zhao (15)): a held contact pulling on the ground or slipping, a swing foot
+striking behind the stance foot or going into the ground as it leaves it, a fall of the
+hip, a guard never reached.
 """
 
 from __future__ import annotations
@@ -26,11 +30,15 @@ from hzd_cli.model.robot_kinematics import RobotKinematics
 
 @dataclass(frozen=True)
 class Tolerances:
-    """Integration settings: relative and absolute tolerance, longest domain time [s]."""
+    """Integration settings: relative and absolute tolerance, longest domain time [s], and the
+    clearance [m]: a height guard whose point starts lower is armed once the point has risen
+    that high, and sinking that deep first is recorded (:meth:`Simulator.flow`); well above
+    the rounding of a held point's height, well below a swing foot's rise."""
 
     rtol: float = 1e-10
     atol: float = 1e-10
     max_domain_time: float = 3.0
+    clearance: float = 1e-6
 
 
 @dataclass
@@ -46,6 +54,8 @@ class Segment:
         impact: Impact at the reset leaving the domain (None if smooth).
         x_plus: State after that reset.
         relabels: Whether that reset ends the step (relabelling).
+        below_ground: Time [s] where the guard's point sank ``Tolerances.clearance`` below the
+            ground before its guard was armed (it left the ground downwards), else None.
         min_normal_force: Smallest normal force of a held contact over the samples [N].
         max_friction_ratio: Largest |F_x| / F_z of a held contact over the samples.
         samples: Per-sample records (when checked): ``u`` (N, m) [N m], ``wrench`` (N, k) [N],
@@ -60,6 +70,7 @@ class Segment:
     impact: ImpactResult | None = None
     x_plus: np.ndarray | None = None
     relabels: bool = False
+    below_ground: float | None = None
     min_normal_force: float = np.inf
     max_friction_ratio: float = 0.0
     samples: dict[str, np.ndarray] = field(default_factory=dict)
@@ -110,45 +121,84 @@ class Simulator:
              fractions: np.ndarray | None = None) -> Segment:
         """Integrate domain i from x0 until its guard; returns the segment (last state on the guard),
         sampled at ``samples_per_second`` or, with ``fractions`` (from 0 to 1), at those fractions
-        of the domain's duration (samples that move continuously with the state)."""
+        of the domain's duration (samples that move continuously with the state).
+
+        A height guard whose point starts less than ``Tolerances.clearance`` above the ground is
+        armed once the point has risen to that clearance (the flow is integrated to that event
+        first, then on to the guard): the height of a point on the ground at rest (a foot at
+        lift-off) has the sign of its rounding, and a guard armed at once would end a foot that
+        sinks before it rises at the first instant or not by that sign alone. Sinking
+        ``clearance`` below the ground before the guard is armed is recorded in
+        ``Segment.below_ground`` (a checked run stops there)."""
         loop = self.loop
         n = loop.n
         kin0 = RobotKinematics(loop.robot, x0[:n], x0[n:])
         _, _, anchor, _ = contact_constraints(kin0, loop.system.domains[i].contacts)
+        domain = loop.system.domains[i]
 
         def rhs(t: float, x: np.ndarray) -> np.ndarray:
             try:
                 return loop.evaluate(i, x, tau_start, anchor).xdot
             except (ZeroDivisionError, FloatingPointError, np.linalg.LinAlgError) as error:
                 raise SimulationError(f"the state left the region where the outputs and dynamics are defined "
-                                      f"({error})", step=step, time=float(t), domain=loop.system.domains[i].name,
+                                      f"({error})", step=step, time=float(t), domain=domain.name,
                                       reason="undefined") from error
 
         def guard(_t: float, x: np.ndarray) -> float:
             return loop.guard(i, x, tau_start, anchor)
 
         guard.terminal, guard.direction = True, -1.0
-        sol = solve_ivp(rhs, (t0, t0 + self.tol.max_domain_time), x0, method="DOP853", rtol=self.tol.rtol,
-                        atol=self.tol.atol, events=guard, dense_output=record)
-        domain = loop.system.domains[i]
-        if sol.status == -1:
-            raise SimulationError(f"integration failed ({sol.message})", step=step, time=float(sol.t[-1]),
-                                  domain=domain.name, reason="integration")
+        t_max, clearance = t0 + self.tol.max_domain_time, self.tol.clearance
+        pieces, start, x_start, below = [], t0, x0, None
+        if domain.spec.guard[0] == "height" and loop.guard(i, x0, tau_start, anchor) < clearance:
+            def risen(_t: float, x: np.ndarray) -> float:
+                return loop.guard(i, x, tau_start, anchor) - clearance
+
+            def sunk(_t: float, x: np.ndarray) -> float:
+                return loop.guard(i, x, tau_start, anchor) + clearance
+
+            risen.terminal, risen.direction = True, 1.0
+            sunk.terminal, sunk.direction = False, -1.0
+            sol = self._integrate(rhs, start, t_max, x_start, [risen, sunk], record, step, domain.name)
+            if sol.status != 1:
+                raise SimulationError(f"'{domain.spec.guard[1]}' did not rise {clearance:g} m above the ground, where "
+                                      f"its guard is armed, within {self.tol.max_domain_time} s", step=step,
+                                      time=float(sol.t[-1]), domain=domain.name, reason="guard_not_reached",
+                                      hint="the foot does not leave the ground; check the lift-off state")
+            below = float(sol.t_events[1][0]) if len(sol.t_events[1]) else None
+            start, x_start = float(sol.t_events[0][0]), sol.y_events[0][0]
+            pieces.append(sol)
+        sol = self._integrate(rhs, start, t_max, x_start, [guard], record, step, domain.name)
         if sol.status != 1 or len(sol.t_events[0]) == 0:
             raise SimulationError(f"the guard ({domain.spec.guard[0]} of {domain.spec.guard[1]}) was not reached "
                                   f"within {self.tol.max_domain_time} s", step=step, time=float(sol.t[-1]),
                                   domain=domain.name, reason="guard_not_reached",
                                   hint="the gait is not periodic from this state; check the fixed point and eps")
+        pieces.append(sol)
         t_end = float(sol.t_events[0][0])
         x_end = sol.y_events[0][0]
         if record:
             count = max(2, int(np.ceil((t_end - t0) * self.rate)) + 1)
             ts = t0 + (t_end - t0) * np.asarray(fractions) if fractions is not None else np.linspace(t0, t_end, count)
-            xs = sol.sol(ts).T
+            xs = pieces[-1].sol(ts).T
+            if len(pieces) > 1:
+                early = ts < start
+                xs[early] = pieces[0].sol(ts[early]).T
             xs[-1] = x_end
         else:
             ts, xs = np.array([t0, t_end]), np.stack([x0, x_end])
-        return Segment(step, i, ts, xs, tau_start)
+        return Segment(step, i, ts, xs, tau_start, below_ground=below)
+
+    def _integrate(self, rhs, t0: float, t1: float, x0: np.ndarray, events: list, dense: bool, step: int,
+                   domain: str):
+        """solve_ivp (DOP853) of the flow from (t0, x0) to t1 or a terminal event; an integration
+        failure is a SimulationError."""
+        sol = solve_ivp(rhs, (t0, t1), x0, method="DOP853", rtol=self.tol.rtol, atol=self.tol.atol, events=events,
+                        dense_output=dense)
+        if sol.status == -1:
+            raise SimulationError(f"integration failed ({sol.message})", step=step, time=float(sol.t[-1]),
+                                  domain=domain, reason="integration")
+        return sol
 
     def run(self, x: np.ndarray, steps: int, *, domain: int | None = None, start_with_reset: bool = True,
             record: bool = True, check: bool = True) -> Trajectory:
@@ -248,8 +298,17 @@ class Simulator:
         self._violations.append(error)
 
     def _check_strike(self, seg: Segment, domain) -> None:
-        """A heel or foot strike must land ahead of the stance contacts (else it is a scuff)."""
-        if domain.spec.guard[0] != "height" or not domain.spec.impact:
+        """A heel or foot strike must land ahead of the stance contacts (else it is a scuff), and its
+        point must leave the ground upwards (else it went into the ground)."""
+        if domain.spec.guard[0] != "height":
+            return
+        if seg.below_ground is not None:
+            raise SimulationError(f"'{domain.spec.guard[1]}' went more than {self.tol.clearance:g} m into the ground "
+                                  "as it left it", step=seg.step, time=seg.below_ground, domain=domain.name,
+                                  reason="foot_below_ground",
+                                  hint="the foot is driven into the ground at lift-off (e.g. a contact force released "
+                                       "there makes the inputs jump)")
+        if not domain.spec.impact:
             return
         loop, desc = self.loop, self.loop.robot.description
         kin = RobotKinematics(loop.robot, seg.x[-1][:loop.n], seg.x[-1][loop.n:])
