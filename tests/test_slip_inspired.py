@@ -169,7 +169,8 @@ def short_run(setup):
     ev0 = problem.evaluate(problem.beta(*start))
     tr = slip.trajectory
     res = so.optimize_slip_inspired(system, (tr.t, tr.x, tr.z), slip.gait.model.touchdown_angle, start,
-                                    restore_evaluations=2, steps=1, tolerances=Tolerances(1e-6, 1e-6, 1.5))
+                                    restore_evaluations=2, steps=1,
+                                    tolerances=Tolerances(1e-6, 1e-6, 1.5, so.CLEARANCE))
     return ev0, res
 
 

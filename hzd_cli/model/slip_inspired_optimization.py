@@ -28,9 +28,9 @@ and a saved beta rebuilds its gait in a fresh process.
 
 Constraints, evaluated by integrating the closed loop (for these under-actuated domains
 the zero dynamics, Zhao (38)) from Delta(x^-) through double support and single support
-(:class:`Simulator` ``flow`` for double support; single support by
-:meth:`SlipInspiredProblem.single_support`, which arms the strike guard once the swing foot
-has risen :data:`CLEARANCE` above the ground and is ``flow`` from there):
+(:meth:`Simulator.flow`; :data:`TOLERANCES` arm the strike guard once the swing foot has
+risen :data:`CLEARANCE` above the ground, in the designed step and in the further steps of
+the periodicity rows alike):
 
 * equalities: SC1 guard height at x^-; SC3 y2 and SC4 dy2 of double support at the
   post-impact state (4 + 4); SC9 touch-down angle = alpha_TD; **periodicity over
@@ -48,8 +48,8 @@ has risen :data:`CLEARANCE` above the ground and is ``flow`` from there):
   is the limit of the friction cone |F_x| <= mu F_z at the guard; without it the released
   tangential force makes the inputs jump at lift-off (measured at the kinematic start:
   F_x = -0.71 m g, input jumps up to 20 N m, swing-foot acceleration -148 m/s^2) and the
-  foot dips below the ground (1 mm) before it rises, so that the Simulator, whose strike
-  guard is armed from the start, ends single support after 1e-8 s;
+  foot dips below the ground (1 mm) before it rises (a strike guard armed at once would end
+  single support at lift-off or not by the rounding of the foot's height there);
 * inequalities (margins, >= 0 where satisfied; forces divided by the weight m g, SC5-SC7
   with a margin of :data:`FORCE_MARGIN`): SC2
   transversality (-dh/dt at x^-); SC5 trailing-foot normal force in double support (not at
@@ -104,12 +104,11 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from scipy.integrate import solve_ivp
 from scipy.interpolate import CubicSpline
 
-from hzd_cli.errors import HzdError, SimulationError
+from hzd_cli.errors import HzdError
 from hzd_cli.model.closed_loop import ClosedLoop
-from hzd_cli.model.contact_dynamics import contact_constraints, normal_index
+from hzd_cli.model.contact_dynamics import normal_index
 from hzd_cli.model.controller import output_state
 from hzd_cli.model.function_fit import fit_function
 from hzd_cli.model.gait import Gait
@@ -132,11 +131,12 @@ FRACTIONS = np.linspace(0.0, 1.0, 25)[1:-1]
 #: Extra early fractions of single support where the swing-foot height is constrained (SC8): the
 #: foot must rise from lift-off, not dip first.
 EARLY_FRACTIONS = np.array([0.005, 0.01, 0.02, 0.04])
-#: Swing-foot height [m] above which the single-support guard (foot strike) is armed, see
-#: :meth:`SlipInspiredProblem.single_support`.
+#: Swing-foot height [m] above which the single-support guard (foot strike) is armed in the
+#: problem's steps (:class:`Tolerances` ``clearance``): a foot that dips at lift-off and rises a
+#: little runs on to its strike, and the dip shows in the early SC8 margins.
 CLEARANCE = 0.003
 #: Integration settings of the optimization's steps (measured: ~0.2 s per step at 1e-8).
-TOLERANCES = Tolerances(rtol=1e-9, atol=1e-9, max_domain_time=1.5)
+TOLERANCES = Tolerances(rtol=1e-9, atol=1e-9, max_domain_time=1.5, clearance=CLEARANCE)
 #: Recording rate of the integrated step [Hz] (forces are interpolated between samples).
 RATE = 400.0
 #: Forward-difference step of the constraint Jacobian (relative: h = FD_STEP max(1, |beta_k|)).
@@ -395,7 +395,7 @@ class SlipInspiredProblem:
         double = sim.flow(0, x_plus, 0.0, gait.tau_offset, 0, record=True)
         liftoff = loop.evaluate(0, double.x[-1], gait.tau_offset, None)
         tangential = liftoff.wrench[liftoff.dynamics.contact_rows["swing_foot"]][0] / self.weight
-        single = self.single_support(sim, double.x[-1], float(double.t[-1]), gait.tau_offset)
+        single = sim.flow(1, double.x[-1], float(double.t[-1]), gait.tau_offset, 0, record=True)
         eq = np.concatenate([[swing_z.value], [y.value for y in post.y2], [y.rate for y in post.y2],
                              [touchdown_angle(robot, x_minus[:n]) - self.touchdown, tangential],
                              self._periodicity(sim, single.x[-1], np.concatenate([qz, vz]))])
@@ -435,41 +435,6 @@ class SlipInspiredProblem:
             rows.append((z - z0) * weight)
             z0 = z
         return np.concatenate(rows)
-
-    def single_support(self, sim: Simulator, x0: np.ndarray, t0: float, tau_start: float) -> Segment:
-        """The single-support flow from lift-off x0 (2 nv,) at t0 [s] to foot strike.
-
-        The trailing foot leaves the ground with zero height and rate, so the strike guard
-        (swing ankle height crossing 0 downwards) is armed only once the foot has risen to
-        :data:`CLEARANCE`: the first part integrates the same closed loop up to that height,
-        the second is :meth:`Simulator.flow`. Where the foot rises from lift-off (SC8 early
-        heights > 0, and the tangential force of the trailing foot zero at lift-off so that
-        the inputs are continuous) this is the motion :class:`Simulator` integrates; where it
-        dips first, the dip shows in the early SC8 margins instead of ending the step at once.
-        """
-        loop, robot, n = sim.loop, self.robot, self.robot.nq
-        kin0 = RobotKinematics(robot, x0[:n], x0[n:])
-        _, _, anchor, _ = contact_constraints(kin0, loop.system.domains[1].contacts)
-
-        def rhs(_t: float, x: np.ndarray) -> np.ndarray:
-            return loop.evaluate(1, x, tau_start, anchor).xdot
-
-        def cleared(_t: float, x: np.ndarray) -> float:
-            return robot.point_position(x[:n], "swing_ankle")[1] - CLEARANCE
-
-        cleared.terminal, cleared.direction = True, 1.0
-        sol = solve_ivp(rhs, (t0, t0 + self.tol.max_domain_time), x0, method="DOP853", rtol=self.tol.rtol,
-                        atol=self.tol.atol, events=cleared, dense_output=True)
-        if sol.status != 1 or len(sol.t_events[0]) == 0:
-            raise SimulationError(f"the swing foot did not rise to {CLEARANCE} m after lift-off", step=0, time=float(sol.t[-1]),
-                                  domain=loop.system.domains[1].name, reason="guard_not_reached")
-        t1, x1 = float(sol.t_events[0][0]), sol.y_events[0][0]
-        rest = sim.flow(1, x1, t1, tau_start, 0, record=True)
-        count = max(2, int(np.ceil((t1 - t0) * sim.rate)) + 1)
-        ts = np.linspace(t0, t1, count)
-        xs = sol.sol(ts).T
-        xs[-1] = x1
-        return Segment(0, 1, np.concatenate([ts, rest.t[1:]]), np.concatenate([xs, rest.x[1:]]), tau_start)
 
     @staticmethod
     def _interp(seg: Segment, values: np.ndarray, fractions: np.ndarray = FRACTIONS) -> np.ndarray:
