@@ -34,6 +34,7 @@ class ForceTrial:
         rate: Sampling rate in [Hz].
         vertical: Vertical force of each plate, shape (M, P), [N] (upward positive).
         plates: Plate labels, length P (``"1"``, ``"2"``, ...).
+        start: Time of sample 0 on the file's own clock in [s] (see ``MarkerTrial.start``).
     """
 
     path: Path
@@ -41,6 +42,7 @@ class ForceTrial:
     rate: float
     vertical: np.ndarray
     plates: list[str]
+    start: float = 0.0
 
 
 def read_force_trial(path: Path | str, markers: MarkerTrial) -> ForceTrial:

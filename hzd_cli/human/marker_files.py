@@ -33,6 +33,8 @@ class MarkerTrial:
         markers: Marker name -> positions, shape (N, 3), [m], lab frame, NaN in gaps.
         first_line: 1-based line of frame 0 in the file (line of frame i = first_line + i).
         origin: Original file path named in a TRC header ('' for other formats).
+        start: Time of frame 0 on the file's own clock in [s] (0 unless the file's time
+            starts later or the trial was cut), to align force files.
     """
 
     path: Path
@@ -41,6 +43,7 @@ class MarkerTrial:
     markers: dict[str, np.ndarray]
     first_line: int
     origin: str = ""
+    start: float = 0.0
 
     @property
     def frames(self) -> int:
@@ -53,12 +56,24 @@ class MarkerTrial:
         return float(self.time[-1])
 
 
-def read_marker_trial(path: Path | str) -> MarkerTrial:
-    """Read a marker trial; ``.trc`` is a TRC file, anything else a Fukuchi ``.txt``."""
+def read_marker_trial(path: Path | str, vertical: str | None = None) -> MarkerTrial:
+    """Read a marker trial; ``.trc`` is a TRC file, ``.c3d`` a C3D file, anything else a Fukuchi ``.txt``.
+
+    Args:
+        path: The file.
+        vertical: Its vertical axis (``"Z"``, ``"-Y"``, ...; :mod:`hzd_cli.human.lab_axes`) if
+            not the format's (Y for text files, POINT:Y_SCREEN for C3D); positions are
+            returned with Y vertical.
+    """
     p = Path(path)
-    if p.suffix.lower() == ".trc":
-        return read_trc(p)
-    return read_fukuchi_markers(p)
+    if p.suffix.lower() == ".c3d":
+        from hzd_cli.human.c3d_file import read_c3d_markers  # the C3D library loads only when needed
+        return read_c3d_markers(p, vertical)
+    trial = read_trc(p) if p.suffix.lower() == ".trc" else read_fukuchi_markers(p)
+    if vertical:
+        from hzd_cli.human.lab_axes import parse_axis, rotate_trial_markers
+        trial.markers = rotate_trial_markers(trial.markers, parse_axis(vertical, p))
+    return trial
 
 
 def read_fukuchi_markers(path: Path) -> MarkerTrial:

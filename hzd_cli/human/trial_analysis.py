@@ -17,6 +17,7 @@ from hzd_cli.human.filtering import lowpass, min_frames
 from hzd_cli.human.force_files import ForceTrial
 from hzd_cli.human.marker_files import MarkerTrial
 from hzd_cli.human.marker_set import SIDES, body_points
+from hzd_cli.human.treadmill import belt_speed, treadmill_direction
 from hzd_cli.human.sagittal import forward_travel, to_sagittal, walking_direction
 from hzd_cli.human.segment_angles import segment_pitches, stance_angles
 from hzd_cli.human.steps import Step, cut_steps, first_within, resample
@@ -54,6 +55,7 @@ class TrialAnalysis:
         plate_strikes: Heel strikes from the plates, (time [s], leg); empty without plates.
         strikes: The heel strikes of the chosen method, the steps' bounds.
         steps: The complete steps.
+        treadmill: True if the pelvis stayed in place (:mod:`hzd_cli.human.treadmill`).
     """
 
     markers: MarkerTrial
@@ -64,24 +66,34 @@ class TrialAnalysis:
     plate_strikes: list[tuple[float, str]]
     strikes: list[tuple[float, str]]
     steps: list[Step]
+    treadmill: bool = False
 
 
 def analyse_trial(index: int, markers: MarkerTrial, forces: ForceTrial | None,
-                  options: TrialOptions) -> TrialAnalysis:
+                  options: TrialOptions, raw_points: dict[str, np.ndarray] | None = None) -> TrialAnalysis:
     """Analyse one trial (see module docstring).
+
+    Args:
+        raw_points: The trial's body points (:func:`hzd_cli.human.body_points.body_points`),
+            unfiltered; by default those of the Fukuchi marker set.
 
     Raises:
         InputDataError: too short, not walking, no heel strike, or no complete step.
     """
     _check_length(markers)
     rate, time = markers.rate, markers.time
-    points = {k: lowpass(v, rate, options.cutoff_hz) for k, v in body_points(markers).items()}
+    raw_points = body_points(markers) if raw_points is None else raw_points
+    points = {k: lowpass(v, rate, options.cutoff_hz) for k, v in raw_points.items()}
     direction = walking_direction(points["pelvis"])
     travel = forward_travel(points["pelvis"], direction)
-    if travel < MIN_TRAVEL_M:
-        raise InputDataError(f"no detectable heel strike: the pelvis travels only {travel:.2f} m "
-                             "(a standing or calibration trial?)", file=markers.path,
-                             hint="pass walking trials with at least one step from heel strike to heel strike")
+    on_treadmill = travel < MIN_TRAVEL_M
+    if on_treadmill:
+        found = treadmill_direction(points)
+        if found is None:
+            raise InputDataError(f"no detectable heel strike: the pelvis travels only {travel:.2f} m and the heels "
+                                 "do not swing (a standing or calibration trial?)", file=markers.path,
+                                 hint="pass walking trials with at least one step from heel strike to heel strike")
+        direction = found
     sagittal = {k: to_sagittal(v, direction) for k, v in points.items()}
     marker_strikes = sorted((float(t), leg) for leg in SIDES
                             for t in gait_events.heel_strikes(sagittal[f"{leg}.heel"], sagittal["pelvis"], rate))
@@ -94,7 +106,11 @@ def analyse_trial(index: int, markers: MarkerTrial, forces: ForceTrial | None,
     bounds = _step_bounds(markers, forces, strikes, options.heel_strike)
     pitches = segment_pitches(sagittal)
     steps = [_make_step(index, bound, time, sagittal, pitches, options) for bound in bounds]
-    return TrialAnalysis(markers, forces, direction, points, marker_strikes, plate_strikes, strikes, steps)
+    if on_treadmill:
+        for step in steps:
+            step.speed += belt_speed(time, sagittal[f"{step.stance}.ankle"][:, 0], step.start, step.end)
+    return TrialAnalysis(markers, forces, direction, points, marker_strikes, plate_strikes, strikes, steps,
+                         on_treadmill)
 
 
 def _make_step(index: int, bound: tuple[float, float, str], time: np.ndarray, sagittal: dict[str, np.ndarray],

@@ -19,13 +19,14 @@ from hzd_cli.config.schema import as_dict, setting
 from hzd_cli.errors import ConfigError
 from hzd_cli.human import anthropometry, sources
 from hzd_cli.human.filtering import DOUBLE_PASS_CORRECTION, ORDER
-from hzd_cli.human.force_files import read_force_trial
 from hzd_cli.human.gait_events import REFINE_WINDOW_S
-from hzd_cli.human.marker_files import read_marker_trial
-from hzd_cli.human.marker_set import DESCRIPTION as MARKER_SET
+from hzd_cli.human.marker_map import load_marker_map, preset_names
 from hzd_cli.human.plate_events import match_strikes
+from hzd_cli.human.static_trial import static_settings
 from hzd_cli.human.steps import AveragedStep, Step, average_steps, event_statistics
+from hzd_cli.human.gap_filling import GapReport
 from hzd_cli.human.trial_analysis import TrialAnalysis, TrialOptions, analyse_trial
+from hzd_cli.human.trial_inputs import TrialSettings, load_trial
 from hzd_cli.io.artifact import write_artifact, write_table
 from hzd_cli.io.subject_csv import Subject, write_subject_csv
 
@@ -39,18 +40,38 @@ MATCH_WINDOW_S = 0.1
 class PrepareDataConfig:
     """Options of ``hzd prepare-data``."""
 
-    raw: list[Path] = setting(help="Marker trials of ONE subject: Fukuchi .txt (WBDSnn...mkr.txt) or .trc "
-                                   "files; several are pooled (all their steps averaged).",
-                              positional=True, metavar="RAW...")
+    raw: list[Path] = setting(help="Trials of ONE subject: marker trials (Fukuchi .txt, .trc, .c3d) or, with "
+                                   "--angles, OpenSim IK .mot/.sto files; several are pooled (all their steps "
+                                   "averaged).", positional=True, metavar="RAW...")
     output: Path = setting(help="Subject file to write, e.g. data/subject1.csv.", short="-o", metavar="CSV")
-    forces: list[Path] = setting((), help="Force-plate files (Fukuchi *grf.txt, BMClab .forces), repeat for "
-                                          "several; each pairs with the trial of the same name "
+    forces: list[Path] = setting((), help="Force files (Fukuchi *grf.txt, BMClab .forces, OpenSim GRF .mot/.sto, "
+                                          ".c3d), repeat for several; each pairs with the trial of the same name "
                                           "(WBDS01walkO01Cgrf.txt with WBDS01walkO01Cmkr.txt, walk1.forces "
-                                          "with walk1.trc). With plates, the report compares marker and "
-                                          "plate heel strikes.", metavar="FILE")
+                                          "with walk1.trc, subject01_walk1_grf.mot with subject01_walk1.trc or "
+                                          "subject01_walk1_ik.mot). A C3D trial's own plates are used without "
+                                          "it. With plates, the report compares marker and plate heel strikes.",
+                                 metavar="FILE")
+    markers: str = setting("fukuchi", help="Marker map: a preset (" + ", ".join(preset_names()) + ") or a YAML "
+                                           "file naming the lab's markers (docs/formats.md).", metavar="MAP")
+    static: Path | None = setting(None, help="Standing trial (any marker format) with the joint markers: the "
+                                             "map's thigh and shank clusters carry the joint centres into the "
+                                             "walking trials (least-squares rigid fits); with --angles, the "
+                                             "segment lengths.", metavar="TRIAL")
+    max_gap: float = setting(0.1, help="Longest marker gap filled by interpolation; longer gaps are errors [s].",
+                             metavar="S")
+    vertical_axis: str | None = setting(None, help="Vertical axis of the marker files (X, Y, Z, -X, -Y, -Z) "
+                                                   "[default: Y for text files, POINT:Y_SCREEN for C3D].",
+                                        metavar="AXIS")
+    angles: str | None = setting(None, help="The trials are joint angles: 'opensim' reads OpenSim "
+                                            "inverse-kinematics coordinates (pelvis_tilt, hip_flexion_r/l, "
+                                            "knee_angle_r/l, ankle_angle_r/l); needs the segment lengths.",
+                                 choices=("opensim",))
+    thigh_length: float | None = setting(None, help="Thigh length L_t of --angles trials [m].", metavar="M")
+    calf_length: float | None = setting(None, help="Calf length L_c of --angles trials [m].", metavar="M")
     heel_strike: str = setting("markers", help="Where heel strikes come from: 'markers' (Zeni maxima refined "
                                                "to the heel's acceleration peak) or 'forces' (plate onsets; "
-                                               "every trial needs --forces).", choices=("markers", "forces"))
+                                               "every trial needs --forces or C3D plates).",
+                               choices=("markers", "forces"))
     subject_name: str | None = setting(None, help="Name in the subject file [default: the output file "
                                                   "name without extension].", metavar="NAME")
     mass: float | None = setting(None, help="Measured body mass [kg]; without it a nominal 70 kg is "
@@ -134,22 +155,23 @@ def run_prepare_data(config: PrepareDataConfig) -> PrepareDataResult:
     _check_config(config)
     options = TrialOptions(config.cutoff_hz, config.samples, config.heel_strike, config.force_threshold,
                            config.toe_clearance, config.foot_rate_threshold)
-    trials = []
+    settings = static_settings(config.static, load_marker_map(config.markers), config.max_gap,
+                               config.vertical_axis, config.angles, _given_lengths(config))
+    trials, gaps = [], []
     for index, path in enumerate(config.raw):
-        markers = read_marker_trial(path)
-        if config.cutoff_hz / DOUBLE_PASS_CORRECTION >= markers.rate / 2:
-            raise ConfigError(f"{config.cutoff_hz:g} Hz is too high for {path.name} at {markers.rate:g} Hz",
-                              key="--cutoff-hz", hint=f"use at most {0.4 * markers.rate:g} Hz (6 Hz is usual)")
-        force_path = _force_file_of(path, config.forces)
-        if config.heel_strike == "forces" and force_path is None:
-            raise ConfigError(f"--heel-strike forces needs a force file for every trial; none for {path.name}",
-                              key="--forces", hint="pass it with --forces, or use --heel-strike markers")
-        forces = read_force_trial(force_path, markers) if force_path is not None else None
-        trials.append(analyse_trial(index, markers, forces, options))
+        inputs = load_trial(path, _force_file_of(path, config.forces), settings)
+        if config.cutoff_hz / DOUBLE_PASS_CORRECTION >= inputs.markers.rate / 2:
+            raise ConfigError(f"{config.cutoff_hz:g} Hz is too high for {path.name} at {inputs.markers.rate:g} Hz",
+                              key="--cutoff-hz", hint=f"use at most {0.4 * inputs.markers.rate:g} Hz (6 Hz is usual)")
+        if config.heel_strike == "forces" and inputs.forces is None:
+            raise ConfigError(f"--heel-strike forces needs forces for every trial; none for {path.name}",
+                              key="--forces", hint="pass a force file with --forces, or use --heel-strike markers")
+        trials.append(analyse_trial(index, inputs.markers, inputs.forces, options, inputs.points))
+        gaps.append(inputs.gaps)
     steps = [s for t in trials for s in t.steps]
     averaged = average_steps(steps, config.samples)
     agreement = _plate_agreement(trials)
-    subject = Subject(path=config.output, metadata=_metadata(config, trials, steps, agreement),
+    subject = Subject(path=config.output, metadata=_metadata(config, settings, trials, steps, agreement, gaps),
                       t=averaged.t, angles=averaged.mean, sd=averaged.sd)
     artifact = config.artifact or config.output.with_name(f"{config.output.stem}.prepare-data.h5")
     _write(config, artifact, subject, trials, averaged)
@@ -164,7 +186,14 @@ def _check_config(config: PrepareDataConfig) -> None:
               ("toe-clearance", config.toe_clearance > 0, "must be positive"),
               ("foot-rate-threshold", config.foot_rate_threshold > 0, "must be positive"),
               ("mass", config.mass is None or config.mass > 0, "must be positive"),
-              ("height", config.height is None or 0.5 < config.height < 2.5, "must be a height in metres")]
+              ("height", config.height is None or 0.5 < config.height < 2.5, "must be a height in metres"),
+              ("max-gap", config.max_gap >= 0, "must be zero or positive"),
+              ("thigh-length", config.thigh_length is None or 0.1 < config.thigh_length < 1.5,
+               "must be a length in metres"),
+              ("calf-length", config.calf_length is None or 0.1 < config.calf_length < 1.5,
+               "must be a length in metres"),
+              ("calf-length", (config.thigh_length is None) == (config.calf_length is None),
+               "give --thigh-length and --calf-length together")]
     for key, ok, message in checks:
         if not ok:
             raise ConfigError(message, key=f"--{key}")
@@ -178,8 +207,14 @@ def _check_config(config: PrepareDataConfig) -> None:
 
 
 def _trial_key(path: Path) -> str:
-    """Name shared by a trial and its force file: the stem without 'mkr' / 'grf'."""
-    return re.sub(r"(mkr|grf)$", "", path.stem, flags=re.IGNORECASE)
+    """Name shared by a trial and its force file: the stem without 'mkr' / 'grf' / '_grf' / '_ik'."""
+    return re.sub(r"(mkr|_?grf|_ik)$", "", path.stem, flags=re.IGNORECASE)
+
+
+def _given_lengths(config: PrepareDataConfig) -> tuple[float, float] | None:
+    if config.thigh_length is None or config.calf_length is None:
+        return None
+    return config.thigh_length, config.calf_length
 
 
 def _force_file_of(trial: Path, forces: list[Path]) -> Path | None:
@@ -194,8 +229,8 @@ def _plate_agreement(trials: list[TrialAnalysis]) -> np.ndarray:
     return np.array(differences)
 
 
-def _metadata(config: PrepareDataConfig, trials: list[TrialAnalysis], steps: list[Step],
-              agreement: np.ndarray) -> dict[str, Any]:
+def _metadata(config: PrepareDataConfig, settings: TrialSettings, trials: list[TrialAnalysis],
+              steps: list[Step], agreement: np.ndarray, gaps: list[GapReport]) -> dict[str, Any]:
     """The metadata block of the subject file."""
     raw = [t.markers.path for t in trials]
     thigh = anthropometry.segment_length([t.points for t in trials], "hip", "knee")
@@ -219,13 +254,38 @@ def _metadata(config: PrepareDataConfig, trials: list[TrialAnalysis], steps: lis
         "events": event_statistics(steps),
         "event_definitions": "docs/prepare_data.md",
         "heel_strike_method": _heel_strike_text(config),
-        "marker_set": MARKER_SET,
+        "marker_set": _marker_set_text(settings),
         "filter": _filter_text(config.cutoff_hz),
         "steps": [_step_record(s, raw) for s in steps],
     }
+    meta.update(_lab_metadata(config, trials, gaps))
     if agreement.size:
         meta["plate_agreement"] = {"pairs": int(agreement.size), "mean_frames": round(float(agreement.mean()), 2),
                                    "max_abs_frames": round(float(np.abs(agreement).max()), 2)}
+    return meta
+
+
+def _marker_set_text(settings: TrialSettings) -> str:
+    if settings.angles:
+        return "OpenSim IK coordinates as virtual sagittal markers (docs/prepare_data.md)"
+    return settings.marker_map.description
+
+
+def _lab_metadata(config: PrepareDataConfig, trials: list[TrialAnalysis], gaps: list[GapReport]) -> dict[str, Any]:
+    """Keys written only when used: marker map, static trial, angles, treadmill, gap filling."""
+    meta: dict[str, Any] = {}
+    if config.markers != "fukuchi" and not config.angles:
+        meta["marker_map"] = config.markers
+    if config.static is not None:
+        meta["static_trial"] = config.static.name
+    if config.angles:
+        meta["angles"] = f"{config.angles} inverse kinematics"
+    if any(t.treadmill for t in trials):
+        meta["treadmill_trials"] = [t.markers.path.name for t in trials if t.treadmill]
+    repaired = {t.markers.path.name: g.summary() for t, g in zip(trials, gaps)
+                if g.trimmed_start or g.trimmed_end or g.from_cluster or g.interpolated}
+    if repaired:
+        meta["gaps"] = repaired
     return meta
 
 
@@ -250,7 +310,7 @@ def _step_record(step: Step, raw: list[Path]) -> dict[str, Any]:
 def _write(config: PrepareDataConfig, artifact: Path, subject: Subject, trials: list[TrialAnalysis],
            averaged: AveragedStep) -> None:
     """Write the artifact and the subject file (both atomically; nothing on failure)."""
-    inputs: dict[str, Path | str] = {}
+    inputs: dict[str, Path | str] = {"static": config.static} if config.static is not None else {}
     for i, t in enumerate(trials, start=1):
         inputs[f"trial{i}"] = t.markers.path
         if t.forces is not None:
