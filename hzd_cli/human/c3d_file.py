@@ -172,7 +172,7 @@ def _open(path: Path, plates: bool) -> Any:
 
     try:
         return ezc3d.c3d(str(path), extract_forceplat_data=plates)
-    except (RuntimeError, ValueError, IndexError) as error:
+    except (OSError, RuntimeError, ValueError, IndexError) as error:
         what = "its force plates cannot be read" if plates else "not a readable C3D file"
         raise InputDataError(f"{what} ({error})", file=path,
                              hint="export the trial again as C3D from the motion-capture software") from error

@@ -5,7 +5,8 @@ such as ``nRows``, ``nColumns``, ``inDegrees=yes``, and free text), one line of 
 names starting with ``time``, then one row of numbers per sample, separated by tabs or
 blanks. Times are in [s] on the file's own clock (an IK file may start at 0.4 s);
 forces in [N], positions in [m]; rotational coordinates in degrees when the header
-says ``inDegrees=yes`` (or, in older files, "Angles are in degrees"), else radians.
+says ``inDegrees=yes`` (or, in older files, "Angles are in degrees" or a "SIMM Motion
+File Header", whose angles are degrees), in radians with ``inDegrees=no``.
 
 * GRF files: each vertical force column ``<name>force_vy`` (OpenSim's Y is vertical),
   e.g. ``ground_force_vy``, ``1_ground_force_vy``, is one "plate" (one foot's force);
@@ -123,7 +124,7 @@ def _in_degrees(header: list[str]) -> bool | None:
         if key.strip().lower() == "indegrees":
             return value.strip().lower() in ("yes", "true", "1")
     text = " ".join(header).lower()
-    if "in degrees" in text:
+    if "in degrees" in text or "simm motion file header" in text:
         return True
     if "in radians" in text:
         return False
