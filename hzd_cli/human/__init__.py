@@ -5,7 +5,17 @@ One concept per module, imported in this order by :mod:`hzd_cli.stages.prepare_d
 * :mod:`~hzd_cli.human.text_table` – tab-separated numeric tables with error locations;
 * :mod:`~hzd_cli.human.marker_files` – Fukuchi ``.txt`` and BMClab ``.trc`` marker trials;
 * :mod:`~hzd_cli.human.force_files` – Fukuchi ``*grf.txt`` and BMClab ``.forces`` plates;
-* :mod:`~hzd_cli.human.marker_set` – which markers stand for which joint;
+* :mod:`~hzd_cli.human.c3d_file`, :mod:`~hzd_cli.human.opensim_file` – C3D (ezc3d) and OpenSim .mot/.sto;
+* :mod:`~hzd_cli.human.lab_axes` – vertical axis of a lab frame;
+* :mod:`~hzd_cli.human.marker_map` – marker maps (presets in ``marker_maps/*.yaml``);
+* :mod:`~hzd_cli.human.marker_set` – the default map (``fukuchi``);
+* :mod:`~hzd_cli.human.hip_joint_centre` – Harrington 2007 and Bell 1990 hip centres;
+* :mod:`~hzd_cli.human.clusters`, :mod:`~hzd_cli.human.static_trial` – static calibration, rigid fits;
+* :mod:`~hzd_cli.human.gap_filling` – cut unseen ends, fill or refuse gaps;
+* :mod:`~hzd_cli.human.body_points` – body points through a map (and clusters);
+* :mod:`~hzd_cli.human.opensim_angles` – OpenSim IK angles as virtual markers;
+* :mod:`~hzd_cli.human.trial_inputs` – one trial's markers, forces and points;
+* :mod:`~hzd_cli.human.treadmill` – walking direction and speed on a treadmill;
 * :mod:`~hzd_cli.human.filtering` – zero-phase Butterworth low-pass;
 * :mod:`~hzd_cli.human.sagittal` – walking direction and projection to the sagittal plane;
 * :mod:`~hzd_cli.human.segment_angles` – segment pitches and the subject-file angles;
