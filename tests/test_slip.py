@@ -14,7 +14,12 @@ from hzd_cli.model.slip.domains import DOUBLE, SINGLE, TOLERANCES, phase_energie
 from hzd_cli.model.slip.gait import analyse_gait, gaits_at_energy
 from hzd_cli.model.slip.model import SlipModel
 from hzd_cli.model.slip.perturbation import perturbation_check
-from hzd_cli.model.slip.return_map import return_map, section_state, step_from_vlo, symmetric_apex_heights
+from hzd_cli.model.slip.return_map import (
+    return_map,
+    section_state,
+    step_from_vlo,
+    symmetric_apex_heights,
+)
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 TOL = TOLERANCES

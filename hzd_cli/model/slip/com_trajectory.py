@@ -14,7 +14,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from hzd_cli.model.simulation.simulator import Tolerances
-from hzd_cli.model.slip.domains import DOUBLE, SINGLE, Phase, double_support, single_support, touchdown_foot
+from hzd_cli.model.slip.domains import (
+    DOUBLE,
+    SINGLE,
+    Phase,
+    double_support,
+    single_support,
+    touchdown_foot,
+)
 from hzd_cli.model.slip.gait import SlipGait
 
 

@@ -27,7 +27,14 @@ from scipy.optimize import brentq
 
 from hzd_cli.errors import SimulationError
 from hzd_cli.model.simulation.simulator import Tolerances
-from hzd_cli.model.slip.domains import DOUBLE, SINGLE, Phase, double_support, single_support, touchdown_foot
+from hzd_cli.model.slip.domains import (
+    DOUBLE,
+    SINGLE,
+    Phase,
+    double_support,
+    single_support,
+    touchdown_foot,
+)
 from hzd_cli.model.slip.model import SlipModel
 
 

@@ -76,6 +76,7 @@ from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.pipelines.library.entry import COLUMNS, FINAL_STATUSES, Entry
 from hzd_cli.pipelines.library.families import summary_table
 
+
 @dataclass(frozen=True)
 class GaitRecord:
     """What a library holds of one gait.

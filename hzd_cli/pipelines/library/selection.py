@@ -22,7 +22,12 @@ import yaml
 from hzd_cli.errors import HzdError
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.pipelines.library.entry import Entry
-from hzd_cli.pipelines.library.families import best_per_speed, families_of, options_label, rank
+from hzd_cli.pipelines.library.families import (
+    best_per_speed,
+    families_of,
+    options_label,
+    rank,
+)
 from hzd_cli.pipelines.library.library_file import Library
 from hzd_cli.stages.stability import (
     StabilityConfig,

@@ -33,7 +33,14 @@ import yaml
 from hzd_cli import __version__
 from hzd_cli.errors import ConfigError
 from hzd_cli.io.config import is_required, resolve, section_of, setting
-from hzd_cli.pipelines.run.stages_table import FIGURES_SECTION, RUN_SECTION, SECTIONS, STAGES, Stage, kind_of
+from hzd_cli.pipelines.run.stages_table import (
+    FIGURES_SECTION,
+    RUN_SECTION,
+    SECTIONS,
+    STAGES,
+    Stage,
+    kind_of,
+)
 from hzd_cli.pipelines.stage_options import input_files, plain_config, reject_reserved
 from hzd_cli.stages.figures.plot import FIGURES, FiguresConfig, run_figures
 

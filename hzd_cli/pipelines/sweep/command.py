@@ -19,7 +19,12 @@ from hzd_cli.pipelines.library.entry import Entry
 from hzd_cli.pipelines.library.library_file import Library, LibraryWriter
 from hzd_cli.pipelines.progress import print_stderr
 from hzd_cli.pipelines.sweep.cluster import dask_client
-from hzd_cli.pipelines.sweep.driver import SweepInterrupted, SweepProgress, drive, terminate_as_interrupt
+from hzd_cli.pipelines.sweep.driver import (
+    SweepInterrupted,
+    SweepProgress,
+    drive,
+    terminate_as_interrupt,
+)
 from hzd_cli.pipelines.sweep.plan import SweepConfig, SweepPlan, plan_sweep
 from hzd_cli.pipelines.sweep.worker import run_item
 
