@@ -149,3 +149,15 @@ class SimulationError(HzdError):
         self.domain = domain
         self.reason = reason
         super().__init__(f"step {step}, t = {time:.4f} s, domain '{domain}': {message}", hint)
+
+
+class EngineError(HzdError):
+    """An independent physics engine (MuJoCo) is missing, cannot load a model or cannot render.
+
+    Attributes:
+        engine: Name of the engine (``mujoco``).
+    """
+
+    def __init__(self, message: str, *, engine: str, hint: str = "") -> None:
+        self.engine = engine
+        super().__init__(f"{engine}: {message}", hint)

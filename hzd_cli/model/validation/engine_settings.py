@@ -1,0 +1,60 @@
+"""The engine settings of a validation: one set for every robot and gait, never tuned per gait.
+
+Everything MuJoCo-specific that is not in the URDF or the robot YAML is here, with its
+reason. hzd's model has rigid contacts and rigid loop closures; the values below are the
+ones MuJoCo's own tuning guide (doc/modeling.rst, "Tuning", MuJoCo 4.2) gives for rigid
+contacts (solref time constant 0.004-0.01 s; its default 0.02 s is "roughly speaking, a
+hard rubber surface") and for legged robots whose foot slip matters (elliptic cones,
+impratio 10-100); loop closures are as rigid as MuJoCo allows (a time constant of two
+physics steps: at the guide's 0.005 s ATRIAS's gears, which couple a 0.0029 kg m^2
+gearbox to a rotor reflected as 3.75 kg m^2, slipped by 0.5 rad of rotor angle within
+0.2 s; at 0.001 s by 0.02 rad). They were chosen once, for every robot, and are not
+changed per gait; the figures a validation reports (penetration, impact duration, slip)
+are those of this engine with them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class EngineSettings:
+    """Settings of the MuJoCo copy of a robot.
+
+    Attributes:
+        timestep: Physics step [s]; MuJoCo asks for solref time constants of at least two
+            steps (0.02 s >> 2 x 0.5 ms) and ATRIAS's series springs (about 290 rad/s with
+            its leg links) want steps well below their period of 22 ms.
+        integrator: ``implicitfast`` (MuJoCo's recommended integrator): the PD law's
+            derivative gain and the spring dampers are integrated implicitly, so a
+            stiff derivative gain on a light link stays stable.
+        contact_radius: Radius of the sphere at every contact point of the YAML [m]; its
+            centre lies this far above the point (up as at the neutral configuration), so
+            the sphere touches the ground where the rigid model's point does. The rigid
+            model's point feet have no size; a 5 mm sphere changes the rolling geometry by
+            r theta^2 / 2 (0.2 mm at theta = 0.3 rad).
+        min_mass: Lower bound on every body's mass [kg] (MuJoCo refuses massless moving
+            bodies: ATRIAS's rotor and gearbox links carry inertia, no mass).
+        min_inertia: Lower bound on every body's principal inertia [kg m^2] (the kneed
+            biped's segments are point masses without rotational inertia).
+        friction_torsion: MuJoCo's torsional friction of a contact [m] (its default).
+        friction_rolling: MuJoCo's rolling friction of a contact [m] (its default).
+        contact_timeconst: solref[0] of the contacts [s] (damping ratio 1).
+        closure_timeconst: solref[0] of the loop-closure equalities [s] (damping ratio 1).
+        cone: Friction cone, ``elliptic`` (isotropic Coulomb) or ``pyramidal``.
+        impratio: Ratio of frictional to normal constraint impedance (stiffer static friction,
+            less creep of a foot below the friction limit).
+    """
+
+    timestep: float = 5e-4
+    integrator: str = "implicitfast"
+    contact_radius: float = 0.005
+    min_mass: float = 1e-9
+    min_inertia: float = 1e-9
+    friction_torsion: float = 0.005
+    friction_rolling: float = 0.0001
+    contact_timeconst: float = 0.005
+    closure_timeconst: float = 0.001
+    cone: str = "elliptic"
+    impratio: float = 10.0
