@@ -21,7 +21,7 @@ from hzd_cli.errors import ConfigError
 
 #: Section names a YAML configuration may hold, one per stage (``hzd run`` uses all).
 STAGE_SECTIONS = ("prepare-data", "fit-human", "robot", "optimize-phzd", "simulate",
-                  "stability", "export-trajectory", "figures", "run", "sweep", "reproduce", "slip", "library")
+                  "stability", "export-trajectory", "validate", "figures", "run", "sweep", "reproduce", "slip", "library")
 
 T = TypeVar("T")
 _MISSING = dataclasses.MISSING

@@ -46,6 +46,7 @@ SCHEMA_VERSIONS: dict[str, int] = {
     "trajectory": 1,
     "library": 1,
     "slip": 1,
+    "validation": 1,
 }
 
 

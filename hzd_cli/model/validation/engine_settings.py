@@ -54,7 +54,7 @@ class EngineSettings:
     min_inertia: float = 1e-9
     friction_torsion: float = 0.005
     friction_rolling: float = 0.0001
-    contact_timeconst: float = 0.005
+    contact_timeconst: float = 0.001
     closure_timeconst: float = 0.001
     cone: str = "elliptic"
     impratio: float = 10.0

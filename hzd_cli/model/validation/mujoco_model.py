@@ -157,6 +157,7 @@ def _parse_urdf(robot: Robot, settings: EngineSettings) -> Any:
     except Exception as error:  # MuJoCo raises plain exceptions for parse errors
         raise EngineError(f"cannot read the URDF of '{robot.name}' ({error})", engine="mujoco") from error
     spec.compiler.fusestatic = False          # keep the URDF's frame links: contact points live on them
+    spec.compiler.discardvisual = False       # keep the stick figure (URDF's default drops non-colliding geoms)
     spec.compiler.boundmass = settings.min_mass
     spec.compiler.boundinertia = settings.min_inertia
     return spec
