@@ -12,6 +12,7 @@ section is present. The run chains the stages through their artifacts:
   one, the fit's subject;
 * ``simulate``, ``stability`` and ``export-trajectory`` take the ``optimize-phzd``
   artifact as their ``gait``;
+* ``validate`` (optional) replays the ``export-trajectory`` artifact in MuJoCo;
 * ``figures`` are drawn for every artifact written that has figures, into
   ``<output>/figures/<stage>/``.
 
@@ -53,6 +54,7 @@ from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from hzd_cli.stages.prepare_data import PrepareDataConfig, run_prepare_data
 from hzd_cli.stages.simulate import SimulateConfig, run_simulate
 from hzd_cli.stages.stability import StabilityConfig, run_stability
+from hzd_cli.stages.validate import ValidateConfig, run_validate
 
 #: Name of the manifest of run keys in the output folder.
 MANIFEST = "run-manifest.json"
@@ -87,6 +89,7 @@ class Stage:
         writes: Field -> (resolved config, output folder -> file): the files the run has it write.
         artifact: Field holding the file the artifact path derives from (its suffix becomes .h5).
         subject: Field holding the subject file the stages after this one read, if any.
+        reserved: Field -> why a run section may not set it.
     """
 
     name: str
@@ -97,6 +100,7 @@ class Stage:
     writes: Mapping[str, Callable[[Any, Path], Path]]
     artifact: str = "output"
     subject: str | None = None
+    reserved: Mapping[str, str] = dataclasses.field(default_factory=dict)
 
 
 def _h5(name: str) -> dict[str, Callable[[Any, Path], Path]]:
@@ -115,6 +119,8 @@ STAGES: tuple[Stage, ...] = (
     Stage("stability", StabilityConfig, run_stability, "stability", {"gait": "optimize-phzd"}, _h5("stability")),
     Stage("export-trajectory", ExportConfig, run_export, "trajectory", {"gait": "optimize-phzd"},
           {"output": lambda c, d: d / f"export-trajectory.{c.format}"}),
+    Stage("validate", ValidateConfig, run_validate, "validation", {"source": "export-trajectory"}, _h5("validate"),
+          reserved={"video": "hzd run renders no animation (it needs OpenGL); run hzd validate --video FILE"}),
 )
 #: Section of the figures and section of the run's own options.
 FIGURES_SECTION, RUN_SECTION = "figures", "run"
@@ -318,7 +324,7 @@ def _passed_in(stage: Stage, values: dict[str, Any], file: Path, folder: Path,
     _reject(values, {f: f"hzd run sets it to the {stage.chained[f]} artifact ({p}); remove it, or the "
                         f"{stage.chained[f]} section" for f, p in chained.items()}
             | {f: f"hzd run writes this stage's files into its folder ({folder}); remove it and choose the "
-                  "folder with 'run: output:' or -o" for f in stage.writes}, file, stage.name)
+                  "folder with 'run: output:' or -o" for f in stage.writes} | dict(stage.reserved), file, stage.name)
     given = {str(k).replace("-", "_") for k in values}
     fields = {f.name: f for f in dataclasses.fields(stage.cls)}
     defaults = {"subject": chain["subject"]} if "subject" in chain and "subject" in fields \
