@@ -25,6 +25,7 @@ from hzd_cli.config.schema import as_dict, setting
 from hzd_cli.errors import ConfigError, InputDataError
 from hzd_cli.io.artifact import artifact_kind, read_artifact, write_artifact
 from hzd_cli.io.gait_file import GaitSpec, closed_loop_of, load_gait, start_state
+from hzd_cli.io.progress import progress
 from hzd_cli.io.trajectory_file import read_trajectory
 from hzd_cli.io.video_file import check_video_target, write_video
 from hzd_cli.model.closed_loop import ClosedLoop
@@ -121,7 +122,8 @@ def run_validate(config: ValidateConfig) -> ValidateResult:
     x0 = start_state(spec, loop)
     replay = ReplaySettings(config.steps, config.kp, config.kd, config.controller == "pd+ff", config.slip_limit)
     t0 = time.perf_counter()
-    record = Replay(engine, loop, trajectory, replay).run(x0)
+    record = Replay(engine, loop, trajectory, replay,
+                    on_step=lambda k, t: progress(f"validate: step {k}/{config.steps} at t = {t:.3f} s")).run(x0)
     seconds = time.perf_counter() - t0
     reference, label = _reference(config, loop, x0)
     limits = loop.robot.torque_limits(tuple(trajectory.actuators))
@@ -138,9 +140,12 @@ def run_validate(config: ValidateConfig) -> ValidateResult:
 def _check(config: ValidateConfig) -> None:
     if config.steps < 1:
         raise ConfigError("must be at least 1", key="steps")
-    for key in ("kp", "kd", "rate", "slip_limit", "stride_tolerance", "contact_timeconst"):
+    for key in ("kp", "kd", "rate", "slip_limit", "stride_tolerance"):
         if not getattr(config, key) > 0:
             raise ConfigError("must be positive", key=key.replace("_", "-"))
+    if not config.contact_timeconst >= 2.0 * EngineSettings.timestep:
+        raise ConfigError(f"must be at least two physics steps ({2.0 * EngineSettings.timestep:g} s); MuJoCo "
+                          "would clamp it", key="contact-timeconst")
 
 
 def _inputs(config: ValidateConfig) -> tuple[GaitSpec, JointTrajectory | None]:

@@ -1,16 +1,20 @@
 """The engine settings of a validation: one set for every robot and gait, never tuned per gait.
 
 Everything MuJoCo-specific that is not in the URDF or the robot YAML is here, with its
-reason. hzd's model has rigid contacts and rigid loop closures; the values below are the
-ones MuJoCo's own tuning guide (doc/modeling.rst, "Tuning", MuJoCo 4.2) gives for rigid
-contacts (solref time constant 0.004-0.01 s; its default 0.02 s is "roughly speaking, a
-hard rubber surface") and for legged robots whose foot slip matters (elliptic cones,
-impratio 10-100); loop closures are as rigid as MuJoCo allows (a time constant of two
-physics steps: at the guide's 0.005 s ATRIAS's gears, which couple a 0.0029 kg m^2
-gearbox to a rotor reflected as 3.75 kg m^2, slipped by 0.5 rad of rotor angle within
-0.2 s; at 0.001 s by 0.02 rad). They were chosen once, for every robot, and are not
-changed per gait; the figures a validation reports (penetration, impact duration, slip)
-are those of this engine with them.
+reason. hzd's model has rigid contacts and rigid loop closures, so both are as stiff as
+MuJoCo allows: a solref time constant of two physics steps (MuJoCo clamps smaller ones).
+MuJoCo's own default, 0.02 s, is "roughly speaking, a hard rubber surface" (its tuning
+guide, doc/modeling.rst, MuJoCo 4.2), which also recommends elliptic cones and impratio
+10-100 for legged robots whose foot slip matters. Measured on the shipped gaits before
+this choice (docs/validation.md): at 0.02 s AMBER2's toe sank 22 mm under its ankle torque
+and its steps slowed from 0.55 s to 1.07 s within five steps; at 0.005 s (the guide's
+range for rigid contacts) AMBER2 walked, but ATRIAS's light point feet sank 16 mm and slid
+1 cm (MuJoCo's soft-contact penetration grows with the unconstrained acceleration, large
+for a light foot between stiff springs); at 0.001 s no foot sinks more than 2 mm. ATRIAS's
+gear closures, which couple a 0.0029 kg m^2 gearbox to a rotor reflected as 3.75 kg m^2,
+slipped by 0.5 rad of rotor angle within 0.2 s at 0.005 s, by 0.02 rad at 0.001 s. The
+figures a validation reports (penetration, impact duration, slip) are those of this engine
+with these settings; ``hzd validate --contact-timeconst`` shows another stiffness's.
 """
 
 from __future__ import annotations
@@ -40,7 +44,7 @@ class EngineSettings:
             biped's segments are point masses without rotational inertia).
         friction_torsion: MuJoCo's torsional friction of a contact [m] (its default).
         friction_rolling: MuJoCo's rolling friction of a contact [m] (its default).
-        contact_timeconst: solref[0] of the contacts [s] (damping ratio 1).
+        contact_timeconst: solref[0] of the contacts [s] (damping ratio 1), at least 2 timesteps.
         closure_timeconst: solref[0] of the loop-closure equalities [s] (damping ratio 1).
         cone: Friction cone, ``elliptic`` (isotropic Coulomb) or ``pyramidal``.
         impratio: Ratio of frictional to normal constraint impedance (stiffer static friction,

@@ -21,6 +21,7 @@ than ``slip_limit`` along the ground while it touches it) or a stall (no strike 
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -136,13 +137,14 @@ class Replay:
         loop: hzd's closed loop of the gait (for y_sa, tau and the guard of the last domain).
         trajectory: The exported step (canonical labels).
         settings: Gains, stop criteria.
+        on_step: Called with (steps done, time [s]) at each completed step (progress).
     """
 
     def __init__(self, engine: MujocoRobot, loop: ClosedLoop, trajectory: JointTrajectory,
-                 settings: ReplaySettings) -> None:
+                 settings: ReplaySettings, on_step: Callable[[int, float], None] = lambda step, time: None) -> None:
         if list(engine.actuators) != list(trajectory.actuators):
             raise ValueError("the engine's actuators are not the trajectory's")
-        self.engine, self.loop, self.settings = engine, loop, settings
+        self.engine, self.loop, self.settings, self.on_step = engine, loop, settings, on_step
         self.robot = loop.robot
         self.schedule = PhaseSchedule(trajectory)
         self.labels = StanceLabels(self.robot, engine.columns)
@@ -175,6 +177,9 @@ class Replay:
                                       self.labels.role(self.guard_role, walk.odd)))
                 self._relabel(q, v, walk)
                 tau = self._tau(q, walk)
+                if walk.step > 1:
+                    LOG.info("step %d/%d done at t = %.3f s", walk.step - 1, self.settings.steps, data.time)
+                    self.on_step(walk.step - 1, float(data.time))
                 if len(strikes) > self.settings.steps:
                     break
             time = float(data.time)
