@@ -6,11 +6,12 @@ MuJoCo allows: a solref time constant of two physics steps (MuJoCo clamps smalle
 MuJoCo's own default, 0.02 s, is "roughly speaking, a hard rubber surface" (its tuning
 guide, doc/modeling.rst, MuJoCo 4.2), which also recommends elliptic cones and impratio
 10-100 for legged robots whose foot slip matters. Measured on the shipped gaits before
-this choice (docs/validation.md): at 0.02 s AMBER2's toe sank 22 mm under its ankle torque
-and its steps slowed from 0.55 s to 1.07 s within five steps; at 0.005 s (the guide's
-range for rigid contacts) AMBER2 walked, but ATRIAS's light point feet sank 16 mm and slid
-1 cm (MuJoCo's soft-contact penetration grows with the unconstrained acceleration, large
-for a light foot between stiff springs); at 0.001 s no foot sinks more than 2 mm. ATRIAS's
+this choice (docs/validation.md): at 0.02 s AMBER2's toe sank 38 mm under its ankle torque,
+its steps slowed from 0.55 s to 1.11 s and its toe slid 10 mm in step 4; at 0.005 s (the
+guide's range for rigid contacts) AMBER2 walked, but ATRIAS's light point feet sank 17 mm
+and slid 10 mm in step 4 (MuJoCo's soft-contact penetration grows with the unconstrained
+acceleration, large for a light foot between stiff springs); at 0.001 s no foot sinks
+more than 2 mm. ATRIAS's
 gear closures, which couple a 0.0029 kg m^2 gearbox to a rotor reflected as 3.75 kg m^2,
 slipped by 0.5 rad of rotor angle within 0.2 s at 0.005 s, by 0.02 rad at 0.001 s. The
 figures a validation reports (penetration, impact duration, slip) are those of this engine

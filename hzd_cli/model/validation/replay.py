@@ -14,8 +14,9 @@ A step ends when the canonical swing foot's guard point (the last domain's heigh
 touches the ground after having left it and past mid-phase; then the labels swap (Ames
 (8)) and tau restarts. The run ends after the requested steps, or at a fall (the hip below
 a fraction of its lowest height on the exported step), a slip (a contact point moving more
-than ``slip_limit`` along the ground while it touches it) or a stall (no strike within
-``stall_factor`` step times).
+than ``slip_limit`` along the ground while it touches it), a stall (no strike within
+``stall_factor`` step times) or a stumble (a step shorter than ``stumble_fraction`` of the
+exported one: the swing foot came down early).
 """
 
 from __future__ import annotations
@@ -54,6 +55,7 @@ class ReplaySettings:
         slip_limit: Largest travel of a touching contact point along the ground [m].
         fall_fraction: A fall is the hip below this fraction of its lowest exported height.
         stall_factor: A stall is no foot strike within this many exported step times.
+        stumble_fraction: A stumble is a step shorter than this fraction of the exported step.
     """
 
     steps: int
@@ -63,6 +65,7 @@ class ReplaySettings:
     slip_limit: float = 0.01
     fall_fraction: float = 0.5
     stall_factor: float = 2.0
+    stumble_fraction: float = 0.5
 
 
 @dataclass(frozen=True)
@@ -88,7 +91,7 @@ class ReplayRecord:
         closure: Largest |sum_j c_j q_j - const| of the loop closures (N,) [rad].
         roles: Contact roles (k,); actuators: canonical actuator names (m,).
         strikes: The foot strikes, the first at the start.
-        outcome: ``walked``, ``fell``, ``slipped`` or ``stalled``; reason: one sentence.
+        outcome: ``walked``, ``fell``, ``slipped``, ``stalled`` or ``stumbled``; reason: one sentence.
     """
 
     t: np.ndarray
@@ -245,12 +248,15 @@ class Replay:
         s = self.settings
         hip = self.robot.point_position(q, "hip")[1]
         if hip < self.hip_floor:
-            return "fell", f"the hip fell to {hip:.3f} m (below {self.hip_floor:.3f} m) at t = {time:.3f} s"
+            return "fell", f"the hip fell to {hip:.4f} m (below {self.hip_floor:.4f} m) at t = {time:.3f} s"
         if np.max(slip, initial=0.0) > s.slip_limit:
             role = self.sensor.roles[int(np.argmax(slip))]
             return "slipped", (f"contact point '{role}' slid {np.max(slip):.4f} m along the ground (limit "
                                f"{s.slip_limit} m) at t = {time:.3f} s")
         last = strikes[-1].time if strikes else 0.0
+        if len(strikes) > 1 and last - strikes[-2].time < s.stumble_fraction * self.step_time:
+            return "stumbled", (f"step {len(strikes) - 1} lasted {last - strikes[-2].time:.4f} s, less than "
+                                f"{s.stumble_fraction:g} of the exported step ({self.step_time:.4f} s) at t = {last:.3f} s")
         if time - last > s.stall_factor * self.step_time:
             return "stalled", (f"no foot strike within {s.stall_factor:g} step times ({s.stall_factor * self.step_time:.3f}"
                                f" s) after t = {last:.3f} s")
