@@ -87,6 +87,7 @@ class ValidateResult:
     summary_: ValidationSummary
     reference: str
     config: ValidateConfig
+    settings: EngineSettings
     seconds: float
     artifact: Path | None = None
 
@@ -128,7 +129,7 @@ def run_validate(config: ValidateConfig) -> ValidateResult:
     reference, label = _reference(config, loop, x0)
     limits = loop.robot.torque_limits(tuple(trajectory.actuators))
     summary = summarize(loop.robot, record, reference, limits, config.steps, config.stride_tolerance)
-    result = ValidateResult(spec, loop, record, summary, label, config, seconds)
+    result = ValidateResult(spec, loop, record, summary, label, config, settings, seconds)
     if config.video is not None:
         write_video(config.video, render_frames(engine, record.t, record.q, VIDEO_FPS), VIDEO_FPS)
     path = config.output or Path("out") / f"{Path(config.source).stem}.validation.h5"
@@ -227,8 +228,7 @@ def _write_validation(h5: h5py.File, result: ValidateResult) -> None:
     h5.attrs.update({"engine": "mujoco", "engine_version": mujoco_module().__version__,
                      "gait_yaml": yaml.safe_dump(result.spec.to_dict(), sort_keys=False),
                      "summary_yaml": yaml.safe_dump(summary.to_dict(), sort_keys=False),
-                     "engine_settings_yaml": yaml.safe_dump(EngineSettings(
-                         contact_timeconst=result.config.contact_timeconst).__dict__, sort_keys=False),
+                     "engine_settings_yaml": yaml.safe_dump(dict(result.settings.__dict__), sort_keys=False),
                      "reference": result.reference, "outcome": record.outcome, "reason": record.reason,
                      "passed": summary.passed})
     for key in ("t", "q", "v", "step", "tau", "domain", "error", "torque", "feedforward", "normal_force", "depth",

@@ -4,7 +4,8 @@ A joint-level controller evaluates tau(q) at every physics step (2 kHz); the out
 values need positions only, not the Jacobians and drifts of
 :class:`~hzd_cli.model.robot_kinematics.RobotKinematics`. This is that class with only its
 positions computed: the same points, segments and pitch definitions, about twenty times
-cheaper.
+cheaper. Jacobians, drifts, frame rows and the centre of mass are not computed: asking for
+them is an error.
 """
 
 from __future__ import annotations
