@@ -12,6 +12,7 @@ section is present. The run chains the stages through their artifacts:
   one, the fit's subject;
 * ``simulate``, ``stability`` and ``export-trajectory`` take the ``optimize-phzd``
   artifact as their ``gait``;
+* ``validate`` (optional) replays the ``export-trajectory`` artifact in MuJoCo;
 * ``figures`` are drawn for every artifact written that has figures, into
   ``<output>/figures/<stage>/``.
 
@@ -155,7 +156,8 @@ def _passed_in(stage: Stage, values: dict[str, Any], file: Path, folder: Path,
     reject_reserved(values, {f: f"hzd run sets it to the {stage.chained[f]} artifact ({p}); remove it, or the "
                                 f"{stage.chained[f]} section" for f, p in chained.items()}
                     | {f: f"hzd run writes this stage's files into its folder ({folder}); remove it and choose the "
-                          "folder with 'run: output:' or -o" for f in stage.writes}, file, f"{stage.name}.")
+                          "folder with 'run: output:' or -o" for f in stage.writes} | dict(stage.reserved), file,
+                    f"{stage.name}.")
     given = {str(k).replace("-", "_") for k in values}
     fields = {f.name: f for f in dataclasses.fields(stage.cls)}
     defaults = {"subject": chain["subject"]} if "subject" in chain and "subject" in fields \

@@ -10,7 +10,7 @@ is one row here.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +20,7 @@ from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from hzd_cli.stages.prepare_data import PrepareDataConfig, run_prepare_data
 from hzd_cli.stages.simulate import SimulateConfig, run_simulate
 from hzd_cli.stages.stability import StabilityConfig, run_stability
+from hzd_cli.stages.validate import ValidateConfig, run_validate
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,7 @@ class Stage:
         writes: Field -> (resolved config, output folder -> file): the files the run has it write.
         artifact: Field holding the file the artifact path derives from (its suffix becomes .h5).
         subject: Field holding the subject file the stages after this one read, if any.
+        reserved: Field -> why a run section may not set it.
     """
 
     name: str
@@ -45,6 +47,7 @@ class Stage:
     writes: Mapping[str, Callable[[Any, Path], Path]]
     artifact: str = "output"
     subject: str | None = None
+    reserved: Mapping[str, str] = field(default_factory=dict)
 
 
 def _h5(name: str) -> dict[str, Callable[[Any, Path], Path]]:
@@ -63,6 +66,8 @@ STAGES: tuple[Stage, ...] = (
     Stage("stability", StabilityConfig, run_stability, "stability", {"gait": "optimize-phzd"}, _h5("stability")),
     Stage("export-trajectory", ExportConfig, run_export, "trajectory", {"gait": "optimize-phzd"},
           {"output": lambda c, d: d / f"export-trajectory.{c.format}"}),
+    Stage("validate", ValidateConfig, run_validate, "validation", {"source": "export-trajectory"}, _h5("validate"),
+          reserved={"video": "hzd run renders no animation (it needs OpenGL); run hzd validate --video FILE"}),
 )
 #: Section of the figures and section of the run's own options.
 FIGURES_SECTION, RUN_SECTION = "figures", "run"
