@@ -6,9 +6,11 @@
   force is the guard and the next domain does not hold it), its tangential force vanishes
   there too, the cone's limit;
 * every contact point that the domain does not hold above the ground, the swing foot's points
-  above the clearance quadratic h_quad = 4 h_max s (1 - s), s the fraction of the point's swing
+  above the clearance bump h_max (4 s (1 - s))^2 (RC9-10's h_quad made flat at its ends), s the
+  fraction of the point's swing
   (from the start of the domain that releases it to the end of the step); the guard's point
-  reaches the ground only at the domain's end.
+  reaches the ground only at the domain's end, and a point the domain before held starts on it
+  (the row there would repeat what the contact, the guard and the reset already impose).
 Forces are divided by the robot's weight.
 """
 
@@ -16,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from hzd_cli.model.dynamics.hybrid_system import swap_role
 from hzd_cli.model.optimization.collocation.domain_plan import DomainPlan
 from hzd_cli.model.optimization.collocation.layout import VariableLayout
 from hzd_cli.model.optimization.collocation.point_rows import PointData
@@ -72,6 +75,10 @@ def clearance_rows(robot, plans: list[DomainPlan], i: int, pts: list[PointData],
     plan = plans[i]
     kind, target = plan.domain.spec.guard
     held = {robot.description.contacts[c].point for c in plan.domain.contacts}
+    held_before = {robot.description.contacts[c].point for c in plans[(i - 1) % len(plans)].domain.contacts}
+    if plans[(i - 1) % len(plans)].relabels:
+        held_before = {robot.description.contacts[swap_role(c)].point
+                       for c in plans[(i - 1) % len(plans)].domain.contacts}
     free = dict.fromkeys(robot.description.contacts[c].point for c in robot.description.contacts)
     free = [pt for pt in free if pt not in held]
     T = np.array([float(lay.values(z, f"T[{j}]")) for j in range(len(plans))])
@@ -82,8 +89,8 @@ def clearance_rows(robot, plans: list[DomainPlan], i: int, pts: list[PointData],
     for pt in free:
         lift = _lift_domain(robot, plans, pt) if pt in plan.swing_points else None
         for k, p in enumerate(pts):
-            if kind == "height" and pt == target and k == last:
-                continue
+            if (kind == "height" and pt == target and k == last) or (k == 0 and pt in held_before):
+                continue                          # on the ground there by the guard or the contact before
             height = p.kin.point(pt)[1]
             row = len(values)
             quad, dquad = (0.0, np.zeros(len(plans))) if lift is None else _quadratic(T, i, fractions[k], lift,
@@ -103,7 +110,10 @@ def _lift_domain(robot, plans: list[DomainPlan], point: str) -> int:
 
 
 def _quadratic(T: np.ndarray, i: int, fraction: float, lift: int, h_max: float) -> tuple[float, np.ndarray]:
-    """h_quad = 4 h_max s (1 - s) at a point (``fraction`` of domain i) and its derivative in the durations."""
+    """The clearance bump h(s) = h_max (4 s (1 - s))^2 at a point (``fraction`` of domain i) and its
+    derivative in the durations: peak h_max mid-swing like Zhao's quadratic h_quad (RC9-10), but
+    flat at both ends, because a point that lifts off from rest rises like t^2 and could not stay
+    above a bound that grows linearly from zero."""
     N = T.size
     dt = np.array([1.0 if j < i else (fraction if j == i else 0.0) for j in range(N)])
     dl = np.array([1.0 if j < lift else 0.0 for j in range(N)])
@@ -111,4 +121,5 @@ def _quadratic(T: np.ndarray, i: int, fraction: float, lift: int, h_max: float) 
     span = total - t_lift
     s = (t - t_lift) / span
     ds = (dt - dl) / span - (t - t_lift) * (np.ones(N) - dl) / span**2
-    return 4.0 * h_max * s * (1.0 - s), 4.0 * h_max * (1.0 - 2.0 * s) * ds
+    b = 4.0 * s * (1.0 - s)
+    return h_max * b * b, h_max * 2.0 * b * 4.0 * (1.0 - 2.0 * s) * ds

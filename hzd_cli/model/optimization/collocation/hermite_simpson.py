@@ -35,10 +35,10 @@ def points(intervals: int) -> int:
     return 2 * intervals + 1
 
 
-def interval_fractions(intervals: int, grading: float = 0.0) -> np.ndarray:
-    """Interval lengths as fractions of the domain (K,): growing linearly from the first to
-    the last, which is (1 + grading) times longer (0: uniform)."""
-    w = 1.0 + grading * np.linspace(0.0, 1.0, intervals)
+def interval_fractions(intervals: int, first: float = 1.0) -> np.ndarray:
+    """Interval lengths as fractions of the domain (K,): uniform, but the first intervals shorter,
+    from ``first`` times the others' length back to it over about two intervals (1: uniform)."""
+    w = 1.0 - (1.0 - first) * np.exp(-np.arange(intervals) / 1.5)
     return w / w.sum()
 
 

@@ -24,15 +24,16 @@ class TranscriptionSettings:
         h_max: Peak of the swing-foot clearance quadratic h_quad, Zhao (RC9-10) [m].
         min_step_length: MIN_steplength of Zhao (RC11) [m].
         max_step_time: Upper bound on tau at the end of the step [s].
-        torque_scale: Fraction of the actuators' bounds the gait may use (RC8).
+        torque_scale: Fraction of the actuators' bounds the gait may use (RC8); None: no bound
+            (Ames 2011's kneed biped has none).
         force_margin: Smallest normal force of a held contact, as a fraction of the robot's weight.
         impulse_tolerance: Tensile normal impulse a held contact may take at an impact, relative to
             the striking contact's (the boundary between held and released).
         min_duration, max_duration: Bounds on each domain's duration [s].
         transversality: Smallest downward speed of a height guard's point at its strike [m/s].
         friction: Impose the friction cones (Zhao (15)); Ames 2011's pinned point feet have none.
-        grading: Interval growth in domains that an impact starts: the last interval is
-            (1 + grading) times the first (the outputs' transients after an impact are fastest).
+        first_interval: In domains that an impact starts, the first interval's length relative to
+            the domain's others (the outputs' transients right after an impact are fastest).
     """
 
     epsilon: float = 20.0
@@ -42,14 +43,14 @@ class TranscriptionSettings:
     h_max: float = 0.01
     min_step_length: float = 0.0
     max_step_time: float = 2.0
-    torque_scale: float = 1.0
+    torque_scale: float | None = 1.0
     force_margin: float = 0.005
     impulse_tolerance: float = 1e-3
     min_duration: float = 0.005
     max_duration: float = 2.0
     transversality: float = 0.01
     friction: bool = True
-    grading: float = 3.0
+    first_interval: float = 0.25
     scale_by_start: bool = False
 
     @property
@@ -59,7 +60,7 @@ class TranscriptionSettings:
     def fractions_of(self, system) -> list[np.ndarray]:
         """Each domain's interval fractions (K,): graded where an impact enters the domain."""
         n = len(system)
-        return [hs.interval_fractions(K, self.grading if system.domains[(i - 1) % n].spec.impact else 0.0)
+        return [hs.interval_fractions(K, self.first_interval if system.domains[(i - 1) % n].spec.impact else 1.0)
                 for i, K in enumerate(self.intervals_of(n))]
 
     def intervals_of(self, domains: int) -> list[int]:

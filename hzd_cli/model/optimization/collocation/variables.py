@@ -37,12 +37,12 @@ def step_layout(robot, plans: list[DomainPlan], n_alpha: int, alpha0: np.ndarray
     lay.add("p0", (), OFFSET_SCALE)
     for p, K in zip(plans, settings.intervals_of(len(plans))):
         P, i, m = hs.points(K), p.index, p.domain.B.shape[1]
-        limits = p.domain.limits * settings.torque_scale
+        limits = p.domain.limits * (np.inf if settings.torque_scale is None else settings.torque_scale)
         lay.add(f"T[{i}]", (), DURATION_SCALE, settings.min_duration, settings.max_duration)
         lay.add(f"q[{i}]", (P, nv), 1.0)
         lay.add(f"v[{i}]", (P, nv), VELOCITY_SCALE)
         lay.add(f"a[{i}]", (P, nv), ACCELERATION_SCALE)
-        lay.add(f"u[{i}]", (P, m), np.maximum(np.minimum(limits, 1e3) / 4.0, 1e-3), -limits, limits)
+        lay.add(f"u[{i}]", (P, m), np.maximum(np.minimum(p.domain.limits, 1e3) / 4.0, 1e-3), -limits, limits)
         lay.add(f"lam[{i}]", (P, p.constraint_rows), weight / 2.0)
         if p.over_actuated:
             lay.add(f"y[{i}]", (P, nv), 1.0)
