@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from conftest import REPO
 from scipy.integrate import solve_ivp
 
 from hzd_cli.errors import SingularDecouplingError
@@ -10,6 +9,7 @@ from hzd_cli.io.gait_file import closed_loop_of, load_gait, start_state
 from hzd_cli.model.control.human_inspired import solve_decoupled
 from hzd_cli.model.dynamics.contact_dynamics import contact_constraints
 from hzd_cli.model.robot.kinematics import RobotKinematics
+from tests.support.paths import REPO
 
 GAIT = REPO / "configs" / "ames2011_table2_s1_gait.yaml"
 

@@ -8,13 +8,13 @@ import numpy as np
 import pytest
 import yaml
 from click.testing import CliRunner
-from conftest import REPO
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.gait_file import closed_loop_of, load_gait, start_state
 from hzd_cli.io.trajectory_file import read_trajectory
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
+from tests.support.paths import REPO
 
 
 @pytest.fixture(scope="module")

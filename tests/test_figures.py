@@ -11,7 +11,6 @@ import h5py
 import numpy as np
 import pytest
 from click.testing import CliRunner
-from conftest import REPO, synthetic_subject
 from PIL import Image
 
 from hzd_cli.cli.main import hzd
@@ -25,6 +24,8 @@ from hzd_cli.stages.fit import FitConfig, run_fit
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from hzd_cli.stages.simulate import SimulateConfig, run_simulate
 from hzd_cli.stages.stability import StabilityConfig, run_stability
+from tests.support.paths import REPO
+from tests.support.synthetic import synthetic_subject
 
 SUBJECT = REPO / "data" / "subject1.csv"
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"

@@ -5,13 +5,14 @@ import json
 import numpy as np
 import pytest
 from click.testing import CliRunner
-from conftest import KNOWN, REPO, synthetic_subject
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.artifact import read_artifact
 from hzd_cli.model.outputs.definitions import COMBINATIONS
 from hzd_cli.model.outputs.walking_functions import CWF
 from hzd_cli.stages.fit import FitResult, fit_subject
+from tests.support.paths import REPO
+from tests.support.synthetic import KNOWN, synthetic_subject
 
 
 def test_recovers_known_parameters_from_noisy_outputs():

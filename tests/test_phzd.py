@@ -6,7 +6,6 @@ import json
 import numpy as np
 import pytest
 from click.testing import CliRunner
-from conftest import REPO
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.gait_file import closed_loop_of, load_gait
@@ -21,6 +20,7 @@ from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import (
 )
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
+from tests.support.paths import REPO
 
 SUBJECT = REPO / "data" / "subject1.csv"
 

@@ -4,11 +4,11 @@ import json
 
 import numpy as np
 from click.testing import CliRunner
-from conftest import REPO
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.artifact import read_artifact
 from hzd_cli.io.robot_library import load_robot
+from tests.support.paths import REPO
 
 
 def test_build_writes_a_urdf_and_yaml_usable_as_robot(tmp_path):

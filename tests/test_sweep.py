@@ -15,7 +15,6 @@ import h5py
 import pytest
 import yaml
 from click.testing import CliRunner
-from conftest import REPO
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.errors import ConfigError, InfeasibleError
@@ -23,6 +22,7 @@ from hzd_cli.io.gait_file import load_gait
 from hzd_cli.pipelines import sweep
 from hzd_cli.pipelines.library import Library, LibraryConfig, run_library
 from hzd_cli.pipelines.sweep import SweepConfig, plan_sweep, run_item, run_sweep
+from tests.support.paths import REPO
 
 # The wrapped item functions below run on the workers: ship them by value (workers cannot import tests).
 cloudpickle.register_pickle_by_value(sys.modules[__name__])
