@@ -1,0 +1,38 @@
+"""hzd optimize as a user calls it: problems it cannot solve and missing options are one clear
+error, and no artifact is written."""
+
+from pathlib import Path
+
+from click.testing import CliRunner
+
+from hzd_cli.cli.main import hzd
+from tests.support.paths import REPO
+
+SUBJECT = REPO / "data" / "subject1.csv"
+
+
+def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Path):
+    out = tmp_path / "amber2.optimize.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "--robot", "amber2",
+                                      "--max-iterations", "1", "--restore-evaluations", "2", "--workers", "1",
+                                      "--from-scratch", "-o", str(out)])
+    assert result.exit_code != 0
+    assert "domain 'pre_impact'" in result.output and "RC" in result.output
+    assert not out.exists()
+
+
+def test_impossible_step_time_is_a_clear_error_and_writes_nothing(tmp_path):
+    out = tmp_path / "never.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "-o", str(out), "--starts", "1",
+                                      "--max-step-time", "0.0005"])
+    assert result.exit_code != 0
+    assert "single_support" in result.output and "tau(vartheta) <= max step time" in result.output
+    assert not out.exists()
+
+
+def test_optimize_without_a_subject_names_the_option(tmp_path):
+    """A robot fitted to human data needs --subject: one error naming it, no artifact."""
+    out = tmp_path / "x.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "amber2", "-o", str(out)])
+    assert result.exit_code != 0 and "subject" in result.output
+    assert not out.exists()

@@ -1,0 +1,41 @@
+"""The PHZD chain through the CLI: optimize, simulate and stability on subject 1's gait, and the
+under-actuated gait of Ames Sect. 6 from optimize to stability."""
+
+import json
+
+from click.testing import CliRunner
+
+from hzd_cli.cli.main import hzd
+from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
+from tests.support.paths import REPO
+
+SUBJECT = REPO / "data" / "subject1.csv"
+
+
+def test_cli_optimize_simulate_stability_end_to_end(optimized, tmp_path):
+    _, path = optimized
+    runner = CliRunner()
+    sim = runner.invoke(hzd, ["simulate", str(path), "--steps", "10", "-o", str(tmp_path / "s.h5"), "--json"])
+    assert sim.exit_code == 0, sim.output
+    m = json.loads(sim.output)
+    assert m["steps"] == 10 and m["max_abs_y2"] < 1e-5
+    assert abs(m["y1_before_impact"][-1]) < 1e-6                  # y1 converges within every step
+    assert m["contact_violations"] == 0
+    st = runner.invoke(hzd, ["stability", str(path), "-o", str(tmp_path / "st.h5"), "--json"])
+    assert st.exit_code == 0, st.output
+    s = json.loads(st.output)
+    assert s["stable"] and s["max_magnitude"] < 1
+    assert s["distance_to_given_point"] < 1e-6
+    assert s["contraction_of_perturbed_simulation"] < 1
+
+
+def test_under_actuated_gait_is_periodic_and_stable(tmp_path):
+    """Ames Sect. 6: without ankle torque the optimizer's point is a fixed point of a stable orbit."""
+    out = tmp_path / "under.h5"
+    result = run_optimize(OptimizeConfig(subject=SUBJECT, actuation="under", starts=1, output=out))
+    assert result.result.success
+    runner = CliRunner()
+    st = runner.invoke(hzd, ["stability", str(out), "-o", str(tmp_path / "st.h5"), "--json", "--no-verify"])
+    assert st.exit_code == 0, st.output
+    s = json.loads(st.output)
+    assert s["stable"] and s["distance_to_given_point"] < 1e-6

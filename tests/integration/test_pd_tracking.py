@@ -1,0 +1,40 @@
+"""Export a trajectory, then walk it with PD tracking (Zhao (54)): the kneed biped with and without
+feed-forward, AMBER2 through its three domains."""
+
+import json
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from hzd_cli.cli.main import hzd
+from tests.support.amber2 import SHIPPED_GAIT
+
+
+@pytest.mark.parametrize("feedforward", [True, False], ids=["pd+feedforward", "pure-pd-(54)"])
+def test_pd_tracking_walks(gait, exported, feedforward, tmp_path):
+    args = ["simulate", str(gait), "--controller", "pd", "--trajectory", exported["h5"]["files"]["artifact"],
+            "--steps", "3", "-o", str(tmp_path / "pd.h5"), "--json"]
+    # Zhao's pure PD law needs stiffer gains than PD with the nominal torques fed forward
+    extra = [] if feedforward else ["--no-feedforward", "--kp", "3000", "--kd", "150"]
+    result = CliRunner().invoke(hzd, args + extra)
+    assert result.exit_code == 0, result.output
+    m = json.loads(result.output)
+    assert m["steps"] == 3 and m["contact_violations"] == 0
+    bound = 1e-6 if feedforward else 0.2
+    assert max(m["tracking_rms"].values()) < bound
+
+
+def test_pd_tracking_of_the_exported_multi_domain_step_walks(tmp_path: Path):
+    """simulate --controller pd on AMBER2: Zhao's (54) with feed-forward in each domain, on that
+    domain's part of the exported step, walks the gait again (same steps, admissible, errors ~0),
+    although the heel's force vanishes a little after its nominal phase (the reference goes on)."""
+    traj = tmp_path / "amber2.csv"          # the CSV's header names the domains, as h5 and yaml do
+    assert CliRunner().invoke(hzd, ["export-trajectory", str(SHIPPED_GAIT), "--format", "csv",
+                                    "-o", str(traj)]).exit_code == 0
+    result = CliRunner().invoke(hzd, ["simulate", str(SHIPPED_GAIT), "--controller", "pd", "--trajectory", str(traj),
+                                      "--steps", "2", "-o", str(tmp_path / "pd.h5"), "--json"])
+    assert result.exit_code == 0, result.output
+    m = json.loads(result.output)
+    assert m["steps"] == 2 and m["contact_violations"] == 0 and m["min_normal_force"] > 4.0
+    assert max(m["tracking_rms"].values()) < 1e-6

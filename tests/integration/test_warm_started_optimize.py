@@ -1,0 +1,61 @@
+"""Multi-domain gaits from optimize (warm-started from the shipped gait) to simulate: AMBER2 on the
+mean subject, ATRIAS on its SLIP reference."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import h5py
+import numpy as np
+from click.testing import CliRunner
+
+from hzd_cli.cli.main import hzd
+from hzd_cli.io.gait_file import load_gait
+from hzd_cli.model.optimization import slip_inspired as so
+from tests.support.amber2 import MEAN, SHIPPED_GAIT
+from tests.support.paths import REPO
+
+SHIPPED = REPO / "robots" / "atrias" / "gait_slip.yaml"
+
+
+def test_warm_started_optimize_writes_an_artifact_simulate_reads(tmp_path: Path):
+    out = tmp_path / "amber2.optimize.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--subject", str(MEAN), "--robot", "amber2", "--epsilon", "10",
+                                      "--start", str(SHIPPED_GAIT), "--max-iterations", "0", "--workers", "1",
+                                      "-o", str(out), "--json"])
+    assert result.exit_code == 0, result.output
+    summary = json.loads(result.output)
+    assert summary["success"] and summary["max_equality"] < 1e-6 and summary["worst_inequality"] >= -1e-8
+    spec = load_gait(out)
+    assert spec.actuation == "multi_domain" and spec.initial_state.shape == (18,)
+    assert np.max(np.abs(spec.initial_state - load_gait(SHIPPED_GAIT).initial_state)) < 1e-6
+    with h5py.File(out) as h5:
+        assert h5.attrs["multi_domain"] and "periodicity" in " ".join(h5["constraints/equalities"].attrs)
+        assert h5["human/theta_sk/data"].shape == h5["human/t"].shape
+    again = CliRunner().invoke(hzd, ["simulate", str(out), "--steps", "2", "-o", str(tmp_path / "s.h5")])
+    assert again.exit_code == 0, again.output
+    assert "admissible" in again.output
+
+
+def test_warm_started_optimize_on_atrias_writes_a_gait_simulate_walks(tmp_path):
+    """hzd optimize --robot atrias (reference: slip, no subject) starts from the robot's shipped gait
+    (its YAML's start:): every row to 1e-6 at once, an artifact without human data whose gait
+    simulate walks (its outputs are the robot's declared ones, read back in a fresh load)."""
+    out = tmp_path / "atrias.optimize.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "atrias", "--epsilon", "100", "--max-iterations", "0",
+                                      "--workers", "1", "-o", str(out), "--json"])
+    assert result.exit_code == 0, result.output
+    summary = json.loads(result.output)
+    assert summary["success"] and summary["max_equality"] < 1e-6 and summary["worst_inequality"] >= -1e-8
+    assert summary["subject"] == "slip" and (tmp_path / "atrias.optimize.slip.h5").is_file()
+    with h5py.File(out) as h5:
+        assert "human" not in h5 and "curves/com_x_slip" in h5
+        assert any(k.endswith(f"[step {so.STEPS}]") for k in h5["constraints/equalities"].attrs)
+    spec = load_gait(out)
+    assert spec.gait.outputs == so.OUTPUTS and spec.initial_state.shape == (38,)
+    assert np.max(np.abs(spec.initial_state - load_gait(SHIPPED).initial_state)) < 1e-6
+    again = CliRunner().invoke(hzd, ["simulate", str(out), "--steps", "2", "-o", str(tmp_path / "s.h5"), "--json"])
+    assert again.exit_code == 0, again.output
+    m = json.loads(again.output)
+    assert m["steps"] == 2 and m["contact_violations"] == 0

@@ -1,0 +1,29 @@
+"""The multi-domain optimize stage's start: the robot's shipped gait unless told otherwise."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from hzd_cli.io.gait_file import load_gait
+from tests.support.amber2 import MEAN, SHIPPED_GAIT, amber2
+
+
+def test_amber2_starts_from_its_shipped_gait_unless_told_otherwise(tmp_path: Path):
+    """The robot YAML's start: is the default start; --start overrides it, --from-scratch drops it
+    (the human fit), and a start gait without its state on the guard is refused naming 'start'."""
+    from hzd_cli.errors import ConfigError
+    from hzd_cli.stages.optimize import OptimizeConfig
+    from hzd_cli.stages.optimize_multi_domain import warm_start
+    system = amber2()
+    default = warm_start(OptimizeConfig(subject=MEAN, robot="amber2"), system)
+    assert default is not None and np.allclose(default.initial_state, load_gait(SHIPPED_GAIT).initial_state)
+    assert warm_start(OptimizeConfig(subject=MEAN, robot="amber2", from_scratch=True), system) is None
+    data = yaml.safe_load(SHIPPED_GAIT.read_text())
+    data.pop("initial_state")
+    other = tmp_path / "no_state.yaml"
+    other.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError) as error:
+        warm_start(OptimizeConfig(subject=MEAN, robot="amber2", start=other), system)
+    assert error.value.key == "start"
