@@ -13,9 +13,10 @@ import numpy as np
 import pytest
 from scipy.linalg import null_space
 
+from hzd_cli.io.published_subjects import published_parameters
 from hzd_cli.io.robot_library import load_robot
 from hzd_cli.model.dynamics.contact_dynamics import contact_constraints
-from hzd_cli.model.dynamics.hybrid_system import Domain, HybridSystem
+from hzd_cli.model.dynamics.hybrid_system import Domain, HybridSystem, swap_role
 from hzd_cli.model.robot.description import CONTACT_TYPES
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.robot.robot import Robot
@@ -33,6 +34,19 @@ def robot(name: str) -> Robot:
 
 def system(name: str) -> HybridSystem:
     return HybridSystem(robot(name), ROBOTS[name][0])
+
+
+@lru_cache(maxsize=None)
+def kneed_biped() -> Robot:
+    """The kneed biped of Ames 2011 (subject 1, Winter's mass placement), as the ``biped`` fixture."""
+    return load_robot("kneed_biped", published_parameters("ames_s1", "winter"))
+
+
+def cycle(name: str, variant: str | None = None) -> HybridSystem:
+    """A domain cycle of any robot: the kneed biped's (``full`` unless told), or a shipped robot's."""
+    if name == "kneed_biped":
+        return HybridSystem(kneed_biped(), variant or "full")
+    return HybridSystem(robot(name), variant or ROBOTS[name][0])
 
 
 def domain(name: str, domain_name: str) -> Domain:
@@ -88,6 +102,25 @@ def state_on(name: str, domain_name: str, seed: int = 0) -> tuple[np.ndarray, np
 def total_energy(r: Robot, q: np.ndarray, v: np.ndarray) -> float:
     """Kinetic + potential + spring energy [J]."""
     return r.mechanical_energy(q, v) + r.spring_energy(q)
+
+
+def striking_state(sys_: HybridSystem, index: int, seed: int = 2) -> tuple[np.ndarray, np.ndarray]:
+    """A state on the guard of domain ``index`` of any robot's cycle: its contacts held, the points of
+    the leaving edge's impact on the ground, the first of them striking at 0.5 m/s downwards."""
+    r, d = sys_.robot, sys_.domains[index]
+    striking = tuple(r.description.contacts[c].point for c in d.spec.impact)
+    q = configuration_on(r, d.contacts, tuple(d.spec.impact))
+    v = velocity_on(r, q, d.contacts, seed=seed)
+    return q, v * (-0.5 / RobotKinematics(r, q, v).point(striking[0])[1].rate)
+
+
+def held_after(sys_: HybridSystem, index: int) -> tuple[str, ...]:
+    """The contacts that hold after the impact leaving domain ``index``, named before the relabelling
+    (docs/robots.md): the next domain's contacts (swapped back where the edge relabels), then the
+    reset's ``holds``."""
+    spec, nxt = sys_.domains[index].spec, sys_.domains[sys_.next_index(index)]
+    held = tuple(swap_role(c) if spec.relabel else c for c in nxt.contacts)
+    return held + tuple(c for c in spec.holds if c not in held)
 
 
 def impact_cases() -> list[tuple[str, int]]:
