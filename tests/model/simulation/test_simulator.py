@@ -1,0 +1,141 @@
+"""The event-driven simulator: each domain ends where its guard crosses zero downwards, the segments
+chain through the reset maps, a passive flow conserves energy to the integration tolerance, and a
+run that leaves the admissible set stops with a SimulationError that names step, time, domain and
+reason."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from hzd_cli.errors import SimulationError
+from hzd_cli.io.gait_file import closed_loop_of, load_gait, start_state
+from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.model.simulation.simulator import Simulator, Tolerances
+from tests.support.amber2 import SHIPPED_GAIT
+from tests.support.kneed_biped import pinned_state
+from tests.support.paths import REPO
+
+#: The kneed biped's gait of Ames 2011 Table 2 (subject 1): one domain, a step of 0.53 s.
+TABLE2 = REPO / "configs" / "ames2011_table2_s1_gait.yaml"
+#: Gait and number of steps of each simulated walk.
+WALKS = {"kneed_biped": (TABLE2, 2), "amber2": (SHIPPED_GAIT, 1)}
+
+
+class Passive:
+    """A controller that applies no torque (``ClosedLoop`` takes anything with this ``control``)."""
+
+    def control(self, outputs, dynamics, kinematics, check):
+        return np.zeros(dynamics.A.shape[1])
+
+
+def passive(loop: ClosedLoop) -> ClosedLoop:
+    return ClosedLoop(loop.system, loop.gait, loop.epsilon, controllers=[Passive() for _ in loop.system.domains])
+
+
+@pytest.fixture(scope="module")
+def table2():
+    spec = load_gait(TABLE2)
+    return spec, closed_loop_of(spec)
+
+
+@pytest.fixture(scope="module", params=sorted(WALKS))
+def walk(request):
+    """(closed loop, steps asked for, trajectory) of a checked walk from the gait's fixed point: the
+    kneed biped's two steps (a height guard), AMBER2's one step (height and heel-force guards)."""
+    path, steps = WALKS[request.param]
+    spec = load_gait(path)
+    loop = closed_loop_of(spec)
+    return loop, steps, Simulator(loop).run(start_state(spec, loop), steps)
+
+
+def test_every_domain_ends_where_its_guard_crosses_zero_downwards(walk):
+    """The last sample of each segment lies on the guard (a height to 1e-9 m, a normal force to 1e-7 of
+    its size), the guard is positive at every sample before (no earlier crossing stepped over), and a
+    striking point moves down."""
+    loop, _, trajectory = walk
+    n = loop.n
+    for seg in trajectory.segments:
+        domain = loop.system.domains[seg.domain]
+        kind, target = domain.spec.guard
+        h = np.array([loop.guard(seg.domain, x, seg.tau_start, None) for x in seg.x])
+        scale = 1.0 if kind == "height" else np.max(np.abs(h))
+        assert abs(h[-1]) < (1e-9 if kind == "height" else 1e-7) * scale, (domain.name, h[-1])
+        assert np.all(h[1:-1] > 0.0), domain.name
+        if kind == "height":
+            assert RobotKinematics(loop.robot, seg.x[-1][:n], seg.x[-1][n:]).point(target)[1].rate < 0.0
+
+
+def test_the_segments_chain_through_the_reset_maps(walk):
+    """Each segment's x_plus is the reset map of its last state; the next domain of the cycle starts
+    there at the same time; a step ends at a relabelling reset, and the run has as many as asked."""
+    loop, steps, trajectory = walk
+    system, n = loop.system, loop.n
+    segments = trajectory.segments
+    assert len(segments) == steps * len(system)
+    for seg in segments:
+        q, v, _ = system.reset(seg.domain, seg.x[-1][:n], seg.x[-1][n:])
+        np.testing.assert_allclose(seg.x_plus, np.concatenate([q, v]), atol=1e-12)
+        assert seg.relabels == system.domains[seg.domain].spec.relabel
+    for seg, following in zip(segments, segments[1:]):
+        assert following.domain == system.next_index(seg.domain) and following.t[0] == seg.t[-1]
+        np.testing.assert_allclose(following.x[0], seg.x_plus, atol=1e-12)
+        assert following.step == seg.step + int(seg.relabels)
+    assert len(trajectory.step_ends) == steps and segments[-1].relabels
+
+
+def test_a_passive_flow_conserves_energy_to_the_integration_tolerance(table2):
+    """No torques, the stance foot held, the swing leg forward and rising: kinetic plus potential
+    energy stays constant up to the swing foot's strike while the kinetic energy changes by tens of
+    joules; the drift is integration error (100 times tighter tolerances shrink it tenfold at least)."""
+    _, loop = table2
+    flow_loop, robot, n = passive(loop), loop.robot, loop.n
+    q, v = pinned_state(robot, {"left_thigh_pitch": -0.2, "left_knee": 0.05, "right_thigh_pitch": 0.5,
+                                "right_knee": 0.9}, [0.8, 0.0, 1.5, 0.0])
+    x0 = np.concatenate([q, v])
+    assert robot.point_position(q, "swing_ankle")[1] > 0.05
+    drift = {}
+    for tol in (1e-8, 1e-10):
+        seg = Simulator(flow_loop, Tolerances(tol, tol)).flow(0, x0, 0.0, flow_loop.tau_start(x0), 0)
+        energy = np.array([robot.mechanical_energy(x[:n], x[n:]) for x in seg.x])
+        kinetic = np.array([pin.computeKineticEnergy(robot.model, robot.dynamics_data, x[:n], x[n:]) for x in seg.x])
+        drift[tol] = np.max(np.abs(energy - energy[0]))
+    assert np.ptp(kinetic) > 10.0                                  # energy does change form [J]
+    assert drift[1e-10] < 1e3 * 1e-10 * abs(energy[0]), drift
+    assert drift[1e-10] < 0.1 * drift[1e-8], drift
+
+
+def test_a_start_without_torques_falls_and_the_run_stops_naming_step_time_domain_and_reason(table2):
+    """From the fixed point without torques the trailing leg, just lifted at the foot strike, falls
+    back and strikes the ground behind the stance foot in the first step (a scuff): the error carries
+    step 0, the strike's time, the domain and the reason, and says them; the flow of that domain alone
+    ends at that time with the swing foot behind."""
+    spec, loop = table2
+    flow_loop, n = passive(loop), loop.n
+    x = start_state(spec, loop)
+    with pytest.raises(SimulationError) as error:
+        Simulator(flow_loop).run(x, 3)
+    e = error.value
+    assert (e.step, e.domain, e.reason) == (0, "single_support", "scuff")
+    assert 0.0 < e.time < 0.5                                       # well inside the step of 0.53 s
+    assert str(e).startswith(f"step 0, t = {e.time:.4f} s, domain 'single_support': 'swing_ankle' struck the "
+                             "ground behind the stance contact")
+    q, v, _ = loop.system.reset(0, x[:n], x[n:])
+    x_plus = np.concatenate([q, v])
+    seg = Simulator(flow_loop).flow(0, x_plus, 0.0, flow_loop.tau_start(x_plus), 0, record=False)
+    assert seg.t[-1] == pytest.approx(e.time, abs=1e-9)
+    kin = RobotKinematics(loop.robot, seg.x[-1][:n], seg.x[-1][n:])
+    assert kin.point("swing_ankle")[0].value < kin.point("stance_ankle")[0].value - 0.1
+
+
+def test_a_guard_not_reached_within_the_longest_domain_time_stops_the_run(table2):
+    """Allowed 0.05 s per domain, a step of 0.53 s stops at 0.05 s, naming the guard and with a hint."""
+    spec, loop = table2
+    with pytest.raises(SimulationError) as error:
+        Simulator(loop, Tolerances(max_domain_time=0.05)).run(start_state(spec, loop), 1)
+    e = error.value
+    assert (e.step, e.domain, e.reason) == (0, "single_support", "guard_not_reached")
+    assert e.time == pytest.approx(0.05, abs=1e-12)
+    assert "the guard (height of swing_ankle) was not reached within 0.05 s" in str(e) and e.hint
