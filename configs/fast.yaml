@@ -1,4 +1,4 @@
-# The fast variant of configs/default.yaml, run by the tests (tests/test_run.py): the same chain
+# The fast variant of configs/default.yaml, run by the tests (tests/integration/test_run.py): the same chain
 # on subject 1 with one optimization start, 2 simulated steps and no GIF.
 #   hzd run configs/fast.yaml           # -> out/run/fast/
 

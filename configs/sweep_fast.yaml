@@ -1,4 +1,4 @@
-# The fast gait library, run by the tests (tests/test_sweep.py): 2 subjects x 1 output
+# The fast gait library, run by the tests (tests/integration/test_sweep.py): 2 subjects x 1 output
 # combination x 2 hip speeds = 4 items, each one optimization start + the stability check.
 #   hzd sweep configs/sweep_fast.yaml --workers 2          # -> out/sweep/sweep_fast.h5
 #   hzd library out/sweep/sweep_fast.h5 --speed 1.05       # interpolated between 1.0 and 1.1, checked

@@ -22,7 +22,7 @@ constraints of Appendix A). Each step d = n + t from the Jacobians at x:
   rows). Without B the steps along a curved constraint are the cost's Gauss-Newton steps and too
   long: to the nearest point of the unit circle from a feasible and an infeasible start, B = 0
   had not converged after 135 Jacobians (400 evaluations, 3e-4 away) and took 41; with B, 7 and
-  12 (a scratch run of tests/test_constrained_least_squares.py's problem);
+  12 (a scratch run of tests/model/optimization/test_constrained_least_squares.py's problem);
 
 accepted by the ratio of the actual to the predicted decrease of the exact penalty
 

@@ -124,8 +124,8 @@ def published_section() -> str:
     return ("## The published Table 2 parameters on the published robots\n\n"
             + table(["subject", "(C1) point masses", "(C2) point masses", "(C1) Winter", "(C2) Winter"], rows)
             + "\n\nWith point masses at the segment midpoints (Ames Fig. 1(b)) the printed four-digit parameters meet "
-              "(C1)-(C2) to within their rounding (tests/test_phzd.py bounds the first-order effect of the rounding); "
-              "Winter's centres of mass and radii of gyration leave (C2) off by order one.")
+              "(C1)-(C2) to within their rounding (tests/model/zero_dynamics/test_phzd.py bounds the first-order "
+              "effect of the rounding); Winter's centres of mass and radii of gyration leave (C2) off by order one.")
 
 
 def walking_section(runs: list[Experiment]) -> str:
