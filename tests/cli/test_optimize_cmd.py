@@ -3,6 +3,7 @@ error, and no artifact is written."""
 
 from pathlib import Path
 
+import pytest
 from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
@@ -11,6 +12,7 @@ from tests.support.paths import REPO
 SUBJECT = REPO / "data" / "subject1.csv"
 
 
+@pytest.mark.slow
 def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Path):
     out = tmp_path / "amber2.optimize.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "--robot", "amber2",
@@ -21,6 +23,7 @@ def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Pa
     assert not out.exists()
 
 
+@pytest.mark.slow
 def test_impossible_step_time_is_a_clear_error_and_writes_nothing(tmp_path):
     out = tmp_path / "never.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "-o", str(out), "--starts", "1",

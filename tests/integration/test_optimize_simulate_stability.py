@@ -3,11 +3,15 @@ under-actuated gait of Ames Sect. 6 from optimize to stability."""
 
 import json
 
+import pytest
 from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from tests.support.paths import REPO
+
+#: Every test here takes more than 10 s (docs/testing.md).
+pytestmark = pytest.mark.slow
 
 SUBJECT = REPO / "data" / "subject1.csv"
 

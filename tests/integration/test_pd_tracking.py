@@ -10,6 +10,9 @@ from click.testing import CliRunner
 from hzd_cli.cli.main import hzd
 from tests.support.amber2 import SHIPPED_GAIT
 
+#: Every test here takes more than 10 s (docs/testing.md).
+pytestmark = pytest.mark.slow
+
 
 @pytest.mark.parametrize("feedforward", [True, False], ids=["pd+feedforward", "pure-pd-(54)"])
 def test_pd_tracking_walks(gait, exported, feedforward, tmp_path):

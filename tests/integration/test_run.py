@@ -44,6 +44,7 @@ def edited(tmp_path: Path, name: str, section: str, key: str, value: object) -> 
     return path
 
 
+@pytest.mark.slow
 def test_fast_run_writes_every_artifact_and_skips_what_is_unchanged(tmp_path: Path) -> None:
     out = tmp_path / "run"
     code, first, stderr = hzd_run(FAST, "-o", out)
@@ -101,6 +102,7 @@ def test_a_wrong_key_or_section_names_the_file_and_key_and_writes_nothing(tmp_pa
     assert not (tmp_path / "out").exists()
 
 
+@pytest.mark.slow
 def test_a_failing_stage_stops_the_run_with_its_message_and_keeps_the_stages_before(tmp_path: Path) -> None:
     config = tmp_path / "impossible.yaml"
     config.write_text("fit-human: {subject: data/subject1.csv, outputs: Y1}\n"
@@ -118,6 +120,7 @@ def test_a_failing_stage_stops_the_run_with_its_message_and_keeps_the_stages_bef
     assert list(manifest["stages"]) == ["fit-human"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("robot", ["amber2", "atrias"])
 def test_the_zhao2016_configs_run_every_stage(robot: str, tmp_path: Path):
     """configs/zhao2016_<robot>.yaml: the multi-domain gait from optimize (warm start) to export and

@@ -23,6 +23,9 @@ from hzd_cli.pipelines.sweep import SweepConfig, run_item, run_sweep
 from tests.support.paths import REPO
 from tests.support.sweep import subject, sweep_yaml
 
+#: Every test here takes more than 10 s (docs/testing.md).
+pytestmark = pytest.mark.slow
+
 # The wrapped item functions below run on the workers: ship them by value (workers cannot import tests).
 cloudpickle.register_pickle_by_value(sys.modules[__name__])
 

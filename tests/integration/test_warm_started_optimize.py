@@ -8,6 +8,7 @@ from pathlib import Path
 
 import h5py
 import numpy as np
+import pytest
 from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
@@ -15,6 +16,9 @@ from hzd_cli.io.gait_file import load_gait
 from hzd_cli.model.optimization import slip_inspired as so
 from tests.support.amber2 import MEAN, SHIPPED_GAIT
 from tests.support.paths import REPO
+
+#: Every test here takes more than 10 s (docs/testing.md).
+pytestmark = pytest.mark.slow
 
 SHIPPED = REPO / "robots" / "atrias" / "gait_slip.yaml"
 

@@ -7,6 +7,9 @@ from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 
+#: Every test here takes more than 10 s (docs/testing.md).
+pytestmark = pytest.mark.slow
+
 
 @pytest.mark.parametrize("paper", ["ames2011", "jiang2012"])
 def test_fast_reproduction_writes_a_report_with_the_papers_numbers(paper, tmp_path):

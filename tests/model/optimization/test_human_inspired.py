@@ -81,6 +81,7 @@ def _rows(problem: HIOProblem, prefix: str) -> np.ndarray:
     return np.array([k for k, name in enumerate(names) if name.startswith(prefix)])
 
 
+@pytest.mark.slow
 def test_the_designed_step_has_the_poincare_map_of_the_simulated_one(tmp_path: Path):
     """The HIO constraints' Jacobian holds the Poincare map of the closed loop: the periodicity rows
     are P(x^-) - x^- with the domain ends (alpha_phip^v+, alpha_phip^vi) at the guards (the toe-strike
@@ -105,6 +106,7 @@ def test_the_designed_step_has_the_poincare_map_of_the_simulated_one(tmp_path: P
     assert np.allclose(designed[:3], magnitudes[:3], rtol=1e-3, atol=1e-4), (designed[:4], magnitudes[:4])
 
 
+@pytest.mark.slow
 def test_the_cost_phase_fits_another_subject_on_the_constraints():
     """From the shipped gait (the mean subject's) a few steps of the cost phase on subject 1's data
     (the composite-step SQP, 20 evaluations, then the constraints again): cost (57) falls (by 1.9 %

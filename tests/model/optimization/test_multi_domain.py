@@ -1,12 +1,14 @@
 """Finite-difference Jacobians of the multi-domain problems on worker processes."""
 
 import numpy as np
+import pytest
 
 from hzd_cli.model.optimization.human_inspired import FD_STEP
 from hzd_cli.model.optimization.multi_domain import DifferenceJacobians
 from tests.support.amber2 import new_shipped_problem
 
 
+@pytest.mark.slow
 def test_difference_jacobians_do_not_depend_on_the_worker_count():
     """Each column's Newton solves start from the base point's (the problem's warm starts), so the
     constraint Jacobian on 2 worker processes is the one on 1 to rounding; before, each worker

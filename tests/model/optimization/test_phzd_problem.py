@@ -2,6 +2,7 @@
 the simulated step; the full-HZD variant keeps y1 through the impact."""
 
 import numpy as np
+import pytest
 
 from hzd_cli.io.gait_file import closed_loop_of, load_gait
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
@@ -32,6 +33,7 @@ def test_simulated_step_lands_on_the_guard_at_vartheta(optimized):
     assert np.max(np.abs(x_end[n:] - spec.initial_state[n:])) < 1e-6
 
 
+@pytest.mark.slow
 def test_full_hzd_variant_keeps_y1_through_impact(tmp_path):
     out = tmp_path / "full.h5"
     result = run_optimize(OptimizeConfig(subject=SUBJECT, starts=1, hzd="full", output=out))

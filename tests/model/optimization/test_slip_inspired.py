@@ -142,6 +142,7 @@ def short_run(setup):
     return ev0, res
 
 
+@pytest.mark.slow
 def test_short_run_returns_a_named_result(short_run):
     ev0, res = short_run
     one_step = {n for n in ev0.eq_names if "[step" not in n or n.endswith("[step 1]")}     # the run's steps=1

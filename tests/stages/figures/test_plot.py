@@ -26,6 +26,7 @@ def test_each_kind_writes_its_png_files(artifacts, tmp_path, kind):
     assert len(result.output.strip().splitlines()) == len(EXPECTED[kind])
 
 
+@pytest.mark.slow
 def test_gif_animates_all_simulated_steps(artifacts, tmp_path):
     result = plot(artifacts["simulate"], "-o", tmp_path, "--gif", "--json", "--dpi", "60")
     assert result.exit_code == 0, result.output
