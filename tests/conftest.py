@@ -1,44 +1,28 @@
-"""Shared fixtures: synthetic subjects with known walking-function parameters."""
+"""Fixtures every test folder may use: a synthetic subject file, subject 1's PHZD gait (optimized
+once per session), its exported trajectories, and one small artifact of each kind for figures.
+
+The session-scoped fixtures only read what they made; the tests write below their own tmp_path.
+"""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
-import numpy as np
 import pytest
+from click.testing import CliRunner
 
-from hzd_cli.human.subject import Subject
+from hzd_cli.cli.main import hzd
 from hzd_cli.io.subject_csv import write_subject_csv
-from hzd_cli.model.outputs.walking_functions import CWF
+from hzd_cli.stages.fit import FitConfig, run_fit
+from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
+from hzd_cli.stages.simulate import SimulateConfig, run_simulate
+from hzd_cli.stages.stability import StabilityConfig, run_stability
+from tests.support.figures import EXPECTED
+from tests.support.paths import REPO
+from tests.support.synthetic import synthetic_subject
 
-REPO = Path(__file__).resolve().parents[1]
-
-#: Known parameters (Jiang Table II magnitudes; theta_hip in Ames's sign).
-KNOWN = {
-    "v": 0.95,
-    "theta_hip": np.array([0.9805, 6.0632, 0.9366, 2.6750, -0.3527]),
-    "theta_sk": np.array([-0.1739, 13.6644, 0.0397, 3.3222, 0.3332]),
-    "theta_nsk": np.array([-0.3439, 10.5728, 0.0464, -0.8606, 0.6812]),
-}
-THIGH, SHANK = 0.43, 0.41
-
-
-def synthetic_subject(noise: float = 0.0, seed: int = 0, samples: int = 101, duration: float = 0.55) -> Subject:
-    """A step whose linear outputs are exact CWFs and whose p_hip_lin is exactly v t."""
-    rng = np.random.default_rng(seed)
-    t = np.linspace(0.0, duration, samples)
-    cwf = CWF()
-    sk = cwf.value(t, KNOWN["theta_sk"])
-    hip = cwf.value(t, KNOWN["theta_hip"])
-    nsk = cwf.value(t, KNOWN["theta_nsk"])
-    offset = -(SHANK + THIGH) * 0.35 - THIGH * sk[0]   # so that theta_sf(0) = 0.35 rad
-    sf = -(KNOWN["v"] * t + offset + THIGH * sk) / (SHANK + THIGH)
-    angles = {"theta_sf": sf, "theta_sk": sk, "theta_hip": hip, "theta_nsk": nsk}
-    angles = {k: v + noise * rng.standard_normal(v.size) for k, v in angles.items()}
-    meta = {"subject": "synthetic", "source": "synthetic (tests/conftest.py)", "licence": "CC0",
-            "walking_speed_m_s": KNOWN["v"], "thigh_length_m": THIGH, "calf_length_m": SHANK,
-            "height_m": 1.7, "height_source": "nominal", "mass_kg": 70.0, "mass_source": "nominal"}
-    return Subject(None, meta, t, angles, {k: np.full(samples, 0.01) for k in angles})
+SUBJECT = REPO / "data" / "subject1.csv"
 
 
 @pytest.fixture
@@ -46,3 +30,43 @@ def synthetic_csv(tmp_path: Path) -> Path:
     path = tmp_path / "synthetic.csv"
     write_subject_csv(path, synthetic_subject(noise=0.002))
     return path
+
+
+@pytest.fixture(scope="session")
+def optimized(tmp_path_factory):
+    """Subject 1's PHZD gait (one start): the optimize stage's result and its artifact."""
+    out = tmp_path_factory.mktemp("opt") / "gait.h5"
+    result = run_optimize(OptimizeConfig(subject=SUBJECT, starts=1, output=out))
+    return result, out
+
+
+@pytest.fixture(scope="session")
+def gait(optimized) -> Path:
+    """The artifact of :func:`optimized`."""
+    return optimized[1]
+
+
+@pytest.fixture(scope="session")
+def exported(gait, tmp_path_factory):
+    """``hzd export-trajectory`` of :func:`gait` at 400 Hz in each format: format -> its --json summary."""
+    folder = tmp_path_factory.mktemp("traj")
+    runner = CliRunner()
+    files = {}
+    for fmt in ("h5", "csv", "yaml"):
+        result = runner.invoke(hzd, ["export-trajectory", str(gait), "--format", fmt, "--rate", "400",
+                                     "-o", str(folder / f"traj.{fmt}"), "--json"])
+        assert result.exit_code == 0, result.output
+        files[fmt] = json.loads(result.output)
+    return files
+
+
+@pytest.fixture(scope="session")
+def artifacts(tmp_path_factory) -> dict[str, Path]:
+    """One small artifact of each kind, written by the stage functions."""
+    d = tmp_path_factory.mktemp("artifacts")
+    paths = {kind: d / f"{kind}.h5" for kind in EXPECTED}
+    run_fit(FitConfig(subject=SUBJECT, starts=2, output=paths["fit"]))
+    run_optimize(OptimizeConfig(subject=SUBJECT, starts=1, output=paths["optimize"]))
+    run_simulate(SimulateConfig(gait=paths["optimize"], steps=2, output=paths["simulate"]))
+    run_stability(StabilityConfig(gait=paths["optimize"], verify=False, output=paths["stability"]))
+    return paths
