@@ -1,6 +1,6 @@
 """IPOPT (through hzd_cli.model.optimization.ipopt_solver) against scipy's trust-constr on one collocation problem.
 
-The problem is the tests' pendulum swing-up (tests/nlp_problems.py): trapezoidal collocation
+The problem is the tests' pendulum swing-up (tests/support/nlp_problems.py): trapezoidal collocation
 with ``--nodes`` nodes (1667: 5001 variables, 4999 rows: 3332 defects and 1667 two-sided power
 limits). For IPOPT this prints, per configuration, the wall and CPU time, iterations, problem
 evaluations, and where the wall time went: inside the problem's numpy methods, in the
@@ -23,13 +23,12 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.optimize import Bounds, NonlinearConstraint, minimize
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the tests' problems
-
-from nlp_problems import PendulumSwingUp  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the tests' problems
 
 from hzd_cli.model.optimization import ipopt_solver  # noqa: E402
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions, solve  # noqa: E402
 from hzd_cli.model.optimization.sparse_nlp import bound_violations  # noqa: E402
+from tests.support.nlp_problems import PendulumSwingUp  # noqa: E402
 
 
 def timed_progress() -> list[float]:

@@ -10,7 +10,16 @@ import h5py
 import pytest
 
 from hzd_cli.io.subject_csv import read_subject_csv
-from tests.support.raw_data import STATIC, WALK1, WALK1_FORCES, WALK2, WALK2_FORCES, WBDS01, WBDS01_GRF, run
+from tests.support.raw_data import (
+    STATIC,
+    WALK1,
+    WALK1_FORCES,
+    WALK2,
+    WALK2_FORCES,
+    WBDS01,
+    WBDS01_GRF,
+    run,
+)
 
 
 def test_cli_end_to_end_with_plates(tmp_path: Path) -> None:

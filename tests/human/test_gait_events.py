@@ -14,7 +14,6 @@ from hzd_cli.human.sagittal import to_sagittal
 from hzd_cli.human.trial_analysis import analyse_trial
 from tests.support.raw_data import OPTIONS, WALK1, WALK1_FORCES, WBDS01, WBDS01_GRF
 
-
 #: Stated agreement of marker-based events with the plates, in frames (150 Hz).
 HEEL_STRIKE_TOLERANCE_FRAMES = 3.0
 

@@ -20,9 +20,8 @@ from hzd_cli.cli.main import hzd
 from hzd_cli.io.gait_file import load_gait
 from hzd_cli.pipelines.library.command import LibraryConfig, run_library
 from hzd_cli.pipelines.library.library_file import Library
-from hzd_cli.pipelines.sweep import worker
 from hzd_cli.pipelines.sweep.command import run_sweep
-from hzd_cli.pipelines.sweep.plan import SweepConfig, plan_sweep
+from hzd_cli.pipelines.sweep.plan import SweepConfig
 from hzd_cli.pipelines.sweep.worker import run_item
 from tests.support.paths import REPO
 from tests.support.sweep import subject, sweep_yaml

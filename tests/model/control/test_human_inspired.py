@@ -12,7 +12,6 @@ from hzd_cli.model.dynamics.contact_dynamics import contact_constraints
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from tests.support.paths import REPO
 
-
 GAIT = REPO / "configs" / "ames2011_table2_s1_gait.yaml"
 
 

@@ -20,7 +20,13 @@ from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.zero_dynamics.surface_point import SurfaceConditions, SurfacePoints
 from tests.support.amber2 import amber2, start
 from tests.support.kneed_biped import pinned_state, robot_files
-from tests.support.shipped_robots import configuration_on, cycle, held_after, state_on, striking_state
+from tests.support.shipped_robots import (
+    configuration_on,
+    cycle,
+    held_after,
+    state_on,
+    striking_state,
+)
 
 
 def test_a_guard_state_maps_into_the_next_domain(biped):

@@ -16,7 +16,14 @@ from hzd_cli.model.optimization.multi_domain import DifferenceJacobians
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.stages.stability import StabilityConfig, run_stability
-from tests.support.amber2 import SHIPPED_GAIT, SUBJECT, amber2, flow_to_hip, new_shipped_problem, shipped_problem
+from tests.support.amber2 import (
+    SHIPPED_GAIT,
+    SUBJECT,
+    amber2,
+    flow_to_hip,
+    new_shipped_problem,
+    shipped_problem,
+)
 
 
 def test_hio_constraints_agree_with_an_independent_evaluation():

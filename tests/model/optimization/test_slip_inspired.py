@@ -6,9 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from hzd_cli.cli.main import hzd
 from hzd_cli.errors import SimulationError
-from hzd_cli.io.gait_file import load_gait
 from hzd_cli.io.robot_library import load_robot
 from hzd_cli.model.control.human_inspired import output_state
 from hzd_cli.model.dynamics.contact_dynamics import contact_constraints

@@ -9,7 +9,6 @@ from hzd_cli.model.robot.kinematics import RobotKinematics
 from tests.support.paths import REPO
 from tests.support.shipped_robots import ROBOTS, finite_difference_check, robot
 
-
 #: Outputs the point-foot biped can evaluate (the others need feet or a torso).
 BIPED_OUTPUTS = sorted(n for n in OUTPUTS if n not in ("theta_nsf", "theta_sa", "theta_tor"))
 

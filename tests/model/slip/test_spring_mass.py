@@ -6,8 +6,6 @@ import math
 import numpy as np
 import pytest
 
-from hzd_cli.cli.main import hzd
-from hzd_cli.io.artifact import read_artifact, read_strings
 from hzd_cli.model.slip.com_trajectory import com_trajectory
 from hzd_cli.model.slip.domains import DOUBLE, SINGLE, TOLERANCES, phase_energies
 from hzd_cli.model.slip.gait import analyse_gait, gaits_at_energy
@@ -19,7 +17,6 @@ from hzd_cli.model.slip.return_map import (
     step_from_vlo,
     symmetric_apex_heights,
 )
-
 
 TOL = TOLERANCES
 

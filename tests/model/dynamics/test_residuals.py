@@ -8,14 +8,6 @@ model of the exact derivatives.
 import numpy as np
 import pinocchio as pin
 import pytest
-from derivative_checks import (
-    ROBOT_NAMES,
-    central_difference,
-    check,
-    contact_sets,
-    random_state,
-    robot_named,
-)
 
 from hzd_cli.model.dynamics.contact_dynamics import (
     constrained_dynamics,
@@ -31,6 +23,14 @@ from hzd_cli.model.dynamics.residuals import (
 from hzd_cli.model.robot.derivative_model import derivative_model
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.robot.motion_kinematics import MotionKinematics
+from tests.support.derivative_checks import (
+    ROBOT_NAMES,
+    central_difference,
+    check,
+    contact_sets,
+    random_state,
+    robot_named,
+)
 
 
 def actuation(robot):

@@ -10,13 +10,6 @@ composite-base model without any derivative algorithm.
 import numpy as np
 import pinocchio as pin
 import pytest
-from derivative_checks import (
-    ROBOT_NAMES,
-    central_difference,
-    check,
-    random_state,
-    robot_named,
-)
 
 from hzd_cli.io.gait_file import load_gait
 from hzd_cli.io.robot_library import ROBOTS_DIR
@@ -27,6 +20,13 @@ from hzd_cli.model.outputs.taylor_jet import apply
 from hzd_cli.model.robot.derivative_model import derivative_model
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.robot.motion_kinematics import MotionKinematics
+from tests.support.derivative_checks import (
+    ROBOT_NAMES,
+    central_difference,
+    check,
+    random_state,
+    robot_named,
+)
 
 
 def output_names(robot) -> list[str]:

@@ -12,7 +12,6 @@ from collections import Counter
 import numpy as np
 import pytest
 import scipy.sparse as sp
-from nlp_problems import HS071, INF, HangingChain, PendulumSwingUp
 
 from hzd_cli.errors import ConfigError, InfeasibleError
 from hzd_cli.model.optimization.derivative_check import check_derivatives, column_groups
@@ -22,6 +21,7 @@ from hzd_cli.model.optimization.ipopt_solver import (
     solve,
 )
 from hzd_cli.model.optimization.sparse_nlp import NLPResult, SparseNLP
+from tests.support.nlp_problems import HS071, INF, HangingChain, PendulumSwingUp
 
 QUIET = IpoptOptions(progress_every=0)
 

@@ -11,7 +11,6 @@ import numpy as np
 import pinocchio as pin
 import pytest
 from click.testing import CliRunner
-from conftest import REPO
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.errors import RobotModelError
@@ -25,6 +24,7 @@ from hzd_cli.model.validation.mujoco_model import build_mujoco_robot
 from hzd_cli.model.validation.stance_labels import StanceLabels
 from hzd_cli.pipelines.run.command import run_pipeline
 from hzd_cli.pipelines.run.plan import RunConfig, plan
+from tests.support.paths import REPO
 
 AMBER2_GAIT = REPO / "robots" / "amber2" / "gait_subject_mean.yaml"
 ATRIAS_GAIT = REPO / "robots" / "atrias" / "gait_slip.yaml"

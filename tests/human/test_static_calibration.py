@@ -16,8 +16,9 @@ from hzd_cli.human.clusters import calibrate, rigid_fit
 from hzd_cli.human.marker_files import MarkerTrial, read_marker_trial
 from hzd_cli.human.marker_map import load_marker_map
 from hzd_cli.io.subject_csv import read_subject_csv
+from tests.support.paths import REPO
 
-RAW = Path(__file__).resolve().parents[1] / "data" / "raw"
+RAW = REPO / "data" / "raw"
 WBDS01, WBDS01_STATIC = RAW / "fukuchi2018" / "WBDS01walkO01Cmkr.txt", RAW / "fukuchi2018" / "WBDS01static1.txt"
 OSIM = RAW / "opensim"
 #: The issue's bound on the angles of a cluster trial against its joint-marker twin [rad].
@@ -93,7 +94,7 @@ def _write(path: Path, trial: MarkerTrial, markers: dict[str, np.ndarray]) -> Pa
 
 
 def _cluster_map(path: Path) -> Path:
-    data = yaml.safe_load((Path(__file__).resolve().parents[1] / "hzd_cli" / "human" / "marker_maps" /
+    data = yaml.safe_load((REPO / "hzd_cli" / "human" / "marker_maps" /
                            "fukuchi.yaml").read_text())
     for side, key in (("R", "right"), ("L", "left")):
         data[key]["thigh_cluster"] = [f"{side}.TC{k}" for k in range(1, 5)]

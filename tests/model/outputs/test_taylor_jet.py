@@ -7,11 +7,11 @@ Taylor jet's rate_q, acc_q and acc_v must be their central differences in q and 
 
 import numpy as np
 import pytest
-from derivative_checks import central_difference, check
 
 from hzd_cli.model.outputs import jet, taylor_jet
 from hzd_cli.model.outputs.jet import Jet
 from hzd_cli.model.outputs.taylor_jet import TaylorJet, apply, chain
+from tests.support.derivative_checks import central_difference, check
 
 NV = 5
 C = np.random.default_rng(7).standard_normal((3, NV)) / np.sqrt(NV)

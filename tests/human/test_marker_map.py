@@ -15,8 +15,9 @@ from hzd_cli.human.body_points import body_points
 from hzd_cli.human.hip_joint_centre import hip_centres, pelvis_frame
 from hzd_cli.human.marker_files import read_marker_trial
 from hzd_cli.human.marker_map import load_marker_map, parse_marker_map, preset_names
+from tests.support.paths import REPO
 
-RAW = Path(__file__).resolve().parents[1] / "data" / "raw"
+RAW = REPO / "data" / "raw"
 WBDS01 = RAW / "fukuchi2018" / "WBDS01walkO01Cmkr.txt"
 WALK1 = RAW / "bmclab" / "walk1.trc"
 GOOD = {"pelvis": {"right_asis": "RASI", "left_asis": "LASI", "sacrum": "SACR"}, "hip_centre": "harrington",
@@ -81,7 +82,7 @@ def test_unknown_preset_or_file_is_a_config_error(tmp_path: Path) -> None:
 def test_marker_named_by_the_map_but_missing_is_reported(tmp_path: Path) -> None:
     """CLI: a map key whose marker the trial lacks -> one line naming file, marker and key; no output."""
     lab = tmp_path / "lab.yaml"
-    preset = Path(__file__).resolve().parents[1] / "hzd_cli" / "human" / "marker_maps" / "fukuchi.yaml"
+    preset = REPO / "hzd_cli" / "human" / "marker_maps" / "fukuchi.yaml"
     lab.write_text(preset.read_text().replace("R.Heel", "R.Calcaneus"))
     out = tmp_path / "s.csv"
     result = CliRunner().invoke(hzd, ["prepare-data", str(WBDS01), "--markers", str(lab), "-o", str(out)])

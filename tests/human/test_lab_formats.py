@@ -18,8 +18,8 @@ from hzd_cli.human.marker_files import read_marker_trial
 from hzd_cli.human.opensim_angles import virtual_marker_trial
 from hzd_cli.human.opensim_file import read_grf, read_opensim_table
 from hzd_cli.io.subject_csv import read_subject_csv
+from tests.support.paths import REPO
 
-REPO = Path(__file__).resolve().parents[1]
 RAW = REPO / "data" / "raw"
 WBDS01, WBDS01_GRF = RAW / "fukuchi2018" / "WBDS01walkO01Cmkr.txt", RAW / "fukuchi2018" / "WBDS01walkO01Cgrf.txt"
 C3D, C3D_MAP = RAW / "c3d" / "WBDS01walkO01C.c3d", RAW / "c3d" / "wbds-pig.yaml"

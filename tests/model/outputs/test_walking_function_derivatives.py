@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
-from conftest import KNOWN
-from derivative_checks import central_difference, check
 
 from hzd_cli.model.outputs.walking_functions import CWF, ECWF, Linear
+from tests.support.derivative_checks import central_difference, check
+from tests.support.synthetic import KNOWN
 
 #: (function, parameters): Jiang Table II magnitudes; the ECWF adds a forced response (a5, a6).
 CASES = {"linear": (Linear(), np.array([0.95])),
