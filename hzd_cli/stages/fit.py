@@ -26,10 +26,10 @@ from hzd_cli.io.artifact import (
 )
 from hzd_cli.io.config import as_dict, setting
 from hzd_cli.io.subject_csv import read_subject_csv
-from hzd_cli.model.outputs.definitions import output, parse_output_selection
-from hzd_cli.model.outputs.function_fit import fit_function
+from hzd_cli.model.outputs.definitions import parse_output_selection
+from hzd_cli.model.outputs.human_fit import fit_outputs, function_for
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
-from hzd_cli.model.outputs.walking_functions import WalkingFunction, walking_function
+from hzd_cli.model.outputs.walking_functions import walking_function
 
 
 @dataclass
@@ -146,24 +146,20 @@ class FitResult:
                        float(h5.attrs["seconds"]), Path(path))
 
 
-def function_for(name: str, position_function: str) -> WalkingFunction:
-    """Walking function of an output: linear for velocity-modulating outputs, else the chosen one."""
-    return walking_function("linear" if output(name).velocity_modulating else position_function)
-
-
 def fit_subject(subject: Subject, names: tuple[str, ...], function: str, *, seed: int = 0,
                 starts: int = 8) -> FitResult:
     """Fit the walking functions of ``names`` to a subject's step (Ames (12))."""
     start = time.perf_counter()
     data = HumanOutputs.of_subject(subject, names)
-    fits: dict[str, OutputFit] = {}
     for name in names:
         fn = function_for(name, function)
         if len(data.t) <= fn.n_params:
             raise InputDataError(f"{len(data.t)} samples cannot determine the {fn.n_params} parameters of the "
                                  f"{fn.name} for '{name}'", file=subject.path or "<subject>",
                                  hint="use a subject file with more samples per step")
-        result = fit_function(fn, data.t, data.y[name], seed=seed, starts=starts)
+    fits: dict[str, OutputFit] = {}
+    for name, result in fit_outputs(data, names, function, seed=seed, starts=starts).items():
+        fn = function_for(name, function)
         fits[name] = OutputFit(name, fn.name, result.params, data.weight[name],
                                data.output_cost(name, fn, result.params),
                                data.correlation(name, fn, result.params))

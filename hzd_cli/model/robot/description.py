@@ -144,6 +144,12 @@ class RobotDescription:
     def directory(self) -> Path:
         return self.path.parent
 
+    def foot_of(self, role: str) -> str:
+        """The foot a contact role belongs to (the ``feet`` entry holding its point), or its point:
+        the contacts of one foot share one friction cone (Zhao (15)), whichever of them holds x."""
+        point = self.contacts[role].point
+        return next((foot for foot, pair in self.feet.items() if point in pair), point)
+
 
 TOP_KEYS = {"name", "description", "urdf", "base", "sides", "points", "segments", "feet", "lengths", "contacts",
             "actuators", "relabel", "guard_seed", "hybrid", "lock", "springs", "closures", "outputs", "reference",

@@ -29,6 +29,9 @@ from hzd_cli.model.simulation.closed_loop import ClosedLoop
 
 log = logging.getLogger(__name__)
 
+#: Relative excess over mu a friction check tolerates (rounding of a cone met with equality).
+FRICTION_TOLERANCE = 1e-6
+
 
 @dataclass(frozen=True)
 class Tolerances:
@@ -273,24 +276,28 @@ class Simulator:
         self._check_strike(seg, domain)
 
     def _check_contacts(self, seg: Segment, ev, domain, guard_contact: str | None, t: float) -> None:
-        desc = self.loop.robot.description
+        """Normal forces compressive (but the guard contact's, which reaches zero at the guard) and
+        each foot's friction cone, |F_x| <= mu times the normal forces of the foot's contacts."""
+        robot, desc = self.loop.robot, self.loop.robot.description
+        normal = {role: float(ev.wrench[ev.dynamics.contact_rows[role]][normal_index(robot, role)])
+                  for role in domain.contacts}
         for role in domain.contacts:
-            if role == guard_contact:
-                continue
-            force = ev.wrench[ev.dynamics.contact_rows[role]]
-            fz = force[normal_index(self.loop.robot, role)]
-            if fz < 0:
-                self._violation(SimulationError(f"contact '{role}' pulls on the ground (normal force {fz:.3g} N)",
-                                                step=seg.step, time=t, domain=domain.name, reason="normal_force"))
-            seg.min_normal_force = min(seg.min_normal_force, float(fz))
+            fz = normal[role]
+            if role != guard_contact:
+                if fz < 0:
+                    self._violation(SimulationError(f"contact '{role}' pulls on the ground (normal force {fz:.3g} N)",
+                                                    step=seg.step, time=t, domain=domain.name, reason="normal_force"))
+                seg.min_normal_force = min(seg.min_normal_force, fz)
             if desc.contacts[role].type == "vertical":
                 continue
-            ratio = abs(force[0]) / fz if fz > 0 else np.inf
+            fx = float(ev.wrench[ev.dynamics.contact_rows[role]][0])
+            foot = sum(f for other, f in normal.items() if desc.foot_of(other) == desc.foot_of(role))
+            ratio = abs(fx) / foot if foot > 0 else np.inf
             seg.max_friction_ratio = max(seg.max_friction_ratio, float(ratio))
             mu = desc.contacts[role].friction
-            if self.enforce_friction and ratio > mu:
-                raise SimulationError(f"contact '{role}' slips: |F_x| = {abs(force[0]):.3g} N > mu F_z = "
-                                      f"{mu * fz:.3g} N (mu = {mu})", step=seg.step, time=t,
+            if self.enforce_friction and ratio > mu * (1.0 + FRICTION_TOLERANCE):
+                raise SimulationError(f"contact '{role}' slips: |F_x| = {abs(fx):.3g} N > mu F_z = {mu * foot:.3g} N "
+                                      f"(mu = {mu}, the foot's normal force)", step=seg.step, time=t,
                                       domain=domain.name, reason="friction")
 
     def _violation(self, error: SimulationError) -> None:

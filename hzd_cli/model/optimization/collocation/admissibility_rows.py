@@ -26,12 +26,6 @@ from hzd_cli.model.optimization.collocation.rows import RowGroup
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 
 
-def foot_of(robot, role: str) -> str:
-    """The foot a contact belongs to (a ``feet`` entry holding its point), or its point itself."""
-    point = robot.description.contacts[role].point
-    return next((foot for foot, pair in robot.description.feet.items() if point in pair), point)
-
-
 def force_rows(robot, plans: list[DomainPlan], i: int, pts: list[PointData],
                settings: TranscriptionSettings) -> list[RowGroup]:
     """Normal forces, friction cones of each foot and the tangential force of a foot that lifts off."""
@@ -39,8 +33,8 @@ def force_rows(robot, plans: list[DomainPlan], i: int, pts: list[PointData],
     kind, target = plan.domain.spec.guard
     last = len(pts) - 1
     normals = [(role, plan.normal_rows[role]) for role in plan.domain.contacts]
-    next_feet = {foot_of(robot, c) for c in plans[(i + 1) % len(plans)].domain.contacts}
-    lifting = kind == "normal_force" and foot_of(robot, target) not in next_feet
+    next_feet = {robot.description.foot_of(c) for c in plans[(i + 1) % len(plans)].domain.contacts}
+    lifting = kind == "normal_force" and robot.description.foot_of(target) not in next_feet
     forces = RowGroup.at_least(f"normal forces compressive (Zhao (15)) in {plan.name}", np.zeros(0))
     cones = RowGroup.at_least(f"friction cones |F_x| <= mu F_z of each foot (Zhao (15)) in {plan.name}", np.zeros(0))
     liftoff = RowGroup.equal(f"tangential force at lift-off (Zhao (15), SC7) in {plan.name}", np.zeros(0))
@@ -56,7 +50,7 @@ def force_rows(robot, plans: list[DomainPlan], i: int, pts: list[PointData],
                 l_values.append(p.lam[t] / W)
                 continue
             mu = robot.description.contacts[role].friction
-            same = [n for other, n in normals if foot_of(robot, other) == foot_of(robot, role)]
+            same = [n for other, n in normals if robot.description.foot_of(other) == robot.description.foot_of(role)]
             for sign in (1.0, -1.0):
                 cols = [p.index["lam"][n] for n in same] + [p.index["lam"][t]]
                 cones.derivative([len(c_values)], cols, np.array([mu / W] * len(same) + [sign / W])[None, :])

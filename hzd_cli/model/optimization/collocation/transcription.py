@@ -66,6 +66,7 @@ class GaitTranscription:
         self.template = system.gait_for(template)
         self.plans: list[DomainPlan] = domain_plans(system, self.template)
         self.fractions = settings.fractions_of(system)
+        self.point_fractions = [hs.point_fractions(f) for f in self.fractions]
         self.layout = step_layout(self.robot, self.plans, self.template.vector().size, guess.gait.vector(), settings)
         self.z0 = guess_vector(self.layout, self.plans, guess)
         self._start_multipliers(guess)
@@ -74,6 +75,7 @@ class GaitTranscription:
         self._cached: tuple[bytes, list[RowGroup]] | None = None
         self._cached_cost: tuple[bytes, tuple[float, np.ndarray]] | None = None
         self.assembly = Assembly(self.groups(self.z0))
+        self.row_scale = self._row_scale()
 
     def _start_multipliers(self, guess: Guess) -> None:
         """The least-norm inputs' y at the guess's inputs (least squares)."""
@@ -135,11 +137,18 @@ class GaitTranscription:
         if f"y[{i}]" in lay:
             groups.append(pts.least_norm_rows(robot, p, domain_points, lay, z))
         groups += adm.force_rows(robot, self.plans, i, domain_points, s)
-        groups.append(adm.clearance_rows(robot, self.plans, i, domain_points, hs.point_fractions(self.fractions[i]),
-                                         lay, z, s))
+        groups.append(adm.clearance_rows(robot, self.plans, i, domain_points, self.point_fractions[i], lay, z, s))
         return groups
 
-    # -- the NLP in solver variables x = z / scale ------------------------------------
+    def _row_scale(self) -> np.ndarray:
+        """1 / the largest |Jacobian entry| of each row in solver variables at the start (rows of
+        order one: IPOPT's own scaling only shrinks rows whose gradients exceed 100)."""
+        values = np.abs(self.assembly.jacobian(self.groups(self.z0)) * self.layout.scale[self.assembly.cols])
+        largest = np.zeros(self.assembly.m)
+        np.maximum.at(largest, self.assembly.rows, values)
+        return 1.0 / np.maximum(largest, 1e-8)
+
+    # -- the NLP in solver variables x = z / scale, rows times row_scale -------------
     @property
     def n(self) -> int:
         return self.layout.size
@@ -162,11 +171,11 @@ class GaitTranscription:
 
     @property
     def lbg(self) -> np.ndarray:
-        return self.assembly.lower
+        return self.assembly.lower * self.row_scale
 
     @property
     def ubg(self) -> np.ndarray:
-        return self.assembly.upper
+        return self.assembly.upper * self.row_scale
 
     def physical(self, x: np.ndarray) -> np.ndarray:
         return np.asarray(x, dtype=float) * self.layout.scale
@@ -178,14 +187,14 @@ class GaitTranscription:
         return self.cost(self.physical(x))[1] * self.layout.scale
 
     def constraints(self, x: np.ndarray) -> np.ndarray:
-        return self.assembly.values(self.groups(self.physical(x)))
+        return self.assembly.values(self.groups(self.physical(x))) * self.row_scale
 
     def jacobian_structure(self) -> tuple[np.ndarray, np.ndarray]:
         return self.assembly.rows, self.assembly.cols
 
     def jacobian_values(self, x: np.ndarray) -> np.ndarray:
         values = self.assembly.jacobian(self.groups(self.physical(x)))
-        return values * self.layout.scale[self.assembly.cols]
+        return values * self.layout.scale[self.assembly.cols] * self.row_scale[self.assembly.rows]
 
     # -- reading a solution -----------------------------------------------------
     def named_violations(self, z: np.ndarray) -> dict[str, float]:

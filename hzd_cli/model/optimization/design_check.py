@@ -1,0 +1,99 @@
+"""A designed gait checked by the product's own simulator and Poincare map before it is kept.
+
+The designed step must be the simulated step: from the design's state on the last guard the
+closed loop (with the design's eps) is simulated with every admissibility check (Zhao (15),
+friction cones enforced where the design imposed them) and compared with the transcription
+at every domain's end; then Newton's fixed point of the Poincare map and its eigenvalues
+(Zhao (44)-(50)) decide stability.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from hzd_cli.errors import HzdError, SimulationError
+from hzd_cli.model.optimization.gait_design import GaitDesign
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.model.simulation.simulator import Simulator, Tolerances
+from hzd_cli.model.stability.poincare import StabilityResult, section_point, stability
+
+#: Integration of the checks [rtol, atol].
+CHECK_TOLERANCES = Tolerances(rtol=1e-10, atol=1e-10, max_domain_time=3.0)
+#: Largest difference between a designed and a simulated domain end (state [rad, m, rad/s, m/s]) for
+#: the design to count as the closed loop's own step.
+STEP_TOLERANCE = 5e-3
+
+
+@dataclass
+class DesignCheck:
+    """What the simulator and the Poincare map say about a design.
+
+    Attributes:
+        state_difference: Largest |simulated - designed| state at the domains' ends of the first step
+            (all coordinates but the base's x, which the step translates).
+        time_difference: Largest |simulated - designed| domain duration [s].
+        simulated_steps: Steps simulated admissibly.
+        failure: Why the simulation stopped, or None.
+        stability: The Poincare map's fixed point and eigenvalues, or None (not reached).
+        stability_error: Why the fixed point was not found, or None.
+    """
+
+    state_difference: float
+    time_difference: float
+    simulated_steps: int
+    failure: SimulationError | None
+    stability: StabilityResult | None
+    stability_error: str | None
+
+    @property
+    def max_eigenvalue(self) -> float:
+        return float(np.max(self.stability.magnitudes)) if self.stability is not None else float("nan")
+
+    @property
+    def passed(self) -> bool:
+        return (self.failure is None and self.state_difference <= STEP_TOLERANCE and self.stability is not None
+                and self.stability.stable)
+
+    def reason(self) -> str:
+        """Why the design fails the check (empty if it passes)."""
+        if self.failure is not None:
+            return f"the simulated gait is not admissible: {self.failure}"
+        if self.state_difference > STEP_TOLERANCE:
+            return (f"the simulated step differs from the designed one by {self.state_difference:.3g} "
+                    f"(more than {STEP_TOLERANCE:g}) at a domain's end")
+        if self.stability is None:
+            return f"no fixed point of the Poincare map: {self.stability_error}"
+        if not self.stability.stable:
+            return f"the gait is unstable: largest Poincare eigenvalue magnitude {self.max_eigenvalue:.4f}"
+        return ""
+
+
+def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction: bool = True) -> DesignCheck:
+    """Simulate ``steps`` steps from the design's x^- and compute its Poincare stability."""
+    sim = Simulator(loop, CHECK_TOLERANCES, enforce_friction=friction)
+    try:
+        first = sim.run(design.x_minus, 1, record=False, check=True)
+    except SimulationError as error:
+        return DesignCheck(np.inf, np.inf, 0, error, None, None)
+    ends = [seg.x[-1] for seg in first.segments]
+    designed = [d.x[-1] for d in design.steps]
+    keep = np.arange(2 * loop.n) != loop.robot.coordinate_index("base_x")   # the step moves the robot forward
+    state = max(float(np.max(np.abs((e - d)[keep]))) for e, d in zip(ends, designed))
+    durations = [float(seg.t[-1] - seg.t[0]) for seg in first.segments]
+    time = max(abs(a - d.duration) for a, d in zip(durations, design.steps))
+    failure, walked = None, 1
+    try:
+        sim.run(design.x_minus, steps, record=False, check=True)
+        walked = steps
+    except SimulationError as error:
+        failure, walked = error, error.step
+    result, message = None, None
+    try:
+        last = loop.system.domains[-1]
+        result = stability(lambda x: sim.run(x, 1, record=False, check=False).step_ends[0], loop.robot,
+                           last.contacts, section_point(last), design.x_minus)
+    except HzdError as error:
+        message = str(error)
+    return DesignCheck(state, time, walked, failure, result, message)
