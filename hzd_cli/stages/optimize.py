@@ -39,6 +39,7 @@ from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.stages.fit import FitResult, fit_subject
 from hzd_cli.stages.optimize_multi_domain import run_multi_domain
 from hzd_cli.stages.optimize_slip_inspired import run_slip_inspired
+from hzd_cli.stages.optimize_design import with_reference_subject
 
 #: Equality tolerance a solution must meet to be accepted (Theorem 1's (C1), (C2)).
 FEASIBILITY_TOL = 1e-8
@@ -189,8 +190,10 @@ def run_optimize(config: OptimizeConfig) -> OptimizeResult:
     system = HybridSystem(robot, cycles[0] if config.actuation not in cycles and len(cycles) == 1 else config.actuation)
     if robot.description.reference == "slip":
         return run_slip_inspired(config, choice, system)
+    config = with_reference_subject(config, robot.description)
     if config.subject is None:
-        raise ConfigError("is required: the gait is fitted to a subject's human data", key="subject",
+        raise ConfigError("is required: the gait is fitted to a subject's human data and the robot YAML names "
+                          "no reference subject ('subject:')", key="subject",
                           hint="pass --subject data/subject_mean.csv")
     subject = read_subject_csv(config.subject)
     if len(system) > 1:

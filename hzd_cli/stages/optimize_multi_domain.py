@@ -38,6 +38,7 @@ from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_kinematics import HumanKinematics
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.stages.fit import fit_subject
+from hzd_cli.stages.optimize_design import warm_start
 
 #: Equalities a multi-domain solution must meet (the issue's 1e-6).
 MULTI_DOMAIN_TOL = 1e-6
@@ -121,18 +122,6 @@ def correlations_of(data: HumanOutputs, gait: Gait) -> dict[str, float]:
     """Correlation of each desired output with the human data (NaN for a constant reference)."""
     functions, params = gait_terms(gait)
     return {n: data.correlation(n, functions[n], params[n]) for n in functions}
-
-
-def warm_start(config, system: HybridSystem) -> GaitSpec | None:
-    """The gait to start from: ``--start``, else the robot's shipped one (robot YAML ``start:``)
-    unless ``--from-scratch``, else None; it must hold its state on the last guard."""
-    path = config.start or (None if config.from_scratch else system.robot.description.start)
-    if path is None:
-        return None
-    warm = load_gait(path)
-    if warm.initial_state is None:
-        raise ConfigError("the start gait has no initial_state (its state on the last guard)", key="start", file=path)
-    return warm
 
 
 def run_multi_domain(config, choice: RobotChoice, system: HybridSystem, subject: Subject) -> MultiDomainOptimizeResult:

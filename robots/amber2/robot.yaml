@@ -7,7 +7,8 @@ description: >-
   actuated joints (hips, knees, ankles); a human-proportioned model (Winter 2009 fractions,
   H = 1.70 m, M = 70 kg) standing in for AMBER2, whose hardware parameters are unpublished.
 urdf: {file: amber2.urdf}
-start: gait_subject_mean.yaml  # hzd optimize starts from this solution unless --start or --from-scratch (README)
+start: gait_subject_mean.yaml  # hzd optimize starts from this solution unless --start or --from-scratch (docs/optimize.md)
+subject: ../../data/subject_mean.csv  # the human reference hzd optimize uses without --subject
 base: [x, z, pitch]          # the torso: hip position and torso pitch (counter-clockwise, leaning back)
 sides: {stance: left, swing: right}
 points:

@@ -6,6 +6,7 @@ description: >-
   ODRI Bolt (1.25 kg point-foot biped, example-robot-data bolt_description) in the sagittal
   plane: base link with planar x, z, pitch; hip (HFE) and knee (KFE) flexion joints per leg.
 urdf: {example_robot_data: bolt_description/robots/bolt.urdf}
+subject: ../../data/subject_mean.csv  # the human reference hzd optimize uses without --subject
 base: [x, z, pitch]          # base_link: x forward (the HAA axis), z up; pitch counter-clockwise
 lock: [FL_HAA, FR_HAA]
 sides: {stance: FL, swing: FR}

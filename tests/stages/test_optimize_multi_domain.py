@@ -27,3 +27,19 @@ def test_amber2_starts_from_its_shipped_gait_unless_told_otherwise(tmp_path: Pat
     with pytest.raises(ConfigError) as error:
         warm_start(OptimizeConfig(subject=MEAN, robot="amber2", start=other), system)
     assert error.value.key == "start"
+
+
+def test_a_robot_without_subject_takes_its_yaml_reference_subject():
+    """hzd optimize --robot amber2 (no --subject) fits the robot YAML's reference subject; a given
+    --subject wins; a robot whose YAML names none keeps None (and the stage asks for one)."""
+    from hzd_cli.stages.optimize import OptimizeConfig
+    from hzd_cli.stages.optimize_design import with_reference_subject
+    description = amber2().robot.description
+    config = with_reference_subject(OptimizeConfig(robot="amber2"), description)
+    assert config.subject is not None and config.subject.resolve() == MEAN.resolve()
+    given = Path("data/subject2.csv")
+    assert with_reference_subject(OptimizeConfig(robot="amber2", subject=given), description).subject == given
+    from hzd_cli.io.robot_file import load_robot_description
+    from hzd_cli.io.robot_library import ROBOTS_DIR
+    atrias = load_robot_description(ROBOTS_DIR / "atrias" / "robot.yaml")
+    assert with_reference_subject(OptimizeConfig(robot="atrias"), atrias).subject is None

@@ -44,6 +44,7 @@ class GaitDesign:
         steps: The transcribed step, domain by domain.
         status, iterations, seconds: The solver's status, iterations and wall time [s].
         size: Variables, constraints and Jacobian nonzeros of the NLP.
+        solution: The transcription's physical vector at the design (n,).
     """
 
     gait: Gait
@@ -56,6 +57,7 @@ class GaitDesign:
     iterations: int
     seconds: float
     size: tuple[int, int, int]
+    solution: np.ndarray
 
     @property
     def max_violation(self) -> float:
@@ -90,4 +92,4 @@ def read_design(tr: GaitTranscription, z: np.ndarray, cost_label: str, status: s
         steps.append(DomainStep(plan.name, T, t0 + T * fractions, x.copy(), tr.layout.values(z, f"u[{i}]").copy()))
         t0 += T
     return GaitDesign(tr.gait(z), tr.x_minus(z), tr.cost(z)[0], cost_label, tr.named_violations(z), steps, status,
-                      iterations, seconds, (tr.n, tr.m, int(tr.assembly.rows.size)))
+                      iterations, seconds, (tr.n, tr.m, int(tr.assembly.rows.size)), np.array(z, dtype=float))

@@ -139,6 +139,7 @@ class RobotDescription:
     outputs: dict[str, dict[str, float]] = field(default_factory=dict)
     reference: str = "human"
     start: Path | None = None
+    subject: Path | None = None
 
     @property
     def directory(self) -> Path:
@@ -153,7 +154,7 @@ class RobotDescription:
 
 TOP_KEYS = {"name", "description", "urdf", "base", "sides", "points", "segments", "feet", "lengths", "contacts",
             "actuators", "relabel", "guard_seed", "hybrid", "lock", "springs", "closures", "outputs", "reference",
-            "start"}
+            "start", "subject"}
 #: What ``hzd optimize`` fits a robot's gait to: human data (Ames (20), Zhao (52)) or a SLIP
 #: walking gait (Zhao (63)).
 REFERENCES = ("human", "slip")
@@ -207,9 +208,10 @@ def parse_robot_description(raw: dict[str, Any], path: Path) -> RobotDescription
         raise RobotModelError(f"unknown reference '{reference}'; use one of {', '.join(REFERENCES)}", file=p,
                               name="reference")
     start = None if raw.get("start") is None else p.parent / str(raw["start"])
+    subject = None if raw.get("subject") is None else p.parent / str(raw["subject"])
     return RobotDescription(p, r.get("name", str), str(raw.get("description", "")), r.get("urdf", dict), base, sides,
                             points, segments, feet, lengths, contacts, actuators, swap, negate, seed, hybrid, lock,
-                            springs, closures, joint_outputs, reference, start)
+                            springs, closures, joint_outputs, reference, start, subject)
 
 
 def _joint_output(r: _Reader, key: str, raw: dict[str, Any]) -> dict[str, float]:

@@ -1,6 +1,6 @@
 """Starting trajectories for the transcription: every collocation variable of every domain.
 
-Three ways, each giving a :class:`Guess`:
+Two ways, each giving a :class:`Guess`:
 
 * :func:`from_closed_loop` — one simulated step of the closed loop of a gait from its state on
   the last guard (a warm start: feasible up to the collocation's discretization error);
@@ -10,11 +10,7 @@ Three ways, each giving a :class:`Guess`:
   origin, the other contacts on the ground as far as they can be; rates and accelerations
   from the outputs' derivatives; inputs and contact forces from the inverse dynamics. No
   simulation: it starts a robot that has no gait yet (a rough, infeasible start that the NLP
-  solver repairs);
-* :func:`from_simulated_domains` — the closed loop of a gait simulated through the domains for
-  given durations from a reconstructed first state, the guards ignored: the motion obeys the
-  dynamics and the controller everywhere, and only the domains' ends (guards, PHZD conditions,
-  periodicity) are left for the solver to meet.
+  solver repairs).
 """
 
 from __future__ import annotations
@@ -23,7 +19,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
-from scipy.integrate import solve_ivp
 
 from hzd_cli.model.dynamics.contact_dynamics import contact_constraints
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
@@ -217,29 +212,3 @@ def _inverse_dynamics(system: HybridSystem, i: int, q: np.ndarray, v: np.ndarray
         lams.append(np.linalg.lstsq(J.T, tau - domain.B @ u, rcond=None)[0] if J.size else np.zeros(0))
     return np.array(us), np.array(lams)
 
-
-def from_simulated_domains(loop: ClosedLoop, durations: list[float], fractions: list[np.ndarray], p0: float,
-                           q_start: np.ndarray) -> Guess:
-    """Simulate the closed loop for the given domain durations from the reconstructed first state."""
-    system, robot, gait = loop.system, loop.robot, loop.gait
-    names = (gait.velocity_output, *gait.outputs)
-    contacts = system.domains[0].contacts
-    q = _configuration(robot, gait, names, p0, 0.0, contacts, np.asarray(q_start, float), 0.0)
-    v, _ = _rates(robot, gait, names, 0.0, contacts, q)
-    x = np.concatenate([q, v])
-    domains, v_plus, impulses, t0 = [], [], [], 0.0
-    for i, (T, f) in enumerate(zip(durations, fractions)):
-        kin0 = RobotKinematics(robot, x[:loop.n], x[loop.n:])
-        _, _, anchor, _ = contact_constraints(kin0, system.domains[i].contacts)
-        sol = solve_ivp(lambda _t, y, i=i: loop.evaluate(i, y, p0, anchor).xdot, (t0, t0 + T), x, method="DOP853",
-                        rtol=1e-8, atol=1e-8, dense_output=True)
-        xs = sol.sol(t0 + T * hs.point_fractions(f)).T
-        evals = [loop.evaluate(i, xk, p0, None) for xk in xs]
-        domains.append(DomainGuess(T, xs[:, :loop.n].copy(), xs[:, loop.n:].copy(),
-                                   np.array([e.xdot[loop.n:] for e in evals]), np.array([e.u for e in evals]),
-                                   np.array([e.wrench for e in evals])))
-        qe, ve, impact = system.reset(i, xs[-1][:loop.n], xs[-1][loop.n:])
-        v_plus.append(None if impact is None else impact.v_plus.copy())
-        impulses.append(None if impact is None else impact.impulse.copy())
-        x, t0 = np.concatenate([qe, ve]), t0 + T
-    return anchored(Guess(gait.with_tau_offset(p0), p0, domains, v_plus, impulses), system)

@@ -207,3 +207,4 @@ class GaitTranscription:
         """The designed state on the last domain's guard (2 nv,): the step's end before its reset."""
         last = self.plans[-1].index
         return np.concatenate([self.layout.values(z, f"q[{last}]")[-1], self.layout.values(z, f"v[{last}]")[-1]])
+

@@ -1,0 +1,116 @@
+"""The transcribed gait problem: exact derivatives, a simulated step meets its rows, meshes, a solve."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hzd_cli.io.gait_file import load_gait
+from hzd_cli.io.robot_library import RobotChoice
+from hzd_cli.io.subject_csv import read_subject_csv
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization.collocation.initial_guess import from_closed_loop
+from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
+from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
+from hzd_cli.model.optimization.derivative_check import check_derivatives
+from hzd_cli.model.optimization.gait_search import search_gait
+from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
+from hzd_cli.model.optimization.references.human import HumanReference
+from hzd_cli.model.outputs.definitions import parse_output_selection
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from tests.support.amber2 import MEAN, NAMES, SHIPPED_GAIT, amber2
+from tests.support.paths import REPO
+
+SUBJECT = REPO / "data" / "subject1.csv"
+#: The kneed biped without ankle torque (Ames Sect. 6): Ames 2011's problem has no friction cone
+#: and no torque bound.
+KNEED = TranscriptionSettings(epsilon=20.0, friction=False, torque_scale=None, force_margin=0.0, max_duration=0.8)
+
+
+@lru_cache(maxsize=None)
+def kneed() -> tuple[HybridSystem, HumanReference]:
+    subject = read_subject_csv(SUBJECT)
+    robot = RobotChoice.resolve("kneed_biped", SUBJECT, None, "ames").build()
+    return HybridSystem(robot, "under"), HumanReference.of(subject, parse_output_selection("Y1"), "cwf", robot)
+
+
+def kneed_transcription(intervals: int) -> GaitTranscription:
+    system, reference = kneed()
+    settings = replace(KNEED, intervals=(intervals,), max_step_time=reference.data.duration)
+    template = reference.template(system)
+    guess = reference.scratch(system, template, settings.fractions_of(system))
+    return GaitTranscription(system, template, settings, reference.cost, guess)
+
+
+@lru_cache(maxsize=None)
+def amber2_reference() -> HumanReference:
+    return HumanReference.of(read_subject_csv(MEAN), NAMES, "ecwf", amber2().robot)
+
+
+@lru_cache(maxsize=None)
+def amber2_transcription(intervals: tuple[int, ...]) -> GaitTranscription:
+    """The mean subject's problem (eps = 10, Zhao Appendix A) started from the shipped gait's step."""
+    spec, reference = load_gait(SHIPPED_GAIT), amber2_reference()
+    settings = TranscriptionSettings(epsilon=10.0, intervals=intervals, min_step_length=0.2,
+                                     max_step_time=2 * reference.data.duration)
+    guess = from_closed_loop(ClosedLoop(amber2(), spec.gait, 10.0), spec.initial_state, settings.fractions_of(amber2()))
+    return GaitTranscription(amber2(), reference.template(amber2()), settings, reference.cost, guess)
+
+
+def nudged(tr: GaitTranscription, seed: int = 0) -> np.ndarray:
+    """The start moved by 1e-3 of each variable's scale: a point where no row is at a kink."""
+    return tr.x0 + 1e-3 * np.random.default_rng(seed).standard_normal(tr.n)
+
+
+def test_kneed_biped_derivatives_match_central_differences() -> None:
+    tr = kneed_transcription(3)
+    worst = check_derivatives(tr, nudged(tr))
+    assert worst.error < 1e-5, worst
+
+
+def test_amber2_derivatives_match_central_differences() -> None:
+    """Three domains: heel-toe contacts, a minor and a major impact, friction cones, clearance."""
+    tr = amber2_transcription((2, 2, 2))
+    worst = check_derivatives(tr, nudged(tr), gradient=False)
+    assert worst.error < 1e-5, worst
+    assert tr.assembly.rows.size < 0.1 * tr.n * tr.m                      # the Jacobian is sparse
+
+
+def test_a_simulated_step_meets_every_row_but_the_discretization() -> None:
+    """The shipped gait's simulated step: the rows of the closed loop, the impacts, the PHZD and
+    periodicity hold to the integrator's accuracy; only the Hermite-Simpson defects are left."""
+    tr = amber2_transcription((8, 8, 8))
+    violations = tr.named_violations(tr.z0)
+    defects = {k: v for k, v in violations.items() if k.startswith("Hermite-Simpson")}
+    assert set(defects) == {f"Hermite-Simpson defects in {d.name}" for d in amber2().domains}
+    assert max(defects.values()) < 1e-2
+    others = {k: v for k, v in violations.items() if k not in defects}
+    assert max(others.values()) < 1e-6, max(others.items(), key=lambda kv: kv[1])
+
+
+def test_a_finer_mesh_shrinks_the_defects_of_a_simulated_step() -> None:
+    """Hermite-Simpson is fourth order: doubling the intervals divides the defects by about 16."""
+    coarse, fine = amber2_transcription((4, 4, 4)), amber2_transcription((8, 8, 8))
+
+    def defect(tr: GaitTranscription) -> float:
+        return max(v for k, v in tr.named_violations(tr.z0).items() if k.startswith("Hermite-Simpson"))
+
+    assert defect(fine) < defect(coarse) / 6.0
+
+
+@pytest.mark.slow
+def test_the_kneed_biped_without_ankle_torque_gets_a_gait_from_its_fit() -> None:
+    """From the subject's fit alone: a design that meets every row, no closer to the data than the
+    unconstrained fit (the cost (11) of the fit is a lower bound), within the duration bound."""
+    system, reference = kneed()
+    settings = replace(KNEED, intervals=(8,), max_step_time=reference.data.duration)
+    design = search_gait(system, reference, settings, IpoptOptions(tol=1e-6, limited_memory_max_history=20,
+                                                                  progress_every=0))
+    assert design.feasible, design.worst()
+    start = kneed_transcription(8)
+    assert design.cost >= start.cost(start.z0)[0] - 1e-9
+    assert 0.0 < design.steps[0].duration <= settings.max_duration + 1e-9
