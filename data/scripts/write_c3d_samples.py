@@ -16,9 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from hzd_cli.human.c3d_file import write_c3d
-from hzd_cli.human.marker_files import read_marker_trial
-from hzd_cli.human.text_table import parse_rows, read_lines, split_fields
+from hzd_cli.io.lab.c3d_file import write_c3d
+from hzd_cli.io.lab.marker_files import read_marker_trial
+from hzd_cli.io.lab.text_table import parse_rows, read_lines, split_fields
 
 ROOT = Path(__file__).resolve().parents[2]
 RAW = ROOT / "data" / "raw"

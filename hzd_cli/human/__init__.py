@@ -1,20 +1,18 @@
-"""Human motion capture -> one averaged sagittal step (the ``hzd prepare-data`` stage).
+"""Human motion capture -> one averaged sagittal step (the computations of ``hzd prepare-data``).
 
-One concept per module, imported in this order by :mod:`hzd_cli.stages.prepare_data`:
+No module here opens a file: the readers live in :mod:`hzd_cli.io.lab` and return the
+types of :mod:`~hzd_cli.human.trials`. One concept per module, in the order the stage uses them:
 
-* :mod:`~hzd_cli.human.text_table` – tab-separated numeric tables with error locations;
-* :mod:`~hzd_cli.human.marker_files` – Fukuchi ``.txt`` and BMClab ``.trc`` marker trials;
-* :mod:`~hzd_cli.human.force_files` – Fukuchi ``*grf.txt`` and BMClab ``.forces`` plates;
-* :mod:`~hzd_cli.human.c3d_file`, :mod:`~hzd_cli.human.opensim_file` – C3D (ezc3d) and OpenSim .mot/.sto;
+* :mod:`~hzd_cli.human.trials` – the marker, force and OpenSim trials the readers return;
+* :mod:`~hzd_cli.human.time_grid` – a time column checked and turned into a uniform grid;
 * :mod:`~hzd_cli.human.lab_axes` – vertical axis of a lab frame;
-* :mod:`~hzd_cli.human.marker_map` – marker maps (presets in ``marker_maps/*.yaml``);
-* :mod:`~hzd_cli.human.marker_set` – the default map (``fukuchi``);
+* :mod:`~hzd_cli.human.marker_map` – marker maps as data (the mapping of a preset or YAML file);
 * :mod:`~hzd_cli.human.hip_joint_centre` – Harrington 2007 and Bell 1990 hip centres;
-* :mod:`~hzd_cli.human.clusters`, :mod:`~hzd_cli.human.static_trial` – static calibration, rigid fits;
+* :mod:`~hzd_cli.human.clusters` – static calibration, rigid cluster fits;
 * :mod:`~hzd_cli.human.gap_filling` – cut unseen ends, fill or refuse gaps;
 * :mod:`~hzd_cli.human.body_points` – body points through a map (and clusters);
 * :mod:`~hzd_cli.human.opensim_angles` – OpenSim IK angles as virtual markers;
-* :mod:`~hzd_cli.human.trial_inputs` – one trial's markers, forces and points;
+* :mod:`~hzd_cli.human.force_clock` – a force trial on its marker trial's clock;
 * :mod:`~hzd_cli.human.treadmill` – walking direction and speed on a treadmill;
 * :mod:`~hzd_cli.human.filtering` – zero-phase Butterworth low-pass;
 * :mod:`~hzd_cli.human.sagittal` – walking direction and projection to the sagittal plane;
@@ -24,6 +22,7 @@ One concept per module, imported in this order by :mod:`hzd_cli.stages.prepare_d
 * :mod:`~hzd_cli.human.steps` – cutting, time normalisation and averaging of steps;
 * :mod:`~hzd_cli.human.trial_analysis` – one trial from markers (and plates) to its steps;
 * :mod:`~hzd_cli.human.anthropometry` – segment lengths and height estimate;
+* :mod:`~hzd_cli.human.subject` – the averaged subject the model takes (a subject file's content);
 * :mod:`~hzd_cli.human.sources` – citations and licences of the known datasets.
 
 Conventions: lab coordinates are metres with Y vertical; sagittal coordinates are

@@ -20,8 +20,8 @@ from hzd_cli.errors import InputDataError
 from hzd_cli.human import hip_joint_centre
 from hzd_cli.human.clusters import StaticCalibration, fill_from_cluster, reconstruct
 from hzd_cli.human.gap_filling import GapReport, interpolate_gaps, trim_to_seen
-from hzd_cli.human.marker_files import MarkerTrial
 from hzd_cli.human.marker_map import MarkerMap
+from hzd_cli.human.trials import MarkerTrial
 
 #: Default longest gap that is interpolated, in [s].
 MAX_GAP_S = 0.1

@@ -22,8 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from hzd_cli.errors import InputDataError
-from hzd_cli.human.marker_files import MarkerTrial
 from hzd_cli.human.marker_map import MIN_CLUSTER_MARKERS, MarkerMap
+from hzd_cli.human.trials import MarkerTrial
 
 #: Smallest second singular value of a centred cluster in [m]: below it the markers are
 #: nearly on one line and the rotation about that line is undetermined.

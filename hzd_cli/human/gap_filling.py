@@ -22,7 +22,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from hzd_cli.errors import InputDataError
-from hzd_cli.human.marker_files import MarkerTrial
+from hzd_cli.human.trials import MarkerTrial
 
 
 @dataclass

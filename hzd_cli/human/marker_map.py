@@ -1,8 +1,8 @@
 """Marker maps: which markers of a lab's marker set give which body point.
 
-A map is data, never code: a YAML file (``--markers FILE.yaml``) or one of the presets
-shipped in ``hzd_cli/human/marker_maps/`` (``--markers plug-in-gait``). Keys
-(docs/formats.md has an example):
+A map is data, never code: the mapping of a YAML file (``--markers FILE.yaml``) or of one
+of the presets shipped in ``hzd_cli/io/lab/marker_maps/`` (``--markers plug-in-gait``),
+both read by :mod:`hzd_cli.io.lab.marker_map_file`. Keys (docs/formats.md has an example):
 
 * ``pelvis``: ``right_asis``, ``left_asis`` and either ``right_psis`` + ``left_psis`` or
   ``sacrum`` (one marker each);
@@ -21,17 +21,16 @@ Every problem is a :class:`~hzd_cli.errors.ConfigError` naming the file and the 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any
-
-import yaml
 
 from hzd_cli.errors import ConfigError
 
 #: Hip-centre rules that are regressions from the pelvis markers.
 HIP_REGRESSIONS = ("harrington", "bell")
 SIDE_KEYS = {"R": "right", "L": "left"}
+#: The legs, right first, as body points name them (``R.knee``, ``L.heel``).
+SIDES = tuple(SIDE_KEYS)
 LEG_POINTS = ("knee", "ankle", "heel", "toe")
 CLUSTERS = ("thigh_cluster", "shank_cluster")
 #: Smallest number of markers of a cluster (a rigid frame needs three not on one line).
@@ -98,33 +97,6 @@ class MarkerMap:
     def pelvis_markers(self) -> list[str]:
         """The pelvis markers, ASIS first."""
         return list(self.pelvis.values())
-
-
-def preset_names() -> list[str]:
-    """Names of the shipped presets."""
-    folder = resources.files("hzd_cli.human") / "marker_maps"
-    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
-
-
-def load_marker_map(spec: str | Path) -> MarkerMap:
-    """A preset by name, or a YAML file by path.
-
-    Raises:
-        ConfigError: unknown preset, unreadable file, or a key that is wrong.
-    """
-    text = str(spec)
-    if text in preset_names():
-        body = (resources.files("hzd_cli.human") / "marker_maps" / f"{text}.yaml").read_text()
-        return parse_marker_map(yaml.safe_load(body), name=text, source=f"preset {text}")
-    path = Path(text)
-    if not path.is_file():
-        raise ConfigError(f"{text!r} is neither a marker-map file nor a preset", key="--markers",
-                          hint=f"presets: {', '.join(preset_names())}; or give a YAML file (docs/formats.md)")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as error:
-        raise ConfigError(f"not valid YAML ({error})", file=path) from error
-    return parse_marker_map(data, name=path.stem, source=str(path), file=path)
 
 
 def parse_marker_map(data: Any, name: str, source: str, file: Path | None = None) -> MarkerMap:

@@ -31,9 +31,9 @@ import numpy as np
 
 from hzd_cli.errors import InputDataError
 from hzd_cli.human.anthropometry import estimated_height
-from hzd_cli.human.marker_files import MarkerTrial, uniform_time
 from hzd_cli.human.marker_map import MarkerMap, parse_marker_map
-from hzd_cli.human.opensim_file import OpenSimTable
+from hzd_cli.human.time_grid import uniform_time
+from hzd_cli.human.trials import MarkerTrial, OpenSimTable
 
 ROTATIONS = ("pelvis_tilt", "hip_flexion_r", "hip_flexion_l", "knee_angle_r", "knee_angle_l",
              "ankle_angle_r", "ankle_angle_l")

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hzd_cli.human.force_files import ForceTrial
+from hzd_cli.human.trials import ForceTrial
 
 #: Dips of the force below the threshold shorter than this are bridged, in [s].
 MERGE_GAP_S = 0.03

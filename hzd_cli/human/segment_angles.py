@@ -51,7 +51,7 @@ def segment_pitches(points: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """Thigh, shank and foot pitch of both legs and the pelvis pitch.
 
     Args:
-        points: Sagittal body points (see :func:`hzd_cli.human.marker_set.body_points`),
+        points: Sagittal body points (see :func:`hzd_cli.human.body_points.body_points`),
             each shape (N, 2), [m].
 
     Returns:

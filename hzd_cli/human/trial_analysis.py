@@ -14,13 +14,12 @@ import numpy as np
 from hzd_cli.errors import InputDataError
 from hzd_cli.human import gait_events, plate_events
 from hzd_cli.human.filtering import lowpass, min_frames
-from hzd_cli.human.force_files import ForceTrial
-from hzd_cli.human.marker_files import MarkerTrial
-from hzd_cli.human.marker_set import SIDES, body_points
+from hzd_cli.human.marker_map import SIDES
 from hzd_cli.human.sagittal import forward_travel, to_sagittal, walking_direction
 from hzd_cli.human.segment_angles import segment_pitches, stance_angles
 from hzd_cli.human.steps import Step, cut_steps, first_within, resample
 from hzd_cli.human.treadmill import belt_speed, treadmill_direction
+from hzd_cli.human.trials import ForceTrial, MarkerTrial
 
 #: A trial whose pelvis travels less than this is not walking, in [m].
 MIN_TRAVEL_M = 0.3
@@ -70,19 +69,18 @@ class TrialAnalysis:
 
 
 def analyse_trial(index: int, markers: MarkerTrial, forces: ForceTrial | None,
-                  options: TrialOptions, raw_points: dict[str, np.ndarray] | None = None) -> TrialAnalysis:
+                  options: TrialOptions, raw_points: dict[str, np.ndarray]) -> TrialAnalysis:
     """Analyse one trial (see module docstring).
 
     Args:
         raw_points: The trial's body points (:func:`hzd_cli.human.body_points.body_points`),
-            unfiltered; by default those of the Fukuchi marker set.
+            unfiltered.
 
     Raises:
         InputDataError: too short, not walking, no heel strike, or no complete step.
     """
     _check_length(markers)
     rate, time = markers.rate, markers.time
-    raw_points = body_points(markers) if raw_points is None else raw_points
     points = {k: lowpass(v, rate, options.cutoff_hz) for k, v in raw_points.items()}
     direction = walking_direction(points["pelvis"])
     travel = forward_travel(points["pelvis"], direction)

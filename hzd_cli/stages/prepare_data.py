@@ -20,15 +20,15 @@ from hzd_cli.human import anthropometry, sources
 from hzd_cli.human.filtering import DOUBLE_PASS_CORRECTION, ORDER
 from hzd_cli.human.gait_events import REFINE_WINDOW_S
 from hzd_cli.human.gap_filling import GapReport
-from hzd_cli.human.marker_map import load_marker_map, preset_names
 from hzd_cli.human.plate_events import match_strikes
-from hzd_cli.human.static_trial import static_settings
 from hzd_cli.human.steps import AveragedStep, Step, average_steps, event_statistics
 from hzd_cli.human.subject import Subject
 from hzd_cli.human.trial_analysis import TrialAnalysis, TrialOptions, analyse_trial
-from hzd_cli.human.trial_inputs import TrialSettings, load_trial
 from hzd_cli.io.artifact import write_artifact, write_table
 from hzd_cli.io.config import as_dict, setting
+from hzd_cli.io.lab.marker_map_file import load_marker_map, preset_names
+from hzd_cli.io.lab.static_trial import static_settings
+from hzd_cli.io.lab.trial_inputs import TrialSettings, load_trial
 from hzd_cli.io.subject_csv import write_subject_csv
 
 #: Nominal body mass when none is given, in [kg].

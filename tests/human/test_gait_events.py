@@ -8,10 +8,11 @@ import numpy as np
 import pytest
 
 from hzd_cli.human import gait_events, plate_events
-from hzd_cli.human.force_files import read_force_trial
-from hzd_cli.human.marker_files import read_marker_trial
 from hzd_cli.human.sagittal import to_sagittal
 from hzd_cli.human.trial_analysis import analyse_trial
+from hzd_cli.io.lab.force_files import read_force_trial
+from hzd_cli.io.lab.marker_files import read_marker_trial
+from hzd_cli.io.lab.marker_set import body_points
 from tests.support.raw_data import OPTIONS, WALK1, WALK1_FORCES, WBDS01, WBDS01_GRF
 
 #: Stated agreement of marker-based events with the plates, in frames (150 Hz).
@@ -24,7 +25,7 @@ TOE_OFF_TOLERANCE_FRAMES = 3.0
 def _events_and_plates(markers_path: Path, forces_path: Path) -> tuple:
     trial = read_marker_trial(markers_path)
     forces = read_force_trial(forces_path, trial)
-    analysis = analyse_trial(0, trial, forces, OPTIONS)
+    analysis = analyse_trial(0, trial, forces, OPTIONS, body_points(trial))
     sag = {k: to_sagittal(v, analysis.direction) for k, v in analysis.points.items()}
     contacts = plate_events.plate_contacts(forces, 20.0, trial.time, {s: sag[f"{s}.heel"][:, 1] for s in "RL"})
     return trial, analysis, sag, contacts

@@ -10,11 +10,11 @@ from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.errors import ConfigError, InputDataError
-from hzd_cli.human import marker_set
 from hzd_cli.human.body_points import body_points
 from hzd_cli.human.hip_joint_centre import hip_centres, pelvis_frame
-from hzd_cli.human.marker_files import read_marker_trial
-from hzd_cli.human.marker_map import load_marker_map, parse_marker_map, preset_names
+from hzd_cli.human.marker_map import parse_marker_map
+from hzd_cli.io.lab.marker_files import read_marker_trial
+from hzd_cli.io.lab.marker_map_file import load_marker_map
 from tests.support.paths import REPO
 
 RAW = REPO / "data" / "raw"
@@ -23,25 +23,6 @@ WALK1 = RAW / "bmclab" / "walk1.trc"
 GOOD = {"pelvis": {"right_asis": "RASI", "left_asis": "LASI", "sacrum": "SACR"}, "hip_centre": "harrington",
         "right": {"knee": "RKNE", "ankle": "RANK", "heel": "RHEE", "toe": ["RTOE"]},
         "left": {"knee": "LKNE", "ankle": "LANK", "heel": "LHEE", "toe": "LTOE"}}
-
-
-def test_presets_load_and_name_their_markers() -> None:
-    assert {"fukuchi", "bmclab", "plug-in-gait", "opensim-gait", "helen-hayes"} <= set(preset_names())
-    pig = load_marker_map("plug-in-gait")
-    assert pig.hip_centre == "harrington" and pig.legs["L"].knee == ("LKNE",) and pig.pelvis["left_psis"] == "LPSI"
-    opensim = load_marker_map("opensim-gait")
-    assert opensim.legs["R"].knee == ("R.Knee.Lat", "R.Knee.Med") and len(opensim.legs["L"].shank_cluster) == 3
-    assert opensim.key_of("L.Shank.Rear") == "left.shank_cluster" and opensim.key_of("V.Sacral") == "pelvis.sacrum"
-
-
-def test_default_map_reproduces_the_fixed_marker_set() -> None:
-    """The fukuchi preset gives the very points the stage has always used (GTR, Knee, ...)."""
-    trial = read_marker_trial(WBDS01)
-    points = marker_set.body_points(trial)
-    np.testing.assert_array_equal(points["R.hip"], trial.markers["R.GTR"])
-    np.testing.assert_array_equal(points["L.toe"], np.mean([trial.markers["L.MT1"], trial.markers["L.MT5"]], axis=0))
-    np.testing.assert_array_equal(points["pelvis"], np.mean([trial.markers[m] for m in
-                                                             ("R.ASIS", "L.ASIS", "R.PSIS", "L.PSIS")], axis=0))
 
 
 def test_medial_markers_give_joint_centres() -> None:
@@ -70,19 +51,10 @@ def test_bad_map_names_the_key(edit, key: str) -> None:
     assert f"key '{key}'" in str(info.value) and "lab.yaml" in str(info.value)
 
 
-def test_unknown_preset_or_file_is_a_config_error(tmp_path: Path) -> None:
-    with pytest.raises(ConfigError, match="neither a marker-map file nor a preset"):
-        load_marker_map("vicon-full-body")
-    bad = tmp_path / "bad.yaml"
-    bad.write_text("pelvis: [unclosed\n")
-    with pytest.raises(ConfigError, match="not valid YAML"):
-        load_marker_map(bad)
-
-
 def test_marker_named_by_the_map_but_missing_is_reported(tmp_path: Path) -> None:
     """CLI: a map key whose marker the trial lacks -> one line naming file, marker and key; no output."""
     lab = tmp_path / "lab.yaml"
-    preset = REPO / "hzd_cli" / "human" / "marker_maps" / "fukuchi.yaml"
+    preset = REPO / "hzd_cli" / "io" / "lab" / "marker_maps" / "fukuchi.yaml"
     lab.write_text(preset.read_text().replace("R.Heel", "R.Calcaneus"))
     out = tmp_path / "s.csv"
     result = CliRunner().invoke(hzd, ["prepare-data", str(WBDS01), "--markers", str(lab), "-o", str(out)])

@@ -13,8 +13,9 @@ from hzd_cli.cli.main import hzd
 from hzd_cli.errors import InputDataError
 from hzd_cli.human.body_points import body_points
 from hzd_cli.human.clusters import calibrate, rigid_fit
-from hzd_cli.human.marker_files import MarkerTrial, read_marker_trial
-from hzd_cli.human.marker_map import load_marker_map
+from hzd_cli.human.trials import MarkerTrial
+from hzd_cli.io.lab.marker_files import read_marker_trial
+from hzd_cli.io.lab.marker_map_file import load_marker_map
 from hzd_cli.io.subject_csv import read_subject_csv
 from tests.support.paths import REPO
 
@@ -94,7 +95,7 @@ def _write(path: Path, trial: MarkerTrial, markers: dict[str, np.ndarray]) -> Pa
 
 
 def _cluster_map(path: Path) -> Path:
-    data = yaml.safe_load((REPO / "hzd_cli" / "human" / "marker_maps" /
+    data = yaml.safe_load((REPO / "hzd_cli" / "io" / "lab" / "marker_maps" /
                            "fukuchi.yaml").read_text())
     for side, key in (("R", "right"), ("L", "left")):
         data[key]["thigh_cluster"] = [f"{side}.TC{k}" for k in range(1, 5)]
@@ -189,7 +190,7 @@ def test_real_clusters_agree_with_opensim_inverse_kinematics() -> None:
     apart from constant offsets of a few degrees (the model's segment axes are not the lines
     between our joint centres), differ by 1.1-2.4 deg RMS."""
     from hzd_cli.human.filtering import lowpass
-    from hzd_cli.human.opensim_file import read_opensim_table
+    from hzd_cli.io.lab.opensim_file import read_opensim_table
     from hzd_cli.human.sagittal import to_sagittal
     from hzd_cli.human.segment_angles import segment_pitches
     from hzd_cli.human.treadmill import treadmill_direction

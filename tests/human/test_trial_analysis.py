@@ -8,12 +8,12 @@ from pathlib import Path
 import numpy as np
 
 from hzd_cli.human.filtering import lowpass
-from hzd_cli.human.marker_files import read_marker_trial
-from hzd_cli.human.marker_set import body_points
 from hzd_cli.human.sagittal import to_sagittal, walking_direction
 from hzd_cli.human.segment_angles import segment_pitches, stance_angles
 from hzd_cli.human.steps import normalised_grid
 from hzd_cli.human.trial_analysis import analyse_trial
+from hzd_cli.io.lab.marker_files import read_marker_trial
+from hzd_cli.io.lab.marker_set import body_points
 from tests.support.raw_data import OPTIONS, write_fukuchi
 
 
@@ -86,7 +86,7 @@ def test_synthetic_walker_angles_and_direction(tmp_path: Path) -> None:
         got, want = stance_angles(pitches, stance), stance_angles(truth, stance)
         for name in want:
             np.testing.assert_allclose(got[name][inner], want[name][inner], atol=3e-3, err_msg=name)
-    analysis = analyse_trial(0, trial, None, OPTIONS)
+    analysis = analyse_trial(0, trial, None, OPTIONS, body_points(trial))
     assert len(analysis.steps) >= 3
     landings = _landings(t)
     for strike, _ in analysis.marker_strikes:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hzd_cli.human.marker_files import read_marker_trial
+from hzd_cli.io.lab.marker_files import read_marker_trial
 from hzd_cli.io.subject_csv import read_subject_csv
 from tests.support.raw_data import WBDS01, run, write_fukuchi
 

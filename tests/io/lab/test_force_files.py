@@ -2,8 +2,8 @@
 
 import pytest
 
-from hzd_cli.human.force_files import read_force_trial
-from hzd_cli.human.marker_files import read_marker_trial
+from hzd_cli.io.lab.force_files import read_force_trial
+from hzd_cli.io.lab.marker_files import read_marker_trial
 from tests.support.raw_data import WALK1, WALK1_FORCES, WBDS01, WBDS01_GRF
 
 

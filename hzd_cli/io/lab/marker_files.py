@@ -8,52 +8,16 @@ in the other markers stay NaN and are reported only if the marker is needed.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from hzd_cli.errors import InputDataError
-from hzd_cli.human.text_table import parse_rows, read_lines, split_fields
+from hzd_cli.human.time_grid import uniform_time
+from hzd_cli.human.trials import MarkerTrial
+from hzd_cli.io.lab.text_table import parse_rows, read_lines, split_fields
 
-#: Largest difference between a file's Time column and the uniform grid it implies, in
-#: [s]: the files print times to the millisecond.
-TIME_TOLERANCE_S = 0.0005 + 1e-6
 _UNITS = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
-
-
-@dataclass
-class MarkerTrial:
-    """One motion-capture trial.
-
-    Attributes:
-        path: The file it was read from.
-        time: Frame times from 0, shape (N,), [s], uniform at ``rate``.
-        rate: Sampling rate in [Hz].
-        markers: Marker name -> positions, shape (N, 3), [m], lab frame, NaN in gaps.
-        first_line: 1-based line of frame 0 in the file (line of frame i = first_line + i).
-        origin: Original file path named in a TRC header ('' for other formats).
-        start: Time of frame 0 on the file's own clock in [s] (0 unless the file's time
-            starts later or the trial was cut), to align force files.
-    """
-
-    path: Path
-    time: np.ndarray
-    rate: float
-    markers: dict[str, np.ndarray]
-    first_line: int
-    origin: str = ""
-    start: float = 0.0
-
-    @property
-    def frames(self) -> int:
-        """Number of frames N."""
-        return len(self.time)
-
-    @property
-    def duration(self) -> float:
-        """Time of the last frame in [s]."""
-        return float(self.time[-1])
 
 
 def read_marker_trial(path: Path | str, vertical: str | None = None) -> MarkerTrial:
@@ -67,7 +31,7 @@ def read_marker_trial(path: Path | str, vertical: str | None = None) -> MarkerTr
     """
     p = Path(path)
     if p.suffix.lower() == ".c3d":
-        from hzd_cli.human.c3d_file import (
+        from hzd_cli.io.lab.c3d_file import (
             read_c3d_markers,  # the C3D library loads only when needed
         )
         return read_c3d_markers(p, vertical)
@@ -126,54 +90,6 @@ def read_trc(path: Path) -> MarkerTrial:
     markers = _group_xyz(path, columns[2:], values[:, 2:], _UNITS[units], header_line=4)
     origin = split_fields(lines[0])[-1]
     return MarkerTrial(path, time, rate, markers, first, origin)
-
-
-def uniform_time(path: Path, t: np.ndarray, first_line: int, column: str,
-                 declared_rate: float | None = None) -> tuple[np.ndarray, float]:
-    """Check a time column and return the uniform time grid from 0 and its rate.
-
-    Args:
-        path: The file (for messages).
-        t: The time column, shape (N,), [s].
-        first_line: 1-based line of ``t[0]``.
-        column: Name of the time column.
-        declared_rate: Rate stated in the file header in [Hz], if any; otherwise the
-            integer rate that reproduces the column (or the exact mean rate) is used.
-
-    Returns:
-        ``(arange(N) / rate, rate)``.
-    """
-    if np.isnan(t).any():
-        k = int(np.flatnonzero(np.isnan(t))[0])
-        raise InputDataError("the time cell is empty", file=path, row=first_line + k, column=column)
-    if len(t) < 2:
-        raise InputDataError(f"has only {len(t)} frame; no heel strike can be detected", file=path,
-                             hint="the trial must hold at least one step of walking")
-    bad = np.flatnonzero(np.diff(t) <= 0)
-    if bad.size:
-        raise InputDataError("time does not increase", file=path, row=first_line + int(bad[0]) + 1,
-                             column=column)
-    frames = np.arange(len(t))
-    best = min(_candidate_rates(t, declared_rate), key=lambda r: np.abs(t - t[0] - frames / r).max())
-    deviation = np.abs(t - t[0] - frames / best)
-    if deviation.max() <= TIME_TOLERANCE_S:
-        return frames / best, best
-    k = int(np.argmax(deviation))
-    raise InputDataError(f"time {t[k]:g} s is off the uniform grid at {best:g} Hz by {deviation[k] * 1e3:.1f} ms",
-                         file=path, row=first_line + k, column=column,
-                         hint="the readers need uniformly sampled frames without dropped rows")
-
-
-def _candidate_rates(t: np.ndarray, declared_rate: float | None) -> list[float]:
-    """The declared rate, or the integer rates compatible with a time column printed to
-    the millisecond (and the exact mean rate as a last resort), in [Hz]."""
-    if declared_rate:
-        return [declared_rate]
-    span = t[-1] - t[0]
-    mean_rate = (len(t) - 1) / span
-    spread = mean_rate * 2 * TIME_TOLERANCE_S / span
-    integers = range(int(np.floor(mean_rate - spread)), int(np.ceil(mean_rate + spread)) + 1)
-    return [float(r) for r in integers if r > 0] + [mean_rate]
 
 
 def _header_number(path: Path, header: dict[str, str], key: str) -> float:

@@ -28,9 +28,8 @@ from typing import Any
 import numpy as np
 
 from hzd_cli.errors import InputDataError
-from hzd_cli.human.force_files import ForceTrial
 from hzd_cli.human.lab_axes import parse_axis, to_y_up
-from hzd_cli.human.marker_files import MarkerTrial
+from hzd_cli.human.trials import ForceTrial, MarkerTrial
 
 _UNITS = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
 

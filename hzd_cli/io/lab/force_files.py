@@ -10,39 +10,18 @@ one that makes it span the marker trial (300 Hz for 748 samples beside 374 frame
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from hzd_cli.errors import InputDataError
-from hzd_cli.human.marker_files import MarkerTrial, uniform_time
-from hzd_cli.human.text_table import parse_rows, read_lines, split_fields
+from hzd_cli.human.time_grid import uniform_time
+from hzd_cli.human.trials import ForceTrial, MarkerTrial
+from hzd_cli.io.lab.text_table import parse_rows, read_lines, split_fields
 
 #: Largest mismatch between the durations of a force file and its marker trial, in
 #: marker frames.
 MAX_SPAN_MISMATCH_FRAMES = 2
-
-
-@dataclass
-class ForceTrial:
-    """Vertical ground reaction forces of one trial.
-
-    Attributes:
-        path: The file it was read from.
-        time: Sample times from 0, shape (M,), [s].
-        rate: Sampling rate in [Hz].
-        vertical: Vertical force of each plate, shape (M, P), [N] (upward positive).
-        plates: Plate labels, length P (``"1"``, ``"2"``, ...).
-        start: Time of sample 0 on the file's own clock in [s] (see ``MarkerTrial.start``).
-    """
-
-    path: Path
-    time: np.ndarray
-    rate: float
-    vertical: np.ndarray
-    plates: list[str]
-    start: float = 0.0
 
 
 def read_force_trial(path: Path | str, markers: MarkerTrial) -> ForceTrial:

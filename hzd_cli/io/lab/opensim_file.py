@@ -16,41 +16,16 @@ File Header", whose angles are degrees), in radians with ``inDegrees=no``.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from hzd_cli.errors import InputDataError
-from hzd_cli.human.force_files import ForceTrial
-from hzd_cli.human.marker_files import uniform_time
-from hzd_cli.human.text_table import read_lines
+from hzd_cli.human.time_grid import uniform_time
+from hzd_cli.human.trials import ForceTrial, OpenSimTable
+from hzd_cli.io.lab.text_table import read_lines
 
 _VERTICAL_FORCE = re.compile(r"(.*)force_vy$")
-
-
-@dataclass
-class OpenSimTable:
-    """One ``.mot``/``.sto`` table.
-
-    Attributes:
-        path: The file.
-        columns: Column name -> values, shape (R,), in the file's units.
-        in_degrees: True/False from the header, None if it does not say.
-        first_line: 1-based line of the first data row.
-    """
-
-    path: Path
-    columns: dict[str, np.ndarray]
-    in_degrees: bool | None
-    first_line: int
-
-    def column(self, name: str) -> np.ndarray:
-        """One column, or an InputDataError naming it."""
-        if name not in self.columns:
-            raise InputDataError(f"column '{name}' is missing", file=self.path, row=self.first_line - 1,
-                                 column=name, hint=f"the file has: {', '.join(list(self.columns)[:12])} ...")
-        return self.columns[name]
 
 
 def read_opensim_table(path: Path) -> OpenSimTable:

@@ -14,9 +14,9 @@ from hzd_cli.errors import ConfigError
 from hzd_cli.human.anthropometry import segment_length
 from hzd_cli.human.body_points import body_points
 from hzd_cli.human.clusters import calibrate
-from hzd_cli.human.marker_files import read_marker_trial
 from hzd_cli.human.marker_map import MarkerMap
-from hzd_cli.human.trial_inputs import TrialSettings
+from hzd_cli.io.lab.marker_files import read_marker_trial
+from hzd_cli.io.lab.trial_inputs import TrialSettings
 
 
 def static_settings(static: Path | None, marker_map: MarkerMap, max_gap_s: float, vertical: str | None,

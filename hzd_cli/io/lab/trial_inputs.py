@@ -4,15 +4,13 @@ Picks the reader by file type (Fukuchi ``.txt``, ``.trc``, ``.c3d``, or an OpenS
 ``.mot``/``.sto`` with ``angles="opensim"``), the force source (a force file given with
 ``--forces``: Fukuchi ``*grf.txt``, BMClab ``.forces``, OpenSim GRF ``.mot``/``.sto``,
 ``.c3d``; else a C3D trial's own plates), computes the body points through the marker
-map (and the static calibration), and puts the forces on the marker trial's clock:
-sample times are shifted by the difference of the two files' ``start`` times, samples
-before the first marker frame are dropped, and a force file that does not cover the
-marker trial is refused.
+map (and the static calibration), and puts the forces on the marker trial's clock
+(:func:`hzd_cli.human.force_clock.on_marker_clock`).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -20,16 +18,14 @@ import numpy as np
 from hzd_cli.errors import InputDataError
 from hzd_cli.human.body_points import MAX_GAP_S, body_points
 from hzd_cli.human.clusters import StaticCalibration
-from hzd_cli.human.force_files import ForceTrial, read_force_trial
+from hzd_cli.human.force_clock import on_marker_clock
 from hzd_cli.human.gap_filling import GapReport
-from hzd_cli.human.marker_files import MarkerTrial, read_marker_trial
 from hzd_cli.human.marker_map import MarkerMap
 from hzd_cli.human.opensim_angles import virtual_marker_trial
-from hzd_cli.human.opensim_file import read_grf, read_opensim_table
-
-#: A force file may start or end this many marker frames inside the marker trial.
-COVERAGE_FRAMES = 2
-
+from hzd_cli.human.trials import ForceTrial, MarkerTrial
+from hzd_cli.io.lab.force_files import read_force_trial
+from hzd_cli.io.lab.marker_files import read_marker_trial
+from hzd_cli.io.lab.opensim_file import read_grf, read_opensim_table
 
 @dataclass
 class TrialSettings:
@@ -91,23 +87,6 @@ def load_trial(path: Path, force_path: Path | None, settings: TrialSettings) -> 
     return TrialInputs(markers, forces, points, gaps)
 
 
-def on_marker_clock(forces: ForceTrial, markers: MarkerTrial) -> ForceTrial:
-    """Shift a force trial onto the marker trial's time axis (see module docstring).
-
-    Raises:
-        InputDataError: the forces start later or end earlier than the marker trial.
-    """
-    time = forces.time + (forces.start - markers.start)
-    frame = 1.0 / markers.rate
-    if time[0] > COVERAGE_FRAMES * frame or time[-1] < markers.time[-1] - COVERAGE_FRAMES * frame:
-        raise InputDataError(f"covers {forces.start + forces.time[0]:.3f}-{forces.start + forces.time[-1]:.3f} s, "
-                             f"its marker trial {markers.path.name} {markers.start:.3f}-"
-                             f"{markers.start + markers.time[-1]:.3f} s", file=forces.path,
-                             hint="pass the force file recorded together with the trial")
-    keep = time >= -0.5 / forces.rate
-    return replace(forces, time=time[keep], vertical=forces.vertical[keep], start=markers.start)
-
-
 def _read_forces(force_path: Path | None, markers: MarkerTrial, vertical: str | None) -> ForceTrial | None:
     if force_path is None:
         if markers.path.suffix.lower() != ".c3d":
@@ -117,7 +96,7 @@ def _read_forces(force_path: Path | None, markers: MarkerTrial, vertical: str | 
     if suffix in (".mot", ".sto"):
         return read_grf(force_path)
     if suffix == ".c3d":
-        from hzd_cli.human.c3d_file import read_c3d_forces
+        from hzd_cli.io.lab.c3d_file import read_c3d_forces
 
         return read_c3d_forces(force_path, vertical)
     return read_force_trial(force_path, markers)

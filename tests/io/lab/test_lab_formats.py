@@ -11,12 +11,11 @@ from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.errors import InputDataError
-from hzd_cli.human.c3d_file import read_c3d_forces, read_c3d_markers, write_c3d
-from hzd_cli.human.force_files import read_force_trial
-from hzd_cli.human.lab_axes import parse_axis, to_y_up
-from hzd_cli.human.marker_files import read_marker_trial
 from hzd_cli.human.opensim_angles import virtual_marker_trial
-from hzd_cli.human.opensim_file import read_grf, read_opensim_table
+from hzd_cli.io.lab.c3d_file import read_c3d_forces, read_c3d_markers, write_c3d
+from hzd_cli.io.lab.force_files import read_force_trial
+from hzd_cli.io.lab.marker_files import read_marker_trial
+from hzd_cli.io.lab.opensim_file import read_grf, read_opensim_table
 from hzd_cli.io.subject_csv import read_subject_csv
 from tests.support.paths import REPO
 
@@ -97,16 +96,6 @@ def test_not_a_c3d_file(tmp_path: Path) -> None:
     fake.write_bytes(b"\x00" * 600)
     with pytest.raises(InputDataError, match="walk.c3d"):
         read_c3d_markers(fake)
-
-
-@pytest.mark.parametrize("axis", ["X", "Y", "Z", "-X", "-Y", "-Z"])
-def test_vertical_axis_rotation_is_proper(axis: str) -> None:
-    up = parse_axis(axis, Path("x"))
-    basis = to_y_up(np.eye(3), up)
-    assert np.linalg.det(basis) == pytest.approx(1.0)
-    vertical = np.zeros((1, 3))
-    vertical[0, up[0]] = up[1]
-    np.testing.assert_allclose(to_y_up(vertical, up), [[0, 1, 0]])
 
 
 # ---------------------------------------------------------------- OpenSim

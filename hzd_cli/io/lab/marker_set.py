@@ -1,7 +1,7 @@
-"""The default marker set: the ``fukuchi`` preset of :mod:`hzd_cli.human.marker_map`.
+"""The default marker set: the ``fukuchi`` preset of :mod:`hzd_cli.io.lab.marker_map_file`.
 
 Joint points are lateral skin markers, as the LED-at-the-joint setup of Ames 2011
-(``hzd_cli/human/marker_maps/fukuchi.yaml``): hip = greater trochanter ``GTR``, knee =
+(``hzd_cli/io/lab/marker_maps/fukuchi.yaml``): hip = greater trochanter ``GTR``, knee =
 lateral epicondyle ``Knee``, ankle = lateral malleolus ``Ankle``; heel = ``Heel``; toe =
 midpoint of ``MT1`` and ``MT5``; the pelvis is the line from the PSIS midpoint to the
 ASIS midpoint, and its centre is the mean of the four spines. Other marker sets are
@@ -13,10 +13,9 @@ from __future__ import annotations
 import numpy as np
 
 from hzd_cli.human import body_points as mapped
-from hzd_cli.human.marker_files import MarkerTrial
-from hzd_cli.human.marker_map import load_marker_map
+from hzd_cli.human.trials import MarkerTrial
+from hzd_cli.io.lab.marker_map_file import load_marker_map
 
-SIDES = ("R", "L")
 DEFAULT_MAP = "fukuchi"
 DESCRIPTION = load_marker_map(DEFAULT_MAP).description
 

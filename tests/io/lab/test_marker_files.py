@@ -2,7 +2,7 @@
 
 import pytest
 
-from hzd_cli.human.marker_files import read_marker_trial
+from hzd_cli.io.lab.marker_files import read_marker_trial
 from tests.support.raw_data import RAW, WALK1, WBDS01
 
 
