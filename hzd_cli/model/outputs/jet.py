@@ -15,14 +15,29 @@ jets built from Pinocchio kinematics (the robot).
 
 from __future__ import annotations
 
-from typing import Union
+from typing import Any, Union
 
 import numpy as np
 
 Number = Union[float, np.ndarray]
 
 
-class Jet:
+class Quotients:
+    """x / y = x (1/y) for a jet class with ``*`` and ``reciprocal()``: :class:`Jet` and
+    :class:`~hzd_cli.model.outputs.taylor_jet.TaylorJet` share the quotient rule."""
+
+    __slots__ = ()
+
+    def __truediv__(self, other: Any) -> Any:
+        if not isinstance(other, type(self)):
+            return self * (1.0 / float(other))
+        return self * other.reciprocal()
+
+    def __rtruediv__(self, other: float) -> Any:
+        return self.reciprocal() * float(other)
+
+
+class Jet(Quotients):
     """y, dy/dq (nv,), ydot and the drift of yddot; see the module docstring.
 
     A plain slotted class: jets are created in the inner loop of every simulation.
@@ -74,14 +89,6 @@ class Jet:
                    a.drift * b.value + a.value * b.drift + 2.0 * a.rate * b.rate)
 
     __rmul__ = __mul__
-
-    def __truediv__(self, other: Union["Jet", float]) -> "Jet":
-        if not isinstance(other, Jet):
-            return self * (1.0 / float(other))
-        return self * other.reciprocal()
-
-    def __rtruediv__(self, other: float) -> "Jet":
-        return self.reciprocal() * float(other)
 
     def reciprocal(self) -> "Jet":
         """1/y: d(1/y) = -dy/y^2, second derivative 2 ydot^2 / y^3."""

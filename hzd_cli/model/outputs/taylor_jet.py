@@ -31,11 +31,12 @@ from typing import Union
 
 import numpy as np
 
+from hzd_cli.model.outputs.jet import Quotients
+
 Number = Union[float, np.ndarray]
 
 
-
-class TaylorJet:
+class TaylorJet(Quotients):
     """y with dy/dq, its first two time derivatives and their state derivatives (module docstring).
 
     A plain slotted class (created in the inner loop of every NLP evaluation). The four
@@ -137,14 +138,6 @@ class TaylorJet:
                         (other.rate, self.rate), (other.acc, self.acc))
 
     __rmul__ = __mul__
-
-    def __truediv__(self, other: Union["TaylorJet", float]) -> "TaylorJet":
-        if not isinstance(other, TaylorJet):
-            return self * (1.0 / float(other))
-        return self * other.reciprocal()
-
-    def __rtruediv__(self, other: float) -> "TaylorJet":
-        return self.reciprocal() * float(other)
 
     def reciprocal(self) -> "TaylorJet":
         """1/y, with g' = -1/y^2, g'' = 2/y^3, g''' = -6/y^4."""

@@ -13,13 +13,14 @@ import numpy as np
 import pinocchio as pin
 
 from hzd_cli.model.outputs.jet import Jet, atan2
+from hzd_cli.model.robot.segment_pitches import SegmentPitches
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 #: Rows of a frame Jacobian for a world component: 0 = x, 2 = z, 4 = pitch (about y).
 COMPONENT_ROWS = {"x": 0, "z": 2, "pitch": 4}
 
 
-class RobotKinematics:
+class RobotKinematics(SegmentPitches):
     """Kinematics of ``robot`` at (q, v); implements the outputs' Kinematics protocol.
 
     Args:
@@ -27,6 +28,8 @@ class RobotKinematics:
         q: Configuration, shape (nq,).
         v: Velocity, shape (nv,).
     """
+
+    _atan2 = staticmethod(atan2)
 
     def __init__(self, robot, q: np.ndarray, v: np.ndarray) -> None:
         self.robot = robot
@@ -57,27 +60,6 @@ class RobotKinematics:
         self._points[name] = result
         return result
 
-    def pitch(self, segment: str) -> Jet:
-        """Pitch jet of a segment [rad]: legs from the downward vertical, feet from the horizontal."""
-        cached = self._pitches.get(segment)
-        if cached is None:
-            cached = self._pitches[segment] = self._pitch(segment)
-        return cached
-
-    def _pitch(self, segment: str) -> Jet:
-        desc = self.robot.description
-        if segment in desc.segments:
-            upper, lower = desc.segments[segment]
-            ux, uz = self.point(upper)
-            lx, lz = self.point(lower)
-            return atan2(lx - ux, uz - lz)
-        if segment in desc.feet:
-            heel, toe = desc.feet[segment]
-            hx, hz = self.point(heel)
-            tx, tz = self.point(toe)
-            return atan2(tz - hz, tx - hx)
-        raise KeyError(f"robot '{self.robot.name}' defines no segment '{segment}'")
-
     def center_of_mass(self) -> tuple[Jet, Jet]:
         """(x, z) jets of the centre of mass [m] (Pinocchio's CoM, its Jacobian and acceleration)."""
         model, data = self.robot.model, self.robot.dynamics_data
@@ -89,12 +71,7 @@ class RobotKinematics:
 
     def joint_output(self, name: str) -> Jet:
         """A robot-declared linear output sum_j c_j q_j (Zhao (25)) as a jet [rad]."""
-        coefficients = self.robot.description.outputs.get(name)
-        if coefficients is None:
-            raise KeyError(f"robot '{self.robot.name}' declares no output '{name}'")
-        c = np.zeros(self.robot.nv)
-        for joint, weight in coefficients.items():
-            c[self.robot.coordinate_index(joint, f"outputs.{name}")] += weight
+        c = self.robot.output_coefficients(name)
         return Jet(float(c @ self.q), c, float(c @ self.v), 0.0)
 
     def length(self, segment: str) -> float:

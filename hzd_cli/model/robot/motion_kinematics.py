@@ -34,6 +34,7 @@ from hzd_cli.model.outputs.taylor_jet import TaylorJet, atan2
 from hzd_cli.model.robot.derivative_model import derivative_model
 from hzd_cli.model.robot.description import CONTACT_TYPES
 from hzd_cli.model.robot.kinematics import COMPONENT_ROWS
+from hzd_cli.model.robot.segment_pitches import SegmentPitches
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
@@ -77,7 +78,7 @@ def contact_components(robot, role: str) -> tuple[str, list[int], np.ndarray]:
     return spec.point, rows, np.array([-1.0 if r == 4 else 1.0 for r in rows])
 
 
-class MotionKinematics:
+class MotionKinematics(SegmentPitches):
     """Kinematics of ``robot`` along (q, v, a); implements the outputs' Kinematics protocol.
 
     Args:
@@ -89,6 +90,8 @@ class MotionKinematics:
     Everything is read out of Pinocchio's data at construction, so the shared data may be
     reused by the next state; the centre of mass is computed when asked for.
     """
+
+    _atan2 = staticmethod(atan2)
 
     def __init__(self, robot, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> None:
         self.robot = robot
@@ -133,39 +136,13 @@ class MotionKinematics:
                 TaylorJet.of_rows(float(pos[r]), float(vel[r]), float(acc[r]), rows[:, r]) for r in (0, 2))
         return cached
 
-    def pitch(self, segment: str) -> TaylorJet:
-        """Pitch jet of a segment [rad]: legs from the downward vertical, feet from the horizontal."""
-        cached = self._pitches.get(segment)
-        if cached is None:
-            cached = self._pitches[segment] = self._pitch(segment)
-        return cached
-
-    def _pitch(self, segment: str) -> TaylorJet:
-        desc = self.robot.description
-        if segment in desc.segments:
-            upper, lower = desc.segments[segment]
-            ux, uz = self.point(upper)
-            lx, lz = self.point(lower)
-            return atan2(lx - ux, uz - lz)
-        if segment in desc.feet:
-            heel, toe = desc.feet[segment]
-            hx, hz = self.point(heel)
-            tx, tz = self.point(toe)
-            return atan2(tz - hz, tx - hx)
-        raise KeyError(f"robot '{self.robot.name}' defines no segment '{segment}'")
-
     def length(self, segment: str) -> float:
         """Length of a segment at the neutral configuration [m]."""
         return self.robot.lengths[segment]
 
     def joint_output(self, name: str) -> TaylorJet:
         """A robot-declared linear output sum_j c_j q_j (Zhao (25)) as a jet [rad]."""
-        coefficients = self.robot.description.outputs.get(name)
-        if coefficients is None:
-            raise KeyError(f"robot '{self.robot.name}' declares no output '{name}'")
-        c = np.zeros(self.robot.nv)
-        for joint, weight in coefficients.items():
-            c[self.robot.coordinate_index(joint, f"outputs.{name}")] += weight
+        c = self.robot.output_coefficients(name)
         return TaylorJet.linear(c, self.q, self.v, self.a)
 
     def center_of_mass(self) -> tuple[TaylorJet, TaylorJet]:

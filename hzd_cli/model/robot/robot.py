@@ -132,6 +132,20 @@ class Robot:
                                   name=key or name, hint=f"coordinates: {', '.join(self.coordinates)}")
         return self.coordinates.index(name)
 
+    def output_coefficients(self, name: str) -> np.ndarray:
+        """c (nv,) of a robot-declared linear output y = sum_j c_j q_j (Zhao (25)).
+
+        Raises:
+            KeyError: the robot declares no such output.
+        """
+        coefficients = self.description.outputs.get(name)
+        if coefficients is None:
+            raise KeyError(f"robot '{self.name}' declares no output '{name}'")
+        c = np.zeros(self.nv)
+        for joint, weight in coefficients.items():
+            c[self.coordinate_index(joint, f"outputs.{name}")] += weight
+        return c
+
     def actuation_matrix(self, names: tuple[str, ...]) -> np.ndarray:
         """B (nv, m) of the named actuators: generalized force = B u (principle of virtual work)."""
         return np.stack([self.actuators[n].column for n in names], axis=1)
