@@ -2,7 +2,8 @@
 
 Packages, each using only those listed after it (an import-linter contract holds this):
 
-* :mod:`~hzd_cli.model.optimization` – gait design problems and their solvers;
+* :mod:`~hzd_cli.model.optimization` – gait design problems and their solvers, and
+  :mod:`~hzd_cli.model.validation` – the replay in an independent engine (MuJoCo), beside it;
 * :mod:`~hzd_cli.model.slip` – the bipedal spring-mass (SLIP) walking model, ATRIAS's reference;
 * :mod:`~hzd_cli.model.stability` – Poincare return map, fixed point, eigenvalues;
 * :mod:`~hzd_cli.model.zero_dynamics` – partial hybrid zero dynamics: surface points, Theorem 1's

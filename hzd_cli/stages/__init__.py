@@ -1,0 +1,15 @@
+"""The pipeline stages: one function per stage, from its configuration to its artifact.
+
+* :mod:`~hzd_cli.stages.prepare_data` – raw motion capture -> subject file (``prepare-data``);
+* :mod:`~hzd_cli.stages.fit` – walking functions fitted to a subject (``fit-human``, Ames (12));
+* :mod:`~hzd_cli.stages.optimize` – the PHZD-constrained fit (``optimize-phzd``, Ames Theorem 1),
+  dispatching to :mod:`~hzd_cli.stages.optimize_multi_domain` (Zhao's HIO problem) and
+  :mod:`~hzd_cli.stages.optimize_slip_inspired` (ATRIAS, Zhao (63));
+* :mod:`~hzd_cli.stages.simulate` – the closed-loop hybrid system over several steps;
+* :mod:`~hzd_cli.stages.stability` – Poincare map fixed point and eigenvalues;
+* :mod:`~hzd_cli.stages.export` – joint trajectories for a robot's controller (Zhao (43), (53));
+* :mod:`~hzd_cli.stages.validate`, :mod:`~hzd_cli.stages.validate_report` – the MuJoCo replay and its text;
+* :mod:`~hzd_cli.stages.slip_gait` – a stable SLIP walk (``hzd slip``);
+* :mod:`~hzd_cli.stages.robot_build` – ``hzd robot build`` and ``hzd robot show``;
+* :mod:`~hzd_cli.stages.figures` – the papers' figures (``hzd plot``).
+"""
