@@ -40,8 +40,8 @@ DENSER = 8
 def least_times(works: list, points: list[np.ndarray], repeats: int) -> list[float]:
     """Least time [s] of each ``works[c]`` at ``repeats`` points within 1e-9 of ``points[c]`` (no cache
     hits), after one evaluation at the point (its Newton solves then start from a solution, as in a
-    solve). The works take turns, so that a change of the machine's speed during the run (measured:
-    the same evaluation 98 ms, then 157 ms minutes later) touches all alike."""
+    solve). The works take turns, so that a change of the machine's speed during the run (up to 1.6x
+    over minutes, docs/performance.md) touches all alike."""
     for work, x in zip(works, points):
         work(x)
     times = np.full((repeats, len(works)), np.inf)

@@ -10,4 +10,4 @@ The PHZD reconstruction of Zhao et al. Sect. VI: desired joint positions and vel
 from the outputs on the zero dynamics surface (43), with the closed-form hip evolution
 (53) in fully actuated domains (the zero dynamics integrated in under-actuated ones),
 plus the feed-forward torques of the nominal gait, keyed by the URDF's joint names with
-the phase variable tau. Formats: HDF5 (artifact), CSV, YAML (see the README).""")(run_export)
+the phase variable tau. Formats: HDF5 (artifact), CSV, YAML (docs/formats.md).""")(run_export)

@@ -6,10 +6,10 @@ Writes ``report.md``, the artifacts and the figures into one folder.
 
 AMBER2 starts from the shipped solution ``robots/amber2/gait_subject_mean.yaml`` (its robot
 YAML's ``start:``, what ``hzd optimize`` does by default). The full run then fits the mean
-subject by the cost phase (57) (its default 300 evaluations, about 4.5 minutes); the fast
+subject by the cost phase (57) (its default 300 evaluations; times in docs/performance.md); the fast
 variant (the tests') skips it, so that its restoration returns at once, and simulates three
 steps instead of ten. (From the ECWF fit itself, ``--from-scratch``, the solver has not
-converged since the friction rows were added: 12 minutes, README.) ATRIAS starts from
+converged since the friction rows were added: docs/limits.md.) ATRIAS starts from
 its shipped solution in both (its robot YAML's ``start:``); its perturbed walk (Fig. 11c) has
 :data:`ATRIAS_PERTURBED_STEPS` steps in both.
 """
@@ -41,7 +41,7 @@ AMBER2_START = ROBOTS_DIR / "amber2" / "gait_subject_mean.yaml"
 #: Controller gain of AMBER2's gait [1/s] (its post-impact correction of y1 must keep the heel pressed).
 AMBER2_EPSILON = 10.0
 #: Controller gain of ATRIAS's gait [1/s]: the shipped gait's eps (its orbit lies on PZ and does not
-#: depend on eps; its Poincare eigenvalues do: stable at 50, not at Zhao's 100, README).
+#: depend on eps; its Poincare eigenvalues do: stable at 50, not at Zhao's 100, docs/multi_domain.md).
 ATRIAS_EPSILON = 50.0
 #: Zhao's gain (Ex. 14), at which the eigenvalues are reported too.
 ZHAO_ATRIAS_EPSILON = 100.0
