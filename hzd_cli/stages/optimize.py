@@ -39,7 +39,7 @@ from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.stages.fit import FitResult, fit_subject
 from hzd_cli.stages.optimize_multi_domain import run_multi_domain
 from hzd_cli.stages.optimize_slip_inspired import run_slip_inspired
-from hzd_cli.stages.optimize_design import with_reference_subject
+from hzd_cli.stages.optimize_inputs import with_reference_subject
 
 #: Equality tolerance a solution must meet to be accepted (Theorem 1's (C1), (C2)).
 FEASIBILITY_TOL = 1e-8

@@ -24,7 +24,7 @@ from hzd_cli.errors import ConfigError, InfeasibleError
 from hzd_cli.human.subject import Subject
 from hzd_cli.io.artifact import write_artifact
 from hzd_cli.io.config import as_dict
-from hzd_cli.io.gait_file import GaitSpec, load_gait
+from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.optimization.human_inspired import (
@@ -38,7 +38,7 @@ from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_kinematics import HumanKinematics
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.stages.fit import fit_subject
-from hzd_cli.stages.optimize_design import warm_start
+from hzd_cli.stages.optimize_inputs import warm_start
 
 #: Equalities a multi-domain solution must meet (the issue's 1e-6).
 MULTI_DOMAIN_TOL = 1e-6

@@ -33,7 +33,7 @@ def test_a_robot_without_subject_takes_its_yaml_reference_subject():
     """hzd optimize --robot amber2 (no --subject) fits the robot YAML's reference subject; a given
     --subject wins; a robot whose YAML names none keeps None (and the stage asks for one)."""
     from hzd_cli.stages.optimize import OptimizeConfig
-    from hzd_cli.stages.optimize_design import with_reference_subject
+    from hzd_cli.stages.optimize_inputs import with_reference_subject
     description = amber2().robot.description
     config = with_reference_subject(OptimizeConfig(robot="amber2"), description)
     assert config.subject is not None and config.subject.resolve() == MEAN.resolve()

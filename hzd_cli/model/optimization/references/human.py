@@ -12,7 +12,7 @@ the domains' durations from the human step's events (foot flat, heel lift).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -20,8 +20,6 @@ from hzd_cli.human.subject import Subject
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.optimization.collocation.costs import human_data_cost
 from hzd_cli.model.optimization.collocation.initial_guess import Guess, from_walking_functions
-from hzd_cli.model.optimization.collocation.rows import RowGroup
-from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.outputs.definitions import output
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_fit import fitted_gait
@@ -86,12 +84,3 @@ class HumanReference:
         robot = system.robot
         q_start = robot.relabel @ robot.configuration(robot.description.guard_seed)
         return from_walking_functions(system, template, self.hip_offset(), self.durations(system), fractions, q_start)
-
-    def rows(self, problem, z: np.ndarray) -> list[RowGroup]:
-        return []
-
-    def settings(self, settings: TranscriptionSettings) -> TranscriptionSettings:
-        return settings
-
-    def with_data(self, data: HumanOutputs) -> "HumanReference":
-        return replace(self, data=data)

@@ -8,13 +8,11 @@ import numpy as np
 
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.optimization.collocation.initial_guess import Guess
-from hzd_cli.model.optimization.collocation.rows import RowGroup
-from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.outputs.gait import Gait
 
 
 class Reference(Protocol):
-    """A reference: its cost, the unconstrained gait it suggests, a start from nothing, its own rows."""
+    """A reference: its cost, the unconstrained gait it suggests and a start from nothing."""
 
     #: Name and equation of the cost, for reports.
     cost_label: str
@@ -27,9 +25,3 @@ class Reference(Protocol):
 
     def scratch(self, system: HybridSystem, template: Gait, fractions: list[np.ndarray]) -> Guess:
         """A start for the transcription from the reference alone (no simulation of a gait)."""
-
-    def rows(self, problem, z: np.ndarray) -> list[RowGroup]:
-        """Constraints the reference adds (e.g. the SLIP's touch-down angle, SC9); may be empty."""
-
-    def settings(self, settings: TranscriptionSettings) -> TranscriptionSettings:
-        """The settings as the reference needs them (e.g. its own step time bound)."""
