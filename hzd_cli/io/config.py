@@ -3,8 +3,11 @@
 A stage's options are the fields of a dataclass declared with :func:`setting`. They
 can come from a YAML file (the section named after the stage, e.g. ``fit-human:``,
 or a flat mapping) and from command-line flags; flags win over the file, the file
-wins over the defaults. Unknown keys and values of the wrong type are errors that
-name the file and the key. YAML is read with ``yaml.safe_load`` only.
+wins over the defaults. Unknown keys, values of the wrong type and numbers outside
+the option's declared range (:data:`~hzd_cli.io.option_ranges.RANGES`, the same for
+every command, file and flag; NaN and infinity never) are errors that name the file
+and the key. YAML is read strictly (:mod:`hzd_cli.io.strict_yaml`: safe, UTF-8, no
+key twice, no alias bombs).
 """
 
 from __future__ import annotations
@@ -15,9 +18,9 @@ import typing
 from pathlib import Path
 from typing import Any, TypeVar
 
-import yaml
-
 from hzd_cli.errors import ConfigError
+from hzd_cli.io.option_ranges import RANGES
+from hzd_cli.io.strict_yaml import parse_yaml, read_text, shown
 
 #: Section names a YAML configuration may hold, one per stage (``hzd run`` uses all).
 STAGE_SECTIONS = ("prepare-data", "fit-human", "robot", "optimize-phzd", "simulate",
@@ -56,14 +59,9 @@ def is_required(fld: dataclasses.Field) -> bool:
 
 
 def load_yaml(path: Path | str) -> dict[str, Any]:
-    """Read a YAML mapping with ``safe_load``; errors name the file."""
+    """Read a YAML mapping strictly (:func:`~hzd_cli.io.strict_yaml.parse_yaml`); errors name the file."""
     p = Path(path)
-    if not p.is_file():
-        raise ConfigError("no such file", file=p)
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as error:
-        raise ConfigError(f"not valid YAML ({error})", file=p) from error
+    data = parse_yaml(read_text(p, "YAML file"), p)
     if data is None:
         return {}
     if not isinstance(data, dict):
@@ -146,24 +144,32 @@ def coerce(value: Any, hint: Any, fld: dataclasses.Field, *, file: Path | str | 
         return value
     if hint is int:
         if isinstance(value, bool) or not isinstance(value, int):
-            raise ConfigError(f"expected an integer, got {value!r}", file=file, key=key)
-        return value
+            raise ConfigError(f"expected an integer, got {shown(value)}", file=file, key=key)
+        return _in_range(value, fld, file=file, key=key)
     if hint is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(f"expected a number, got {value!r}", file=file, key=key)
-        return float(value)
+            raise ConfigError(f"expected a number, got {shown(value)}", file=file, key=key)
+        return _in_range(float(value), fld, file=file, key=key)
     if hint is Path:
         if not isinstance(value, (str, Path)):
-            raise ConfigError(f"expected a file path, got {value!r}", file=file, key=key)
+            raise ConfigError(f"expected a file path, got {shown(value)}", file=file, key=key)
         return Path(value)
     if hint is str:
         if not isinstance(value, str):
-            raise ConfigError(f"expected a string, got {value!r}", file=file, key=key)
+            raise ConfigError(f"expected a string, got {shown(value)}", file=file, key=key)
         choices = fld.metadata.get("choices")
         if choices and value not in choices:
-            raise ConfigError(f"{value!r} is not one of: {', '.join(choices)}", file=file, key=key)
+            raise ConfigError(f"{shown(value)} is not one of: {', '.join(choices)}", file=file, key=key)
         return value
     raise TypeError(f"unsupported setting type {hint!r}")
+
+
+def _in_range(value: float, fld: dataclasses.Field, *, file: Path | str | None, key: str) -> Any:
+    """``value`` if it lies in the option's declared range, else a ConfigError naming the range."""
+    allowed = RANGES[fld.name]
+    if not allowed.contains(value):
+        raise ConfigError(f"{shown(value)} is out of range: must be {allowed}", file=file, key=key)
+    return value
 
 
 def as_dict(config: Any) -> dict[str, Any]:
