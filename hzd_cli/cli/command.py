@@ -21,6 +21,7 @@ import click
 
 from hzd_cli.errors import HzdError
 from hzd_cli.io.config import is_required, load_yaml, resolve, section_of
+from hzd_cli.io.path_checks import check_paths
 
 
 class StageResult(Protocol):
@@ -120,6 +121,7 @@ def stage_command(group: click.Group, name: str, cls: type, section: str, help: 
                 if config_file is not None:
                     file_values, prefix = section_of(load_yaml(config_file), section, config_file)
                 config = resolve(cls, file_values=file_values, file=config_file, prefix=prefix, flags=flags)
+                check_paths(config, section, [("--config", config_file)] if config_file is not None else [])
                 result = fn(config, **extra)
                 if as_json:
                     click.echo(json.dumps(result.summary(), sort_keys=True))

@@ -96,6 +96,9 @@ def write_artifact(path: Path | str, kind: str, *, config: Mapping[str, Any],
     if kind not in SCHEMA_VERSIONS:
         raise ValueError(f"unknown artifact kind {kind!r}")
     target = Path(path)
+    for role, p in (inputs or {}).items():
+        if target.resolve() == Path(p).resolve():
+            raise ArtifactError(f"is also the input '{role}'; hzd never writes over its input", file=target)
     target.parent.mkdir(parents=True, exist_ok=True)
     tmp = target.with_name(f".{target.name}.{os.getpid()}.tmp.h5")
     hashes = {role: {"path": str(p), "sha256": sha256_of(p)} for role, p in (inputs or {}).items()}

@@ -86,6 +86,9 @@ def run_export(config: ExportConfig) -> ExportResult:
     """The ``export-trajectory`` stage."""
     if not config.rate > 0:
         raise ConfigError("must be positive", key="rate")
+    if config.format != "h5" and config.output is not None and config.output.suffix == ".h5":
+        raise ConfigError(f"a {config.format} file must not end in .h5: the artifact is written beside it as "
+                          f"{config.output.with_suffix('.h5')}", key="output")
     spec = load_gait(config.gait)
     loop = closed_loop_of(spec)
     if len({tuple(d.actuators) for d in loop.system.domains}) > 1:

@@ -34,6 +34,7 @@ import yaml
 from hzd_cli import __version__
 from hzd_cli.errors import ConfigError
 from hzd_cli.io.config import is_required, resolve, section_of, setting
+from hzd_cli.io.path_checks import check_paths
 from hzd_cli.pipelines.run.stages_table import (
     FIGURES_SECTION,
     RUN_SECTION,
@@ -103,6 +104,7 @@ def plan(data: dict[str, Any], file: Path, flags: RunConfig) -> tuple[RunConfig,
         raise ConfigError("no stage section, nothing to run", file=file,
                           hint="add the sections of the stages to run, e.g. 'fit-human:' and 'optimize-phzd:'")
     run = _resolve_run(data, file, flags)
+    check_paths(run, RUN_SECTION)
     folder = Path(run.output)
     chain: dict[str, Path] = {}
     jobs: list[Job] = []
@@ -135,6 +137,7 @@ def _stage_job(stage: Stage, data: dict[str, Any], file: Path, folder: Path, cha
                      flags=passed | {f: folder for f in written})
     paths = {f: path_of(config, folder) for f, path_of in stage.writes.items()}
     config = dataclasses.replace(config, **paths)
+    check_paths(config, stage.name, [("the run's YAML", file)])
     artifact = Path(getattr(config, stage.artifact)).with_suffix(".h5")
     chain[stage.name] = artifact
     if stage.subject and getattr(config, stage.subject) is not None:

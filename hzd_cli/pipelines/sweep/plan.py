@@ -38,6 +38,7 @@ from typing import Any
 from hzd_cli.errors import ConfigError
 from hzd_cli.io.artifact import sha256_of
 from hzd_cli.io.config import is_required, load_yaml, resolve, section_of, setting
+from hzd_cli.io.path_checks import check_paths
 from hzd_cli.pipelines.keys import work_key
 from hzd_cli.pipelines.library.families import options_label, varying_options
 from hzd_cli.pipelines.stage_options import input_files, plain, reject_reserved
@@ -117,6 +118,7 @@ def plan_sweep(config: SweepConfig) -> tuple[SweepConfig, SweepPlan]:
     stability = _resolved(StabilityConfig, stability, {"gait": Path(".")}, ("gait", "output"))
     items, inputs = _keyed_items(_expand(values, base, file, prefix), stability, file, prefix)
     output = config.output or Path("out") / "sweep" / f"{file.stem}.h5"
+    check_paths(dataclasses.replace(config, output=output), "sweep", [(f"input {p}", Path(p)) for p in inputs])
     resolved = {"base": plain(base), "axes": values.get("axes") or {}, "items": values.get("items") or [],
                 "stability": stability, "output": str(output), "workers": config.workers,
                 "scheduler": config.scheduler, "count": len(items)}
