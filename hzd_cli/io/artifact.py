@@ -10,6 +10,8 @@ Every artifact carries, as root attributes:
 ``config_yaml``     the resolved configuration as YAML text
 ``inputs_json``     JSON object: input file path -> sha256 hex digest
 ``created``         ISO 8601 creation time (UTC)
+``hzd_checksums``   JSON object: dataset or attribute -> sha256 (:mod:`~hzd_cli.io.checksums`),
+                    verified by :func:`read_artifact`: a damaged file is refused naming the item
 ==================  ==========================================================
 
 Files are written atomically: into a temporary file beside the target, renamed over
@@ -34,6 +36,7 @@ import yaml
 
 from hzd_cli import __version__
 from hzd_cli.errors import ArtifactError
+from hzd_cli.io.checksums import stamp, verify
 
 #: Schema version of each artifact kind; bump when a kind's layout changes.
 SCHEMA_VERSIONS: dict[str, int] = {
@@ -112,6 +115,7 @@ def write_artifact(path: Path | str, kind: str, *, config: Mapping[str, Any],
             h5.attrs["inputs_json"] = json.dumps(hashes, sort_keys=True)
             h5.attrs["created"] = utc_timestamp()
             yield h5
+            stamp(h5)
         os.replace(tmp, target)
     finally:
         if tmp.exists():
@@ -123,8 +127,9 @@ def read_artifact(path: Path | str, kind: str | tuple[str, ...] | None = None) -
     """Open an artifact for reading after checking its kind and schema version.
 
     Raises:
-        ArtifactError: not an HDF5 file, not an hzd artifact, of another kind, or of a
-            schema version this hzd cannot read.
+        ArtifactError: not an HDF5 file, not an hzd artifact, of another kind, of a
+            schema version this hzd cannot read, or damaged (a dataset or attribute that
+            does not match its checksum, :func:`~hzd_cli.io.checksums.verify`).
     """
     p = Path(path)
     if not p.is_file():
@@ -135,7 +140,10 @@ def read_artifact(path: Path | str, kind: str | tuple[str, ...] | None = None) -
         raise ArtifactError("not an HDF5 file (or damaged)", file=p,
                             hint="pass an artifact written by an hzd command") from error
     with h5:
-        found = h5.attrs.get("hzd_kind")
+        try:
+            found = h5.attrs.get("hzd_kind")
+        except (OSError, KeyError, ValueError, RuntimeError) as error:
+            raise ArtifactError(f"is damaged: its root attributes cannot be read ({error})", file=p) from None
         if found is None:
             raise ArtifactError("HDF5 file without the 'hzd_kind' attribute: not an hzd artifact", file=p)
         found = str(found)
@@ -149,6 +157,7 @@ def read_artifact(path: Path | str, kind: str | tuple[str, ...] | None = None) -
             raise ArtifactError(f"'{found}' artifact of schema version {version}; this hzd "
                                 f"({__version__}) reads version {expected}", file=p,
                                 hint="re-run the stage that wrote it with this version of hzd")
+        verify(h5, p)
         yield h5
 
 

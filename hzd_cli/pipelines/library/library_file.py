@@ -72,6 +72,7 @@ from hzd_cli.io.artifact import (
     utc_timestamp,
     write_artifact,
 )
+from hzd_cli.io.checksums import stamp
 from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.pipelines.library.entry import COLUMNS, FINAL_STATUSES, Entry
 from hzd_cli.pipelines.library.families import summary_table
@@ -224,6 +225,7 @@ class LibraryWriter:
         h5.attrs["config_yaml"] = yaml.safe_dump(self._config, sort_keys=False)
         h5.attrs["command_line"] = " ".join(sys.argv)
         h5.attrs["updated"] = utc_timestamp()
+        stamp(h5)
 
 
 def _write_gait(group: h5py.Group, entry: Entry, record: GaitRecord, stability: dict[str, Any]) -> None:
