@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from hzd_cli.errors import ConfigError
-from hzd_cli.io.option_ranges import RANGES
+from hzd_cli.io.option_ranges import ASSIGNMENT_RANGES, RANGES, assigned_number
 from hzd_cli.io.strict_yaml import parse_yaml, read_text, shown
 
 #: Section names a YAML configuration may hold, one per stage (``hzd run`` uses all).
@@ -160,6 +160,10 @@ def coerce(value: Any, hint: Any, fld: dataclasses.Field, *, file: Path | str | 
         choices = fld.metadata.get("choices")
         if choices and value not in choices:
             raise ConfigError(f"{shown(value)} is not one of: {', '.join(choices)}", file=file, key=key)
+        if fld.name in ASSIGNMENT_RANGES:
+            parsed = assigned_number(value, ASSIGNMENT_RANGES[fld.name])
+            if isinstance(parsed, str):
+                raise ConfigError(f"{shown(value)} {parsed}", file=file, key=key)
         return value
     raise TypeError(f"unsupported setting type {hint!r}")
 

@@ -35,6 +35,7 @@ import yaml
 from hzd_cli.errors import ConfigError, HzdError, InputDataError
 from hzd_cli.io.artifact import read_artifact
 from hzd_cli.io.config import load_yaml
+from hzd_cli.io.option_ranges import range_of
 from hzd_cli.io.robot_file import load_robot_description
 from hzd_cli.io.robot_library import RobotChoice, robot_yaml_path
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
@@ -107,6 +108,10 @@ class GaitSpec:
                    Path(data["subject"]) if data.get("subject") else None, source)
 
 
+#: A gait file's numbers -> the option whose range they share (hzd_cli/io/option_ranges.py).
+GAIT_NUMBER_OPTIONS = {"epsilon": "epsilon", "v_hip": "speed"}
+
+
 def load_gait(path: Path | str) -> GaitSpec:
     """Read a gait from an ``optimize`` artifact or a gait YAML file."""
     p = Path(path)
@@ -125,6 +130,9 @@ def _gait_yaml(p: Path) -> GaitSpec:
     for key in ("epsilon", "v_hip"):
         if key not in data or isinstance(data[key], bool) or not isinstance(data[key], (int, float)):
             raise ConfigError("required number missing or not a number", file=p, key=key)
+        allowed = range_of(GAIT_NUMBER_OPTIONS[key])
+        if not allowed.contains(data[key]):
+            raise ConfigError(f"{data[key]!r} is out of range: must be {allowed}", file=p, key=key)
     subject = Path(data["subject"]) if data.get("subject") else None
     try:
         robot = RobotChoice.resolve(str(data.get("robot", "kneed_biped")), subject, data.get("params"),

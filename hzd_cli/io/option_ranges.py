@@ -111,6 +111,27 @@ RANGES: dict[str, Range] = {
 }
 
 
+#: Options of NAME=NUMBER items (``--perturb left_thigh=1e-3``, ``--scale-link torso=1.1``) -> range of NUMBER.
+ASSIGNMENT_RANGES: dict[str, Range] = {
+    "perturb": Range(-1.0, 1.0),
+    "scale_link": above(0.0, 100.0),
+}
+
+
+def assigned_number(item: str, allowed: Range) -> tuple[str, float] | str:
+    """(NAME, NUMBER) of a ``NAME=NUMBER`` item, or the reason it is not one with NUMBER in ``allowed``."""
+    name, _, text = item.partition("=")
+    try:
+        value = float(text)
+    except ValueError:
+        return "is not NAME=NUMBER"
+    if not name:
+        return "is not NAME=NUMBER"
+    if not allowed.contains(value):
+        return f"has a number out of range: must be {allowed}"
+    return name, value
+
+
 def range_of(name: str) -> Range:
     """The declared range of option ``name`` (underscores); a KeyError names an undeclared one."""
     return RANGES[name]

@@ -31,9 +31,10 @@ from typing import Any
 import numpy as np
 import yaml
 
-from hzd_cli.errors import InputDataError
+from hzd_cli.errors import ConfigError, InputDataError
 from hzd_cli.human.subject import Subject
 from hzd_cli.io.artifact import write_text_atomic
+from hzd_cli.io.strict_yaml import read_text
 
 REQUIRED_COLUMNS = ("t", "theta_sf", "theta_sk", "theta_hip", "theta_nsk")
 OPTIONAL_COLUMNS = ("stance_foot_pitch", "swing_foot_pitch", "pelvis_pitch")
@@ -75,7 +76,10 @@ def read_subject_csv(path: Path | str) -> Subject:
     p = Path(path)
     if not p.is_file():
         raise InputDataError("no such file", file=p)
-    text = p.read_text()
+    try:
+        text = read_text(p, "subject file")
+    except ConfigError as error:
+        raise InputDataError(error.message.removeprefix(f"{p}: "), file=p) from None
     if not text.strip():
         raise InputDataError("the file is empty", file=p,
                              hint="write it with 'hzd prepare-data' (format in docs/formats.md)")
@@ -131,7 +135,7 @@ def _parse_metadata(p: Path, lines: list[str]) -> dict[str, Any]:
                                  hint="see docs/formats.md for the keys of a subject file")
     for key in ("thigh_length_m", "calf_length_m", "mass_kg", "height_m", "walking_speed_m_s"):
         value = meta[key]
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.inf:
             raise InputDataError(f"metadata '{key}' must be a positive number, got {value!r}", file=p, row=1)
     for key in ("thigh_length_m", "calf_length_m"):
         if not 0.1 < meta[key] < 1.5:
