@@ -172,7 +172,8 @@ def _in_range(value: float, fld: dataclasses.Field, *, file: Path | str | None, 
     """``value`` if it lies in the option's declared range, else a ConfigError naming the range."""
     allowed = RANGES[fld.name]
     if not allowed.contains(value):
-        raise ConfigError(f"{shown(value)} is out of range: must be {allowed}", file=file, key=key)
+        raise ConfigError(f"{shown(value)} is out of range for '{fld.name.replace('_', '-')}': must be {allowed}",
+                          file=file, key=key)
     return value
 
 
