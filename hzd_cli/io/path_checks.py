@@ -4,7 +4,8 @@ written and never replace an input.
 :func:`check_paths` is called by every command (``hzd_cli/cli/command.py``, ``hzd run``'s
 plan, ``hzd sweep``'s plan) with the resolved configuration. The options are told apart
 by name: ``output`` and ``video`` are written (and prepare-data's ``artifact``), every
-other path option (and a ``robot`` or ``markers`` string naming an existing file) is read.
+other path option (and a ``robot`` or ``markers`` string naming an existing file) is read:
+text inputs must be UTF-8, artifacts intact.
 A stage whose section is in :data:`FOLDER_SECTIONS` writes a folder at ``output``.
 Every error is a :class:`~hzd_cli.errors.ConfigError` naming the option and the path.
 """
@@ -19,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from hzd_cli.errors import ConfigError
+from hzd_cli.io.artifact import read_artifact
 from hzd_cli.io.strict_yaml import read_text
 
 #: Options that name a file the stage writes (in every section, and in some sections only).
@@ -33,6 +35,9 @@ FILE_OR_NAME_OPTIONS = ("robot", "markers")
 
 #: Suffixes of the text formats hzd reads (checked to be UTF-8 text before any work).
 TEXT_SUFFIXES = frozenset({".csv", ".txt", ".trc", ".mot", ".sto", ".yaml", ".yml", ".urdf", ".forces"})
+
+#: Suffixes of hzd's artifacts (verified, :func:`~hzd_cli.io.artifact.read_artifact`, before any work).
+HDF5_SUFFIXES = frozenset({".h5", ".hdf5"})
 
 #: Longest file name and path the file systems hzd runs on accept [bytes].
 NAME_MAX, PATH_MAX = 255, 4095
@@ -75,11 +80,15 @@ def outputs_of(config: Any, section: str) -> list[tuple[str, Path]]:
 
 
 def check_input(key: str, path: Path) -> None:
-    """An input must not be a folder; an existing text-format input must be UTF-8 text."""
+    """An input must not be a folder; an existing text-format input must be UTF-8 text, an existing
+    HDF5 input an intact hzd artifact (checked even where the stage would not read it)."""
     if path.is_dir():
         raise ConfigError(f"{path} is a folder, expected a file", key=key)
     if path.is_file() and path.suffix.lower() in TEXT_SUFFIXES:
         read_text(path, f"{path.suffix.lstrip('.').upper()} file")
+    if path.is_file() and path.suffix.lower() in HDF5_SUFFIXES:
+        with read_artifact(path):
+            pass
 
 
 def check_writable(key: str, path: Path, folder: bool) -> None:
