@@ -82,7 +82,7 @@ RANGES: dict[str, Range] = {
     "sigma": at_least(0.0),
     "h_max": above(0.0, 1.0),
     "min_step_length": at_least(0.0, 2.0),
-    "max_iterations": at_least(1),
+    "max_iterations": at_least(0),
     "restore_evaluations": at_least(1),
     "workers": at_least(1, 1024),
     # simulate, stability, validate, export-trajectory

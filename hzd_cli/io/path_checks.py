@@ -121,13 +121,16 @@ def _same(a: Path, b: Path) -> bool:
     return a.resolve() == b.resolve()
 
 
-def check_paths(config: Any, section: str, extra_inputs: Iterable[tuple[str, Path]] = ()) -> None:
+def check_paths(config: Any, section: str, extra_inputs: Iterable[tuple[str, Path]] = (),
+                not_yet_written: Iterable[str] = ()) -> None:
     """Check every path of a resolved configuration before the stage runs.
 
     Args:
         config: A stage's configuration dataclass instance.
         section: Its YAML section (``output`` is a folder for :data:`FOLDER_SECTIONS`).
         extra_inputs: More (option, path) the command reads, e.g. ``("--config", file)``.
+        not_yet_written: Input options (underscores) an earlier stage of the same run writes: their
+            files are not checked as inputs (an old one is replaced before this stage reads it).
 
     Raises:
         ConfigError: an input is a folder or not the text it claims; an output is a folder (or a file where a
@@ -135,8 +138,10 @@ def check_paths(config: Any, section: str, extra_inputs: Iterable[tuple[str, Pat
     """
     inputs = inputs_of(config, section) + list(extra_inputs)
     outputs = outputs_of(config, section)
+    pending = {_flag(name) for name in not_yet_written}
     for key, path in inputs:
-        check_input(key, path)
+        if key not in pending:
+            check_input(key, path)
     for index, (key, path) in enumerate(outputs):
         folder = section in FOLDER_SECTIONS and key == "--output"
         check_writable(key, path, folder)

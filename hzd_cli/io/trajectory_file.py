@@ -29,6 +29,7 @@ import yaml
 
 from hzd_cli.errors import InputDataError
 from hzd_cli.io.artifact import read_artifact, read_strings, write_text_atomic
+from hzd_cli.io.strict_yaml import parse_yaml, read_text, shown
 from hzd_cli.model.control.joint_trajectory import JointTrajectory
 
 
@@ -70,7 +71,12 @@ def write_yaml(path: Path, traj: JointTrajectory, rate: float, relabel: list[lis
 
 
 def read_trajectory(path: Path | str) -> JointTrajectory:
-    """Read a trajectory from its HDF5 artifact, CSV or YAML file."""
+    """Read a trajectory from its HDF5 artifact, CSV or YAML file.
+
+    Raises:
+        InputDataError: a CSV or YAML file that is not one hzd export-trajectory writes (a key or
+            column missing, a cell that is not a number) or holds NaN or infinity.
+    """
     p = Path(path)
     if p.suffix in (".h5", ".hdf5"):
         with read_artifact(p, "trajectory") as h5:
@@ -79,25 +85,33 @@ def read_trajectory(path: Path | str) -> JointTrajectory:
                                    read_strings(h5["coordinates"]), read_strings(h5["actuators"]),
                                    float(h5.attrs["step_time"]), str(h5.attrs["method"]), domain,
                                    read_strings(h5["domain_names"]) if domain is not None else [])
-    if p.suffix in (".yaml", ".yml"):
-        data = yaml.safe_load(p.read_text())
-        s = data["samples"]
-        coords, acts = list(data["coordinates"]), list(data["actuators"])
-        return JointTrajectory(np.array(s["t"]), np.array(s["tau"]),
-                               np.array([s["positions"][c] for c in coords]).T,
-                               np.array([s["velocities"][c] for c in coords]).T,
-                               np.array([s["torques"][a] for a in acts]).T.reshape(len(s["t"]), len(acts)),
-                               coords, acts, float(data["step_time"]), str(data["method"]),
-                               np.array(s["domain"], dtype=int) if "domain" in s else None,
-                               list(data.get("domains", [])))
-    if p.suffix == ".csv":
-        return _read_csv(p)
-    raise InputDataError("unknown trajectory format (use .h5, .csv or .yaml)", file=p)
+    readers = {".yaml": _read_yaml, ".yml": _read_yaml, ".csv": _read_csv}
+    if p.suffix not in readers:
+        raise InputDataError("unknown trajectory format (use .h5, .csv or .yaml)", file=p)
+    try:
+        traj = readers[p.suffix](p)
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as error:
+        raise InputDataError(f"not a trajectory of hzd export-trajectory ({shown(error)})", file=p) from None
+    if not all(np.isfinite(a).all() for a in (traj.t, traj.tau, traj.q, traj.v, traj.u)):
+        raise InputDataError("holds a value that is not a finite number", file=p)
+    return traj
+
+
+def _read_yaml(p: Path) -> JointTrajectory:
+    data = parse_yaml(read_text(p, "trajectory YAML"), p)
+    s = data["samples"]
+    coords, acts = list(data["coordinates"]), list(data["actuators"])
+    return JointTrajectory(np.array(s["t"]), np.array(s["tau"]),
+                           np.array([s["positions"][c] for c in coords]).T,
+                           np.array([s["velocities"][c] for c in coords]).T,
+                           np.array([s["torques"][a] for a in acts]).T.reshape(len(s["t"]), len(acts)),
+                           coords, acts, float(data["step_time"]), str(data["method"]),
+                           np.array(s["domain"], dtype=int) if "domain" in s else None,
+                           list(data.get("domains", [])))
 
 
 def _read_csv(p: Path) -> JointTrajectory:
-    with open(p, newline="") as handle:
-        rows = list(csv.reader(handle))
+    rows = list(csv.reader(io.StringIO(read_text(p, "trajectory CSV"), newline="")))
     header = [h.split(" [")[0] for h in rows[0]]
     data = np.array(rows[1:], dtype=float)
     coords = [h for h in header[2:] if not h.endswith(("_vel", "_torque")) and h != "domain"]

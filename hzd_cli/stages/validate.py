@@ -26,6 +26,7 @@ from hzd_cli.errors import ConfigError, InputDataError
 from hzd_cli.io.artifact import artifact_kind, read_artifact, write_artifact
 from hzd_cli.io.config import as_dict, setting
 from hzd_cli.io.gait_file import GaitSpec, closed_loop_of, load_gait, start_state
+from hzd_cli.io.strict_yaml import parse_yaml, read_text
 from hzd_cli.io.trajectory_file import read_trajectory
 from hzd_cli.io.video_file import check_video_target, write_video
 from hzd_cli.model.control.joint_trajectory import JointTrajectory
@@ -173,10 +174,7 @@ def _inputs(config: ValidateConfig) -> tuple[GaitSpec, JointTrajectory | None]:
 
 
 def _is_trajectory_yaml(path: Path) -> bool:
-    try:
-        data = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as error:
-        raise InputDataError(f"cannot be read as YAML ({error})", file=path) from error
+    data = parse_yaml(read_text(path, "YAML file"), path)
     return isinstance(data, dict) and "samples" in data
 
 

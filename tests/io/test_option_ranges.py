@@ -64,3 +64,27 @@ def test_the_same_range_holds_for_flags_and_yaml(key, value, tmp_path):
             resolve(cls, file=tmp_path / "c.yaml", **{source: required | {key: value}})
         assert "out of range" in caught.value.message and str(RANGES[key]) in caught.value.message
         assert key.replace("_", "-") in caught.value.message
+
+
+def _numbers(data, key=""):
+    """(option, number) of every number in a configuration mapping, lists of an axis included."""
+    if isinstance(data, dict):
+        for k, v in data.items():
+            yield from _numbers(v, str(k).replace("-", "_"))
+    elif isinstance(data, list):
+        for v in data:
+            yield from _numbers(v, key)
+    elif isinstance(data, (int, float)) and not isinstance(data, bool):
+        yield key, data
+
+
+def test_the_shipped_configurations_are_in_range():
+    from hzd_cli.io.config import load_yaml
+    from tests.support.paths import REPO
+    checked = 0
+    for path in sorted((REPO / "configs").glob("*.yaml")):
+        for option, value in _numbers(load_yaml(path)):
+            if option in RANGES:
+                assert RANGES[option].contains(value), f"{path.name}: {option} = {value}"
+                checked += 1
+    assert checked > 20

@@ -116,6 +116,9 @@ def make_workspace(folder: Path) -> Path:
     (folder / "dup.yaml").write_text("starts: 1\nseed: 2\nstarts: 3\n")
     (folder / "run.yaml").write_text("fit-human:\n  subject: s.csv\n")
     (folder / "sweep.yaml").write_text("sweep:\n  base: {subject: s.csv, starts: 1}\n  axes: {speed: [1.0]}\n")
+    (folder / "notraj.yaml").write_text("samples: {t: [0.0, 0.1]}\nstep_time: 0.1\n")
+    (folder / "nan-traj.csv").write_text("t [s],tau,q1 [rad],q1_vel [rad/s],u1_torque [N m]\n0,0,0,0,0\n"
+                                         "0.1,nan,0,0,0\n")
     subject = (folder / "s.csv").read_text().splitlines()
     header = next(k for k, line in enumerate(subject) if not line.startswith("#"))
     row = subject[header + 5].split(",")
@@ -172,6 +175,9 @@ def _number_cases() -> list[Case]:
                       ("nan-param", "finite")):
         cases += [Case("numbers", (cmd, f"{gait}.yaml", "-o", "new.h5"), key)
                   for cmd in ("simulate", "stability", "export-trajectory")]
+    cases += [Case("numbers", ("validate", "nan-traj.csv", "--gait", "g.yaml", "-o", "new.h5"), "not a finite"),
+              Case("numbers", ("simulate", "g.yaml", "--controller", "pd", "--trajectory", "nan-traj.csv",
+                               "-o", "new.h5"), "not a finite")]
     for bad in ("nan", "inf"):
         cases += [Case("numbers", ("fit", f"{bad}.csv", "-o", "new.h5"), "not finite"),
                   Case("numbers", ("optimize", "--subject", f"{bad}.csv", "-o", "new.h5"), "not finite")]
@@ -284,7 +290,10 @@ def _files_cases() -> list[Case]:
         cases += [Case("files", (*base, "-o", "s.csv"), "is a file, expected a folder"),
                   Case("files", (*base, "-o", "s.csv/sub"), "is a file, so it cannot hold"),
                   Case("files", (*base, "-o", long), "too long")]
-    cases += [Case("files", ("validate", "trajectory.h5", "--video", "dir"), "is a folder, expected a file"),
+    cases += [Case("files", ("validate", "notraj.yaml", "--gait", "g.yaml", "-o", "new.h5"), "not a trajectory"),
+              Case("files", ("simulate", "g.yaml", "--controller", "pd", "--trajectory", "notraj.yaml", "-o", "new.h5"),
+                   "not a trajectory"),
+              Case("files", ("validate", "trajectory.h5", "--video", "dir"), "is a folder, expected a file"),
               Case("files", ("sweep", "sweep.yaml", "-o", "dir"), "is a folder, expected a file")]
     return cases
 

@@ -137,7 +137,7 @@ def _stage_job(stage: Stage, data: dict[str, Any], file: Path, folder: Path, cha
                      flags=passed | {f: folder for f in written})
     paths = {f: path_of(config, folder) for f, path_of in stage.writes.items()}
     config = dataclasses.replace(config, **paths)
-    check_paths(config, stage.name, [("the run's YAML", file)])
+    check_paths(config, stage.name, [("the run's YAML", file)], not_yet_written=passed)
     artifact = Path(getattr(config, stage.artifact)).with_suffix(".h5")
     chain[stage.name] = artifact
     if stage.subject and getattr(config, stage.subject) is not None:
