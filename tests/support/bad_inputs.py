@@ -290,6 +290,9 @@ def _files_cases() -> list[Case]:
         cases += [Case("files", (*base, "-o", "s.csv"), "is a file, expected a folder"),
                   Case("files", (*base, "-o", "s.csv/sub"), "is a file, so it cannot hold"),
                   Case("files", (*base, "-o", long), "too long")]
+    cases += [Case("files", ("robot", "show", bad), m) for bad, m in
+              (("bin.yaml", "binary"), ("latin.yaml", "not UTF-8"), ("dir", "unknown robot"),
+               ("missing.yaml", "no such file"))]
     cases += [Case("files", ("validate", "notraj.yaml", "--gait", "g.yaml", "-o", "new.h5"), "not a trajectory"),
               Case("files", ("simulate", "g.yaml", "--controller", "pd", "--trajectory", "notraj.yaml", "-o", "new.h5"),
                    "not a trajectory"),
