@@ -20,7 +20,6 @@ from pathlib import Path
 from typing import Any
 
 from hzd_cli.errors import ConfigError
-from hzd_cli.io.artifact import read_artifact
 from hzd_cli.io.strict_yaml import read_text
 
 #: Options that name a file the stage writes (in every section, and in some sections only).
@@ -87,6 +86,8 @@ def check_input(key: str, path: Path) -> None:
     if path.is_file() and path.suffix.lower() in TEXT_SUFFIXES:
         read_text(path, f"{path.suffix.lstrip('.').upper()} file")
     if path.is_file() and path.suffix.lower() in HDF5_SUFFIXES:
+        from hzd_cli.io.artifact import read_artifact  # h5py only when an artifact is given: fast --help
+
         with read_artifact(path):
             pass
 
