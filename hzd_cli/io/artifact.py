@@ -153,6 +153,9 @@ def read_artifact(path: Path | str, kind: str | tuple[str, ...] | None = None) -
                                 file=p, hint="check the order of the pipeline's stages")
         version = int(h5.attrs.get("schema_version", -1))
         expected = SCHEMA_VERSIONS.get(found)
+        if expected is None:
+            raise ArtifactError(f"is a '{found}' artifact, a kind this hzd ({__version__}) does not know", file=p,
+                                hint="pass an artifact written by an hzd command")
         if expected is None or version != expected:
             raise ArtifactError(f"'{found}' artifact of schema version {version}; this hzd "
                                 f"({__version__}) reads version {expected}", file=p,
