@@ -33,5 +33,5 @@ def with_reference_subject(config, description: RobotDescription) -> Any:
     """The options with the robot YAML's reference subject (``subject:``) where none is given."""
     if config.subject is not None or description.subject is None:
         return config
-    log.info("using the robot's reference subject %s (robot YAML 'subject:')", description.subject)
+    log.warning("hzd optimize: no --subject given; using the robot YAML's reference subject %s", description.subject)
     return replace(config, subject=description.subject)

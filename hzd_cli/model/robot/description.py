@@ -8,6 +8,8 @@ key or a value of the wrong type is a :class:`RobotModelError` naming the file a
 
 from __future__ import annotations
 
+import os
+
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -208,7 +210,7 @@ def parse_robot_description(raw: dict[str, Any], path: Path) -> RobotDescription
         raise RobotModelError(f"unknown reference '{reference}'; use one of {', '.join(REFERENCES)}", file=p,
                               name="reference")
     start = None if raw.get("start") is None else p.parent / str(raw["start"])
-    subject = None if raw.get("subject") is None else p.parent / str(raw["subject"])
+    subject = None if raw.get("subject") is None else Path(os.path.normpath(p.parent / str(raw["subject"])))
     return RobotDescription(p, r.get("name", str), str(raw.get("description", "")), r.get("urdf", dict), base, sides,
                             points, segments, feet, lengths, contacts, actuators, swap, negate, seed, hybrid, lock,
                             springs, closures, joint_outputs, reference, start, subject)
