@@ -28,8 +28,15 @@ def read_marker_trial(path: Path | str, vertical: str | None = None) -> MarkerTr
         vertical: Its vertical axis (``"Z"``, ``"-Y"``, ...; :mod:`hzd_cli.human.lab_axes`) if
             not the format's (Y for text files, POINT:Y_SCREEN for C3D); positions are
             returned with Y vertical.
+
+    Raises:
+        InputDataError: an OpenSim ``.mot``/``.sto`` file (angles or forces, not markers).
     """
     p = Path(path)
+    if p.suffix.lower() in (".mot", ".sto"):
+        raise InputDataError("an OpenSim .mot/.sto file holds joint angles or forces, not marker positions",
+                             file=p, hint="inverse-kinematics angles: add --angles opensim; ground reaction "
+                                          "forces: give the file with --forces")
     if p.suffix.lower() == ".c3d":
         from hzd_cli.io.lab.c3d_file import (
             read_c3d_markers,  # the C3D library loads only when needed

@@ -157,6 +157,17 @@ def test_angles_need_segment_lengths(tmp_path: Path) -> None:
     assert result.exit_code == 2 and "segment lengths" in result.stderr and not (tmp_path / "x.csv").exists()
 
 
+@pytest.mark.parametrize("trial, static", [(IK, None), (GRF, None), (WALK, IK)])
+def test_mot_file_as_a_marker_trial_says_what_it_needs(tmp_path: Path, trial: Path, static: Path | None) -> None:
+    """An IK or GRF .mot given as a marker trial (no --angles) or as the static trial is one error naming it."""
+    extra = ["--markers", "opensim-gait", "--static", static] if static else []
+    result = run(trial, *extra, "-o", tmp_path / "out" / "s.csv")
+    named = static or trial
+    assert result.exit_code == 1 and result.stderr.startswith(f"error: {named}: an OpenSim .mot/.sto file")
+    assert "--angles opensim" in result.stderr and "--forces" in result.stderr and "Traceback" not in result.stderr
+    assert not (tmp_path / "out").exists()
+
+
 def test_force_file_that_does_not_cover_the_trial(tmp_path: Path) -> None:
     lines = GRF.read_text().splitlines()
     end = next(i for i, line in enumerate(lines) if line.strip() == "endheader")
