@@ -77,6 +77,21 @@ def _write_small(path: Path, units: str = "mm", labels: list[str] | None = None)
     return path
 
 
+def test_readme_tour_c3d_example_prints_what_it_shows(tmp_path: Path) -> None:
+    """The README's C3D example, run with its output moved to tmp_path, prints the lines the README shows."""
+    import shlex
+
+    block = (REPO / "README.md").read_text().split("$ hzd prepare-data data/raw/c3d/", 1)[1].split("```", 1)[0]
+    command, *shown = block.splitlines()
+    args = [str(REPO / a) if (REPO / a).is_file() else a for a in shlex.split("data/raw/c3d/" + command)]
+    out = args.index("-o") + 1
+    args[out] = str(tmp_path / Path(args[out]).name)
+    result = run(*args)
+    assert result.exit_code == 0, result.output
+    shown = [line for line in shown if line and line != "..."]
+    assert len(shown) >= 3 and shown == [line for line in result.stdout.splitlines() if line in shown], result.stdout
+
+
 def test_c3d_unit_that_is_not_a_length(tmp_path: Path) -> None:
     with pytest.raises(InputDataError, match="POINT:UNITS is 'deg', not a length") as info:
         read_c3d_markers(_write_small(tmp_path / "deg.c3d", units="deg"))
