@@ -126,7 +126,8 @@ class PrepareDataResult:
                 "heel_strike_method", "events")
         out = {k: meta[k] for k in keys}
         out.update(output=str(self.config.output), artifact=str(self.artifact),
-                   trials=[t.markers.path.name for t in self.trials], plate_agreement=meta.get("plate_agreement"))
+                   trials=[t.markers.path.name for t in self.trials], plate_agreement=meta.get("plate_agreement"),
+                   gaps=meta.get("gaps"))
         return out
 
     def report(self) -> str:
@@ -147,6 +148,12 @@ class PrepareDataResult:
             a = m["plate_agreement"]
             lines.append(f"  heel strikes, markers - plates: {a['pairs']} pairs, mean {a['mean_frames']:+.2f} "
                          f"frames, largest |{a['max_abs_frames']:.2f}| frames")
+        for trial, g in m.get("gaps", {}).items():
+            filled = [f"{what} {', '.join(f'{k} {v}' for k, v in g[key].items())} frames"
+                      for what, key in (("from clusters", "filled_from_cluster"), ("interpolated", "interpolated"))
+                      if g[key]]
+            lines.append(f"  gaps, {trial}: {g['trimmed_frames'][0]} + {g['trimmed_frames'][1]} frames cut at "
+                         f"the ends; filled: {'; '.join(filled) or 'none'}")
         lines.append(f"wrote {self.config.output} and {self.artifact}")
         return "\n".join(lines)
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -173,6 +174,25 @@ def test_gaps_filled_from_the_cluster_or_interpolated_or_refused(cluster_case: d
     walk.markers["L.Heel"][200:230] = np.nan
     with pytest.raises(InputDataError, match=r"'L.Heel' is not seen in frames 200-229 .* 30 frames; at most 15"):
         body_points(walk, marker_map, calibration, max_gap_s=0.1)
+
+
+def test_filled_frames_are_reported(cluster_case: dict[str, Path], tmp_path: Path) -> None:
+    """The number of frames filled per marker is printed, in the --json summary and in the subject file."""
+    walk = read_marker_trial(cluster_case["walk"])
+    walk.markers["R.TC2"][100:140] = np.nan
+    walk.markers["L.Heel"][200:206] = np.nan
+    gappy = _write(tmp_path / "WBDS01walkO01Cmkr.txt", walk, walk.markers)
+    gappy.write_text(gappy.read_text().replace("\tnan", "\t"))  # gaps are empty cells
+    args = (gappy, "--markers", cluster_case["map"], "--static", cluster_case["static"])
+    result = run(*args, "-o", tmp_path / "s.csv")
+    assert result.exit_code == 0, result.output
+    assert ("gaps, WBDS01walkO01Cmkr.txt: 0 + 0 frames cut at the ends; filled: from clusters R.TC2 40 frames; "
+            "interpolated L.Heel 6 frames") in result.stdout
+    expected = {"WBDS01walkO01Cmkr.txt": {"trimmed_frames": [0, 0], "filled_from_cluster": {"R.TC2": 40},
+                                          "interpolated": {"L.Heel": 6}}}
+    assert read_subject_csv(tmp_path / "s.csv").metadata["gaps"] == expected
+    summary = run(*args, "-o", tmp_path / "j.csv", "--json")
+    assert json.loads(summary.stdout)["gaps"] == expected
 
 
 def test_unseen_ends_are_cut(tmp_path: Path) -> None:
