@@ -77,6 +77,21 @@ def _write_small(path: Path, units: str = "mm", labels: list[str] | None = None)
     return path
 
 
+def test_readme_tour_c3d_example_prints_what_it_shows(tmp_path: Path) -> None:
+    """The README's C3D example, run with its output moved to tmp_path, prints the lines the README shows."""
+    import shlex
+
+    block = (REPO / "README.md").read_text().split("$ hzd prepare-data data/raw/c3d/", 1)[1].split("```", 1)[0]
+    command, *shown = block.splitlines()
+    args = [str(REPO / a) if (REPO / a).is_file() else a for a in shlex.split("data/raw/c3d/" + command)]
+    out = args.index("-o") + 1
+    args[out] = str(tmp_path / Path(args[out]).name)
+    result = run(*args)
+    assert result.exit_code == 0, result.output
+    shown = [line for line in shown if line and line != "..."]
+    assert len(shown) >= 3 and shown == [line for line in result.stdout.splitlines() if line in shown], result.stdout
+
+
 def test_c3d_unit_that_is_not_a_length(tmp_path: Path) -> None:
     with pytest.raises(InputDataError, match="POINT:UNITS is 'deg', not a length") as info:
         read_c3d_markers(_write_small(tmp_path / "deg.c3d", units="deg"))
@@ -155,6 +170,17 @@ def test_angles_path_end_to_end(tmp_path: Path) -> None:
 def test_angles_need_segment_lengths(tmp_path: Path) -> None:
     result = run(IK, "--angles", "opensim", "-o", tmp_path / "x.csv")
     assert result.exit_code == 2 and "segment lengths" in result.stderr and not (tmp_path / "x.csv").exists()
+
+
+@pytest.mark.parametrize("trial, static", [(IK, None), (GRF, None), (WALK, IK)])
+def test_mot_file_as_a_marker_trial_says_what_it_needs(tmp_path: Path, trial: Path, static: Path | None) -> None:
+    """An IK or GRF .mot given as a marker trial (no --angles) or as the static trial is one error naming it."""
+    extra = ["--markers", "opensim-gait", "--static", static] if static else []
+    result = run(trial, *extra, "-o", tmp_path / "out" / "s.csv")
+    named = static or trial
+    assert result.exit_code == 1 and result.stderr.startswith(f"error: {named}: an OpenSim .mot/.sto file")
+    assert "--angles opensim" in result.stderr and "--forces" in result.stderr and "Traceback" not in result.stderr
+    assert not (tmp_path / "out").exists()
 
 
 def test_force_file_that_does_not_cover_the_trial(tmp_path: Path) -> None:
