@@ -3,16 +3,30 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+# Exact versions of every package the tests ran with (docs/environment.md); `make lock` refreshes it.
+LOCK   := requirements.lock
+LOCK_VENV := .venv-lock
 
-.PHONY: install test demo bench clean
+.PHONY: install lock test demo bench clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml $(LOCK)
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e '.[test]'
+	$(BIN)/pip install --quiet -c $(LOCK) pip
+	$(BIN)/pip install --quiet -c $(LOCK) -e '.[test]'
 	touch $(STAMP)
 
 install: $(STAMP)
+
+# The newest versions pyproject.toml allows, resolved in a fresh venv and frozen; run `make test` after.
+lock:
+	rm -rf $(LOCK_VENV)
+	$(PYTHON) -m venv $(LOCK_VENV)
+	$(LOCK_VENV)/bin/pip install --quiet --upgrade pip
+	$(LOCK_VENV)/bin/pip install --quiet -e '.[test]'
+	{ echo "# Made by 'make lock' with $$($(LOCK_VENV)/bin/python --version) on $$(uname -sm): pip freeze of a fresh venv."; \
+	  $(LOCK_VENV)/bin/pip freeze --all --exclude-editable; } > $(LOCK).tmp
+	mv $(LOCK).tmp $(LOCK)
+	rm -rf $(LOCK_VENV)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -n 2
@@ -26,7 +40,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/bench_sweep.py
 
 clean:
-	rm -rf out .pytest_cache
+	rm -rf out .pytest_cache $(LOCK_VENV)
 
 .PHONY: reproduce-ames2011 reproduce-jiang2012 reproduce-zhao2016 reproduce-fast
 reproduce-ames2011: $(STAMP)
