@@ -1,10 +1,13 @@
 """``hzd library LIBRARY.h5``: the summary of a gait library; with --speed, a checked gait for that speed."""
 
-from hzd_cli.cli.command import stage_command
-from hzd_cli.cli.group import hzd
-from hzd_cli.pipelines.library.command import LibraryConfig, run_library
+from __future__ import annotations
 
-stage_command(hzd, "library", LibraryConfig, "library", help="""Summarize a gait library and pick a gait for a speed.
+from hzd_cli.cli.command import StageResult, stage_command
+from hzd_cli.cli.group import hzd
+from hzd_cli.pipelines.library.config import LibraryConfig
+
+
+@stage_command(hzd, "library", LibraryConfig, "library", help="""Summarize a gait library and pick a gait for a speed.
 
 Prints the counts per status and a table (one row per family of gaits, i.e. the
 items that differ only in speed, seed and starts; one column per speed: cost (11)
@@ -14,4 +17,9 @@ the stable gait at V if the library has one; else the walking-function parameter
 interpolated linearly between the two stable neighbours of one family that
 bracket V, checked by the stability stage (a gait whose check fails is not
 given); else the nearest stable gait. The gait is written as a gait YAML for
-hzd simulate, hzd stability and hzd export-trajectory.""")(run_library)
+hzd simulate, hzd stability and hzd export-trajectory.""")
+def library(config: LibraryConfig) -> StageResult:
+    """Import the stage only when the command runs (start-up: docs/performance.md)."""
+    from hzd_cli.pipelines.library.command import run_library
+
+    return run_library(config)

@@ -1,10 +1,13 @@
 """``hzd plot``: the papers' figures from an artifact."""
 
-from hzd_cli.cli.command import stage_command
-from hzd_cli.cli.group import hzd
-from hzd_cli.stages.figures.plot import FiguresConfig, run_figures
+from __future__ import annotations
 
-stage_command(hzd, "plot", FiguresConfig, "figures", help="""Figures of an artifact, as PNG files.
+from hzd_cli.cli.command import StageResult, stage_command
+from hzd_cli.cli.group import hzd
+from hzd_cli.stages.figures.plot_config import FiguresConfig
+
+
+@stage_command(hzd, "plot", FiguresConfig, "figures", help="""Figures of an artifact, as PNG files.
 
 A 'fit' artifact gives the human outputs with the fitted walking functions (Ames Fig. 3;
 +-1 SD of the joint-angle outputs when the subject file is unchanged); an 'optimize'
@@ -13,4 +16,9 @@ artifact the PHZD-constrained walking functions against the human data (Fig. 5);
 the human data, the phase portraits with the impacts, tiles of the last step and its
 torques and normal forces (Fig. 6), plus with --gif an animation of all steps; a
 'stability' artifact the Poincare eigenvalues with the unit circle (Fig. 7 (a)).
-Prints one line per file written.""")(run_figures)
+Prints one line per file written.""")
+def plot(config: FiguresConfig) -> StageResult:
+    """Import the stage only when the command runs (start-up: docs/performance.md)."""
+    from hzd_cli.stages.figures.plot import run_figures
+
+    return run_figures(config)

@@ -2,13 +2,9 @@
 
 from __future__ import annotations
 
-from hzd_cli.cli.command import stage_command
+from hzd_cli.cli.command import StageResult, stage_command
 from hzd_cli.cli.group import hzd
-from hzd_cli.stages.prepare_data import (
-    PrepareDataConfig,
-    PrepareDataResult,
-    run_prepare_data,
-)
+from hzd_cli.stages.prepare_data_config import PrepareDataConfig
 
 HELP = """Turn marker trials of one subject into a subject file (one averaged step).
 
@@ -30,6 +26,8 @@ Clusters plus a static trial: hzd prepare-data data/raw/opensim/subject01_walk1.
 
 
 @stage_command(hzd, "prepare-data", PrepareDataConfig, "prepare-data", help=HELP)
-def prepare_data(config: PrepareDataConfig) -> PrepareDataResult:
-    """Hand the resolved configuration to the stage."""
+def prepare_data(config: PrepareDataConfig) -> StageResult:
+    """Import the stage only when the command runs (start-up: docs/performance.md)."""
+    from hzd_cli.stages.prepare_data import run_prepare_data
+
     return run_prepare_data(config)

@@ -10,8 +10,7 @@ import click
 
 from hzd_cli.cli.command import run_guarded
 from hzd_cli.cli.group import hzd
-from hzd_cli.pipelines.run.command import run_pipeline
-from hzd_cli.pipelines.run.plan import RunConfig
+from hzd_cli.pipelines.run.config import RunConfig
 
 HELP = """Run the pipeline of a YAML configuration, stage after stage.
 
@@ -61,6 +60,8 @@ OPTION_HELP = {f.name: f.metadata["help"] for f in dataclasses.fields(RunConfig)
                    "JSON object on stdout.")
 def run_command(config: Path, output: Path | None, force: bool, as_json: bool) -> None:
     def work() -> None:
+        from hzd_cli.pipelines.run.command import run_pipeline  # only when the command runs (start-up: docs/performance.md)
+
         result = run_pipeline(RunConfig(config=config, output=output, force=force))
         click.echo(json.dumps(result.summary(), sort_keys=True) if as_json else result.report())
 

@@ -10,8 +10,7 @@ import click
 
 from hzd_cli.cli.command import run_guarded
 from hzd_cli.cli.group import hzd
-from hzd_cli.pipelines.sweep.command import run_sweep
-from hzd_cli.pipelines.sweep.plan import SweepConfig
+from hzd_cli.pipelines.sweep.config import SweepConfig
 
 HELP = """Build a library of gaits: optimize + stability for every item of a sweep.
 
@@ -55,6 +54,8 @@ OPTION_HELP = {f.name: f.metadata["help"] for f in dataclasses.fields(SweepConfi
 def sweep_command(config: Path, scheduler: str | None, workers: int | None, output: Path | None,
                   as_json: bool) -> None:
     def work() -> None:
+        from hzd_cli.pipelines.sweep.command import run_sweep  # only when the command runs (start-up: docs/performance.md)
+
         result = run_sweep(SweepConfig(config=config, scheduler=scheduler, workers=workers, output=output))
         click.echo(json.dumps(result.summary(), sort_keys=True) if as_json else result.report())
 

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import platform
 import re
-from importlib import metadata
 
 from hzd_cli import __version__
 
@@ -18,6 +17,8 @@ LIBRARIES = ("numpy", "scipy", "pin", "casadi", "mujoco")
 
 def distribution_version(name: str) -> str:
     """Installed version of distribution ``name``, or ``"not installed"``."""
+    from importlib import metadata  # here: importing it costs ~50 ms that every other command would pay
+
     try:
         return metadata.version(name)
     except metadata.PackageNotFoundError:
@@ -26,6 +27,8 @@ def distribution_version(name: str) -> str:
 
 def ipopt_version() -> str:
     """Version of the IPOPT bundled with casadi (its ``IpoptConfig.h``), or ``"unknown"``."""
+    from importlib import metadata
+
     try:
         header = metadata.distribution("casadi").locate_file("casadi/include/coin-or/IpoptConfig.h")
         found = re.search(r'#define IPOPT_VERSION "([^"]+)"', open(header, encoding="utf-8").read())

@@ -18,26 +18,14 @@ import yaml
 
 from hzd_cli.errors import ConfigError
 from hzd_cli.io.artifact import write_artifact
-from hzd_cli.io.config import as_dict, setting
+from hzd_cli.io.config import as_dict
 from hzd_cli.io.gait_file import GaitSpec, closed_loop_of, load_gait, start_state
 from hzd_cli.io.trajectory_file import write_csv, write_yaml
 from hzd_cli.model.control.joint_trajectory import JointTrajectory
 from hzd_cli.model.outputs.definitions import output
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.zero_dynamics.reconstruction import integrate_cycle, reconstruct_step
-
-
-@dataclass
-class ExportConfig:
-    """Options of ``hzd export-trajectory``."""
-
-    gait: Path = setting(help="Gait: an 'optimize' (or 'stability') artifact or a gait YAML file.", positional=True,
-                         metavar="GAIT")
-    rate: float = setting(500.0, "Samples per second [Hz] (the step is sampled evenly, both ends included).")
-    format: str = setting("h5", "File format: h5 (the artifact only), csv or yaml (written beside the artifact).",
-                          choices=("h5", "csv", "yaml"))
-    output: Path | None = setting(None, "File to write [default: out/<gait>.trajectory.<format>]; the artifact is "
-                                  "this file with the suffix .h5.", short="-o", metavar="FILE")
+from hzd_cli.stages.export_config import ExportConfig
 
 
 @dataclass

@@ -24,28 +24,13 @@ from hzd_cli.io.artifact import (
     read_strings,
     write_artifact,
 )
-from hzd_cli.io.config import as_dict, setting
+from hzd_cli.io.config import as_dict
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.outputs.definitions import parse_output_selection
 from hzd_cli.model.outputs.human_fit import fit_outputs, function_for
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
 from hzd_cli.model.outputs.walking_functions import walking_function
-
-
-@dataclass
-class FitConfig:
-    """Options of ``hzd fit``."""
-
-    subject: Path = setting(help="Subject file (data/subjectN.csv) with one averaged step.",
-                            positional=True, metavar="SUBJECT.csv")
-    outputs: str = setting("all", "Outputs to fit: 'all' (Jiang's seven candidates), a combination "
-                           "Y1..Y6 (Jiang Table III), or names separated by commas.")
-    function: str = setting("cwf", "Walking function of the position outputs: the CWF of Ames (9) or the "
-                            "ECWF of Zhao (26).", choices=("cwf", "ecwf"))
-    seed: int = setting(0, "Seed of the random starts of the multi-start fit (same seed, same result).")
-    starts: int = setting(8, "Local refinements per output (best grid points plus random starts).")
-    output: Path | None = setting(None, "Artifact to write [default: out/<subject>.fit.h5].", short="-o",
-                                  metavar="FILE")
+from hzd_cli.stages.fit_config import FitConfig
 
 
 @dataclass

@@ -22,7 +22,7 @@ import yaml
 
 from hzd_cli.errors import ConfigError, InfeasibleError
 from hzd_cli.io.artifact import write_artifact
-from hzd_cli.io.config import as_dict, setting
+from hzd_cli.io.config import as_dict
 from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.io.subject_csv import read_subject_csv
@@ -37,60 +37,12 @@ from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import (
 )
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.stages.fit import FitResult, fit_subject
+from hzd_cli.stages.optimize_config import OptimizeConfig
 from hzd_cli.stages.optimize_multi_domain import run_multi_domain
 from hzd_cli.stages.optimize_slip_inspired import run_slip_inspired
 
 #: Equality tolerance a solution must meet to be accepted (Theorem 1's (C1), (C2)).
 FEASIBILITY_TOL = 1e-8
-
-
-@dataclass
-class OptimizeConfig:
-    """Options of ``hzd optimize``."""
-
-    subject: Path | None = setting(None, "Subject file with the human data (and, for the kneed biped, the "
-                                   "anthropometrics); not used by a robot whose reference is a SLIP gait "
-                                   "(ATRIAS).", metavar="SUBJECT.csv")
-    robot: str = setting("kneed_biped", "Robot: a shipped name, a robot YAML or a URDF with its YAML.")
-    params: str | None = setting(None, "Published kneed-biped parameters instead of the subject's "
-                                 "(ames_s1..3, jiang_s1..9, jiang_mean).")
-    placement: str = setting("ames", "Kneed-biped mass placement: point masses at the segment midpoints (Ames) "
-                             "or Winter's centres of mass and radii of gyration.", choices=("ames", "winter"))
-    outputs: str = setting("Y1", "Output combination Y1..Y6 (Jiang Table III; Y1 is Ames 2011's) or four names "
-                           "(velocity-modulating first).")
-    actuation: str = setting("full", "Domain cycle: 'full' (actuated ankle) or 'under' (no ankle torque, "
-                             "Ames Sect. 6); a robot with a single cycle (AMBER2, ATRIAS: 'multi_domain') uses it.")
-    hzd: str = setting("partial", "Constraint (C2) for partial HZD or (C2') for full HZD (Ames Theorem 1 and "
-                       "its remark).", choices=("partial", "full"))
-    fit: Path | None = setting(None, "A 'fit' artifact to start from (default: fit the subject on the fly).",
-                               metavar="FIT.h5")
-    max_step_time: float | None = setting(None, "Upper bound on tau(vartheta), the step time on the zero dynamics "
-                                          "[s] (default: the human step's duration t^H[K], as in Ames Sect. 5).")
-    speed: float | None = setting(None, "Required hip velocity v_hip [m/s] (a constraint; default: free).")
-    step_length: float | None = setting(None, "Required step length at impact, swing foot ahead of the stance foot "
-                                        "[m] (a constraint; default: free).")
-    starts: int = setting(3, "Starts of the multi-start search (the fit, then seeded perturbations of it).")
-    seed: int = setting(0, "Seed of the perturbed starts (same seed, same result).")
-    epsilon: float = setting(20.0, "Controller gain eps [1/s] stored with the gait for simulate and stability.")
-    velocity_output: str = setting("p_hip_lin", "Multi-domain cycles: the velocity-modulating output (Zhao (41)).")
-    sigma: float = setting(0.1, "Multi-domain: bound on the output-rate jump of a minor impact, Zhao (RC6) [rad/s].")
-    h_max: float = setting(0.01, "Multi-domain: peak of the swing-foot clearance quadratic, Zhao (RC9-10) [m].")
-    min_step_length: float = setting(0.2, "Multi-domain: MIN_steplength of Zhao (RC11), stance toe to swing heel "
-                                     "at the strike [m].")
-    max_iterations: int | None = setting(None, "Multi-domain: evaluation limit of the cost phase (the cost (57), or "
-                                         "(59) for a SLIP reference, on the constraints; a Jacobian counts one; 0 "
-                                         "skips it and returns the restored gait) [default: 300 for a human "
-                                         "reference, 0 for a SLIP one, whose Jacobians take ~30 s].")
-    restore_evaluations: int = setting(800, "Multi-domain: evaluation limit of each restoration of the constraints "
-                                       "(before and after the cost phase).")
-    workers: int = setting(2, "Multi-domain: processes for the difference Jacobians.")
-    start: Path | None = setting(None, "Multi-domain: a gait of the same cycle to start from (an optimize artifact "
-                                 "or gait YAML, e.g. a previous solution) [default: the robot's shipped start gait "
-                                 "(robot YAML 'start:'), else the human fit].", metavar="GAIT")
-    from_scratch: bool = setting(False, "Multi-domain: ignore the robot's shipped start gait (robot YAML "
-                                 "'start:') and begin from the human fit or the kinematic SLIP-like start.")
-    output: Path | None = setting(None, "Artifact to write [default: out/<subject>.<outputs>.optimize.h5].",
-                                  short="-o", metavar="FILE")
 
 
 @dataclass

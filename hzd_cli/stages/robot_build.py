@@ -17,33 +17,11 @@ import yaml
 
 from hzd_cli.errors import ConfigError
 from hzd_cli.io.artifact import write_artifact
-from hzd_cli.io.config import as_dict, setting
+from hzd_cli.io.config import as_dict
 from hzd_cli.io.robot_library import RobotChoice, robot_yaml_path
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.robot.robot import Robot
-
-
-@dataclass
-class RobotBuildConfig:
-    """Options of ``hzd robot build``."""
-
-    subject: Path | None = setting(None, "Subject file whose segment lengths (and mass) define the kneed biped.",
-                                   metavar="SUBJECT.csv")
-    params: str | None = setting(None, "A published parameter set instead (ames_s1..3, jiang_s1..9, jiang_mean).")
-    placement: str = setting("ames", "Mass placement: point masses at the midpoints (Ames) or Winter's centres of "
-                             "mass and radii of gyration.", choices=("ames", "winter"))
-    output: Path = setting(Path("out/robots"), "Folder for <name>.urdf, <name>.yaml and <name>.robot.h5.", short="-o",
-                           metavar="DIR")
-
-
-@dataclass
-class RobotShowConfig:
-    """Options of ``hzd robot show``."""
-
-    robot: str = setting(help="Shipped robot name, robot YAML or URDF.", positional=True, metavar="ROBOT")
-    subject: Path | None = setting(None, "Subject file (for a generated robot).", metavar="SUBJECT.csv")
-    params: str | None = setting(None, "Published parameter set (for a generated robot).")
-    placement: str = setting("ames", "Mass placement of a generated kneed biped.", choices=("ames", "winter"))
+from hzd_cli.stages.robot_build_config import RobotBuildConfig, RobotShowConfig
 
 
 @dataclass

@@ -18,34 +18,16 @@ import numpy as np
 import yaml
 
 from hzd_cli.io.artifact import write_artifact
-from hzd_cli.io.config import as_dict, setting
+from hzd_cli.io.config import as_dict
 from hzd_cli.io.gait_file import GaitSpec, closed_loop_of, load_gait, start_state
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
 from hzd_cli.model.stability.poincare import (
-    DEFAULT_STEP,
     StabilityResult,
     section_point,
     stability,
 )
-
-
-@dataclass
-class StabilityConfig:
-    """Options of ``hzd stability``."""
-
-    gait: Path = setting(help="Gait: an 'optimize' artifact or a gait YAML file.", positional=True,
-                         metavar="GAIT")
-    epsilon: float | None = setting(None, "Controller gain eps [1/s] (default: the gait's).")
-    step: float = setting(DEFAULT_STEP, "Central-difference step of the Jacobian [rad, rad/s]; with the "
-                          "default tolerances 1e-4 keeps truncation and integration noise near 1e-7.")
-    rtol: float = setting(1e-10, "Relative tolerance of the integrator.")
-    atol: float = setting(1e-10, "Absolute tolerance of the integrator.")
-    verify: bool = setting(True, "Check the dominant eigenvalue against the contraction of a perturbed "
-                           "simulation.")
-    verify_steps: int = setting(6, "Steps of that perturbed simulation.")
-    output: Path | None = setting(None, "Artifact to write [default: out/<gait>.stability.h5].", short="-o",
-                                  metavar="FILE")
+from hzd_cli.stages.stability_config import StabilityConfig
 
 
 @dataclass

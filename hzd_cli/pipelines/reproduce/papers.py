@@ -7,25 +7,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from hzd_cli.io.config import setting
 from hzd_cli.pipelines.reproduce.ames2011 import reproduce_ames2011
+from hzd_cli.pipelines.reproduce.config import PAPER_NAMES, ReproduceConfig
 from hzd_cli.pipelines.reproduce.jiang2012 import reproduce_jiang2012
 from hzd_cli.pipelines.reproduce.zhao2016 import reproduce_zhao2016
 
-PAPERS = {"ames2011": reproduce_ames2011, "jiang2012": reproduce_jiang2012, "zhao2016": reproduce_zhao2016}
-
-
-@dataclass
-class ReproduceConfig:
-    """Options of ``hzd reproduce``."""
-
-    paper: str = setting(help="Which paper: ames2011 (Ames 2011, Tables 1-2, Sect. 4 and 6), jiang2012 "
-                         "(Jiang et al., Tables II-III) or zhao2016 (Zhao et al., Ex. 13-14, Fig. 5, 10, 11).",
-                         positional=True, choices=tuple(PAPERS), metavar="PAPER")
-    fast: bool = setting(False, "The fast variant (fewer subjects, combinations and steps), as run by the tests.")
-    starts: int = setting(3, "Starts of each optimization's multi-start search.")
-    output: Path | None = setting(None, "Folder of the report and artifacts [default: out/reproduce/<paper>].",
-                                  short="-o", metavar="DIR")
+PAPERS = dict(zip(PAPER_NAMES, (reproduce_ames2011, reproduce_jiang2012, reproduce_zhao2016), strict=True))
 
 
 @dataclass

@@ -33,7 +33,8 @@ import yaml
 
 from hzd_cli import __version__
 from hzd_cli.errors import ConfigError
-from hzd_cli.io.config import is_required, resolve, section_of, setting
+from hzd_cli.io.config import is_required, resolve, section_of
+from hzd_cli.pipelines.run.config import RunConfig
 from hzd_cli.pipelines.run.stages_table import (
     FIGURES_SECTION,
     RUN_SECTION,
@@ -47,18 +48,6 @@ from hzd_cli.stages.figures.plot import FIGURES, FiguresConfig, run_figures
 
 #: Name of the resolved configuration in the output folder.
 RUN_YAML = "run.yaml"
-
-
-@dataclass
-class RunConfig:
-    """Options of ``hzd run`` (the YAML's ``run`` section; flags win over it)."""
-
-    config: Path = setting(help="YAML file with one section per stage to run.", positional=True,
-                           metavar="CONFIG.yaml")
-    output: Path | None = setting(None, "Folder of the artifacts, figures, run.yaml and run-manifest.json "
-                                  "[default: the YAML's run.output, else out/run/<config stem>].", short="-o",
-                                  metavar="DIR")
-    force: bool = setting(False, "Re-run every stage, even those whose inputs are unchanged.")
 
 
 @dataclass
@@ -84,7 +73,6 @@ class Job:
     writes: Callable[[Any], list[Path]]
     artifact: Path
     saved: dict[str, Any]
-
 
 
 def plan(data: dict[str, Any], file: Path, flags: RunConfig) -> tuple[RunConfig, list[Job]]:

@@ -37,10 +37,11 @@ from typing import Any
 
 from hzd_cli.errors import ConfigError
 from hzd_cli.io.artifact import sha256_of
-from hzd_cli.io.config import is_required, load_yaml, resolve, section_of, setting
+from hzd_cli.io.config import is_required, load_yaml, resolve, section_of
 from hzd_cli.pipelines.keys import work_key
 from hzd_cli.pipelines.library.families import options_label, varying_options
 from hzd_cli.pipelines.stage_options import input_files, plain, reject_reserved
+from hzd_cli.pipelines.sweep.config import SweepConfig
 from hzd_cli.stages.optimize import OptimizeConfig
 from hzd_cli.stages.stability import StabilityConfig
 
@@ -51,21 +52,6 @@ PATH_OPTIONS = ("subject", "fit")
 #: Why an item's options may not set the files it writes.
 SET_BY_SWEEP = ("the sweep sets this itself (every item writes into a temporary folder of its worker; the library "
                 "is the sweep's output)")
-
-
-@dataclass
-class SweepConfig:
-    """Options of ``hzd sweep`` (the YAML's scalar keys; flags win over them)."""
-
-    config: Path = setting(help="YAML file with the base experiment and the axes of the sweep.", positional=True,
-                           metavar="CONFIG.yaml")
-    scheduler: str | None = setting(None, "Address of a running Dask scheduler (tcp://HOST:PORT) to submit the "
-                                    "items to [default: start a local cluster and stop it at the end].",
-                                    metavar="ADDRESS")
-    workers: int | None = setting(None, "Worker processes of the local cluster (one thread each) [default: one "
-                                  "per core].", metavar="N")
-    output: Path | None = setting(None, "The library [default: the YAML's output, else out/sweep/<config "
-                                  "stem>.h5]; an existing one is resumed.", short="-o", metavar="LIBRARY.h5")
 
 
 @dataclass(frozen=True)

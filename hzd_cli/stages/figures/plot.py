@@ -27,11 +27,11 @@ import yaml
 
 from hzd_cli.errors import ArtifactError, ConfigError, HzdError
 from hzd_cli.io.artifact import artifact_inputs, read_artifact, read_strings, sha256_of
-from hzd_cli.io.config import setting
 from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
 from hzd_cli.stages.figures.outputs import angle_sd, plot_output_fits
+from hzd_cli.stages.figures.plot_config import FiguresConfig
 from hzd_cli.stages.figures.simulation import (
     plot_com_paths,
     plot_phase_portraits,
@@ -41,18 +41,6 @@ from hzd_cli.stages.figures.simulation import (
 from hzd_cli.stages.figures.stability import plot_eigenvalues
 from hzd_cli.stages.figures.stick import Link, plot_stick_tiles, stick_links, write_gif
 from hzd_cli.stages.figures.walk import Walk, read_walk
-
-
-@dataclass
-class FiguresConfig:
-    """Options of ``hzd plot``."""
-
-    artifact: Path = setting(help="Artifact of hzd fit, optimize, simulate or stability.", positional=True,
-                             metavar="ARTIFACT")
-    output: Path | None = setting(None, "Folder of the figures [default: out/figures/<artifact stem>/].",
-                                  short="-o", metavar="DIR")
-    gif: bool = setting(False, "Also write an animated GIF of all simulated steps (simulate artifacts).")
-    dpi: int = setting(150, "Resolution of the PNG files [dots per inch].")
 
 
 @dataclass
