@@ -1,22 +1,30 @@
 """Entry point of the ``hzd`` console script.
 
-Every module ``hzd_cli/cli/*_cmd.py`` registers its subcommand on the root group when
-imported; this module imports all of them.
+Its only import is the interrupt handling, installed before anything else is imported, so that
+Ctrl-C during start-up too ends the command with exit code 130 and one line
+(:mod:`hzd_cli.cli.interrupt`). ``from hzd_cli.cli.main import hzd`` gives the root group with
+every subcommand (:mod:`hzd_cli.cli.commands`).
 """
 
 from __future__ import annotations
 
-import importlib
-import pkgutil
+from typing import Any
 
-import hzd_cli.cli as _cli_package
-from hzd_cli.cli.group import hzd
-
-for _info in sorted(pkgutil.iter_modules(_cli_package.__path__), key=lambda m: m.name):
-    if _info.name.endswith("_cmd"):
-        importlib.import_module(f"hzd_cli.cli.{_info.name}")
+from hzd_cli.cli.interrupt import abort_on_interrupt
 
 
 def main() -> None:
     """Console-script entry point."""
-    hzd()
+    with abort_on_interrupt():
+        from hzd_cli.cli.commands import hzd
+
+        hzd(prog_name="hzd")
+
+
+def __getattr__(name: str) -> Any:
+    """``hzd``: the root group, imported on first use (PEP 562)."""
+    if name == "hzd":
+        from hzd_cli.cli.commands import hzd
+
+        return hzd
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

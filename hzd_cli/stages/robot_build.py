@@ -16,7 +16,7 @@ from typing import Any
 import yaml
 
 from hzd_cli.errors import ConfigError
-from hzd_cli.io.artifact import write_artifact
+from hzd_cli.io.artifact import write_artifact, write_text_atomic
 from hzd_cli.io.config import as_dict
 from hzd_cli.io.robot_library import RobotChoice, robot_yaml_path
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
@@ -70,8 +70,8 @@ def run_robot_build(config: RobotBuildConfig) -> RobotInfo:
     with write_artifact(artifact, "robot", config=as_dict(config), inputs=inputs) as h5:
         h5.attrs["urdf"] = robot.urdf_text
         h5.attrs["parameters_yaml"] = yaml.safe_dump(asdict(choice.kneed), sort_keys=False)
-    urdf.write_text(robot.urdf_text)
-    desc.write_text(yaml.safe_dump(raw, sort_keys=False))
+    write_text_atomic(urdf, robot.urdf_text)
+    write_text_atomic(desc, yaml.safe_dump(raw, sort_keys=False))
     return RobotInfo(robot, {"urdf": urdf, "yaml": desc, "artifact": artifact})
 
 

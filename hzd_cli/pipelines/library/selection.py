@@ -20,6 +20,7 @@ import numpy as np
 import yaml
 
 from hzd_cli.errors import HzdError
+from hzd_cli.io.artifact import write_text_atomic
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.pipelines.library.entry import Entry
 from hzd_cli.pipelines.library.families import (
@@ -181,6 +182,5 @@ def _write_yaml(path: Path, entry: Entry, gait: dict[str, Any], epsilon: float, 
     if state is not None:
         half = len(state) // 2
         data["initial_state"] = {"q": state[:half].tolist(), "v": state[half:].tolist()}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(f"# {origin}\n" + yaml.safe_dump(data, sort_keys=False))
+    write_text_atomic(path, f"# {origin}\n" + yaml.safe_dump(data, sort_keys=False))
 

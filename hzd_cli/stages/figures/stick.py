@@ -14,6 +14,7 @@ import numpy as np
 from matplotlib.animation import FuncAnimation, PillowWriter
 from matplotlib.lines import Line2D
 
+from hzd_cli.io.atomic_file import atomic_path
 from hzd_cli.model.robot.description import RobotDescription
 from hzd_cli.stages.figures.style import (
     BODY,
@@ -143,5 +144,6 @@ def write_gif(path: Path, times: np.ndarray, frames: dict[str, np.ndarray], link
     update(0)
     fig.draw_without_rendering()  # lay out once; the frames then only move the lines and the view
     fig.set_layout_engine("none")
-    FuncAnimation(fig, update, frames=times.size, blit=False).save(path, writer=PillowWriter(fps=fps), dpi=dpi)
+    with atomic_path(path) as tmp:
+        FuncAnimation(fig, update, frames=times.size, blit=False).save(tmp, writer=PillowWriter(fps=fps), dpi=dpi)
     return path

@@ -18,6 +18,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+from hzd_cli.io.atomic_file import atomic_path
 from hzd_cli.model.outputs.definitions import OUTPUTS
 
 #: Colours of the leg roles and of the data layers, used by every figure.
@@ -56,9 +57,9 @@ def panels(fig: Figure, n: int, ncols: int) -> list[Axes]:
 
 
 def save(fig: Figure, path: Path, dpi: int) -> Path:
-    """Write the figure as PNG (creating the folder) and return the path."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=dpi, format="png")
+    """Write the figure as PNG (creating the folder; complete or not at all) and return the path."""
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=dpi, format="png")
     return path
 
 

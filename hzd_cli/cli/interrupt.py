@@ -1,0 +1,74 @@
+"""Ctrl-C: any command, at any moment, stops with exit code 130 and one line on stderr.
+
+SIGINT raises :class:`Interrupted` (a ``BaseException``, so that neither ``except Exception``
+nor click's handling of ``KeyboardInterrupt`` catches it); the files being written are removed
+by their writers' ``finally`` clauses (artifacts are written to a temporary file and renamed,
+:mod:`hzd_cli.io.artifact`). Some libraries catch ``BaseException`` around optional imports
+(trimesh does, for each of its optional dependencies) and would swallow the interrupt: so from
+the first SIGINT on, the interrupt is raised again every :data:`REPEAT_S` seconds until it
+reaches :func:`abort_on_interrupt`, except while it is being handled (cleanup code runs).
+
+Standard library only: installed before anything heavy is imported.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import signal
+import sys
+from collections.abc import Iterator
+from types import FrameType
+
+#: Exit code of a command stopped by SIGINT (128 + 2, as a shell reports it).
+EXIT_INTERRUPTED = 130
+#: Period of the repeated interrupt after the first SIGINT [s].
+REPEAT_S = 0.1
+#: The one line printed on stderr.
+MESSAGE = "hzd: interrupted"
+
+
+class Interrupted(BaseException):
+    """Raised in the main thread by SIGINT (and again while it has not stopped the command)."""
+
+
+def _being_handled() -> bool:
+    """True while an :class:`Interrupted` is propagating (an except or finally clause runs for it)."""
+    error = sys.exc_info()[1]
+    while error is not None:
+        if isinstance(error, Interrupted):
+            return True
+        error = error.__context__
+    return False
+
+
+def _on_sigint(_signum: int, _frame: FrameType | None) -> None:
+    if hasattr(signal, "setitimer"):
+        signal.signal(signal.SIGALRM, _on_repeat)
+        signal.setitimer(signal.ITIMER_REAL, REPEAT_S, REPEAT_S)
+    if not _being_handled():
+        raise Interrupted
+
+
+def _on_repeat(_signum: int, _frame: FrameType | None) -> None:
+    if not _being_handled():
+        raise Interrupted
+
+
+def _stop_repeating() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if hasattr(signal, "setitimer"):
+        signal.setitimer(signal.ITIMER_REAL, 0.0)
+        signal.signal(signal.SIGALRM, signal.SIG_IGN)
+
+
+@contextlib.contextmanager
+def abort_on_interrupt() -> Iterator[None]:
+    """Run the body with SIGINT raising :class:`Interrupted`; on it, print :data:`MESSAGE` and exit 130."""
+    signal.signal(signal.SIGINT, _on_sigint)
+    try:
+        yield
+    except Interrupted:
+        _stop_repeating()
+        sys.stderr.write(MESSAGE + "\n")
+        sys.stderr.flush()
+        sys.exit(EXIT_INTERRUPTED)
