@@ -161,3 +161,11 @@ class EngineError(HzdError):
     def __init__(self, message: str, *, engine: str, hint: str = "") -> None:
         self.engine = engine
         super().__init__(f"{engine}: {message}", hint)
+
+
+class Interrupted(BaseException):
+    """Ctrl-C: raised in the main thread by the command line's SIGINT handler (:mod:`hzd_cli.cli.interrupt`).
+
+    A ``BaseException``, as ``KeyboardInterrupt`` is, so that ``except Exception`` does not catch it;
+    code that must react to Ctrl-C (the sweep keeps what it finished) catches it with ``KeyboardInterrupt``.
+    """

@@ -1,14 +1,14 @@
 """Ctrl-C: any command, at any moment, stops with exit code 130 and one line on stderr.
 
-SIGINT raises :class:`Interrupted` (a ``BaseException``, so that neither ``except Exception``
-nor click's handling of ``KeyboardInterrupt`` catches it); the files being written are removed
+SIGINT raises :class:`~hzd_cli.errors.Interrupted` (a ``BaseException``, so that neither
+``except Exception`` nor click's handling of ``KeyboardInterrupt`` catches it); the files being written are removed
 by their writers' ``finally`` clauses (artifacts are written to a temporary file and renamed,
 :mod:`hzd_cli.io.artifact`). Some libraries catch ``BaseException`` around optional imports
 (trimesh does, for each of its optional dependencies) and would swallow the interrupt: so from
 the first SIGINT on, the interrupt is raised again every :data:`REPEAT_S` seconds until it
 reaches :func:`abort_on_interrupt`, except while it is being handled (cleanup code runs).
 
-Standard library only: installed before anything heavy is imported.
+Standard library (and hzd_cli.errors) only: installed before anything heavy is imported.
 """
 
 from __future__ import annotations
@@ -19,16 +19,14 @@ import sys
 from collections.abc import Iterator
 from types import FrameType
 
+from hzd_cli.errors import Interrupted
+
 #: Exit code of a command stopped by SIGINT (128 + 2, as a shell reports it).
 EXIT_INTERRUPTED = 130
 #: Period of the repeated interrupt after the first SIGINT [s].
 REPEAT_S = 0.1
 #: The one line printed on stderr.
 MESSAGE = "hzd: interrupted"
-
-
-class Interrupted(BaseException):
-    """Raised in the main thread by SIGINT (and again while it has not stopped the command)."""
 
 
 def _being_handled() -> bool:
@@ -63,7 +61,10 @@ def _stop_repeating() -> None:
 
 @contextlib.contextmanager
 def abort_on_interrupt() -> Iterator[None]:
-    """Run the body with SIGINT raising :class:`Interrupted`; on it, print :data:`MESSAGE` and exit 130."""
+    """Run the body with SIGINT raising :class:`Interrupted`; on it, print :data:`MESSAGE` and exit 130.
+
+    However the body ends (an error's own exit code too), the repeated interrupt is stopped first.
+    """
     signal.signal(signal.SIGINT, _on_sigint)
     try:
         yield
@@ -72,3 +73,5 @@ def abort_on_interrupt() -> Iterator[None]:
         sys.stderr.write(MESSAGE + "\n")
         sys.stderr.flush()
         sys.exit(EXIT_INTERRUPTED)
+    finally:
+        _stop_repeating()

@@ -15,6 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from hzd_cli.errors import Interrupted
 from hzd_cli.pipelines.library.entry import Entry
 from hzd_cli.pipelines.library.library_file import Library, LibraryWriter
 from hzd_cli.pipelines.progress import print_stderr
@@ -90,7 +91,7 @@ def run_sweep(config: SweepConfig, progress: Callable[[str], None] | None = None
                 with dask_client(config.scheduler, config.workers) as (client, where):
                     say(f"running on {where}")
                     drive(client, todo, writer, tally, say, item)
-        except KeyboardInterrupt:
+        except (KeyboardInterrupt, Interrupted):
             finished = len(writer.done())
             raise SweepInterrupted(f"sweep interrupted; {plan.output} holds the {finished} items done so far",
                                    hint="run the same command again: it resumes, running only the missing items") \
