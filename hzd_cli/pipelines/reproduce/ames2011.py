@@ -19,6 +19,7 @@ from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
 from hzd_cli.model.stability.poincare import section_point, stability
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
+from hzd_cli.pipelines.reproduce.checks import Check, stable
 from hzd_cli.pipelines.reproduce.experiment import (
     Experiment,
     run_experiment,
@@ -47,8 +48,8 @@ def subjects(fast: bool) -> list[Path]:
     return numbered + [data / "subject_mean.csv"]
 
 
-def reproduce_ames2011(out_dir: Path, fast: bool = False, starts: int = 3) -> tuple[str, dict]:
-    """Run the experiments; return the Markdown report and a summary of the key numbers."""
+def reproduce_ames2011(out_dir: Path, fast: bool = False, starts: int = 3) -> tuple[str, dict, list[Check]]:
+    """Run the experiments; return the Markdown report, a summary of the key numbers and the checks."""
     out_dir.mkdir(parents=True, exist_ok=True)
     steps = 3 if fast else 10
     runs = [run_experiment(s, out_dir / "gaits", starts=1 if fast else starts, steps=steps) for s in subjects(fast)]
@@ -63,7 +64,12 @@ def reproduce_ames2011(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
                "all_stable": all(r.stability is not None and r.stability.result.stable for r in runs),
                "max_eigenvalue": max((r.max_eigenvalue for r in runs if r.stability), default=float("nan")),
                "non_hzd_first_step_speed": nonhzd["first_speed"], "non_hzd_orbit_speed": nonhzd["orbit_speed"]}
-    return "\n\n".join(s for s in sections if s) + "\n", summary
+    checks = [stable(f"Sect. 6: every gait stable; max abs eigenvalue of {r.name}", r.max_eigenvalue) for r in runs]
+    checks.append(Check("Sect. 4: the non-HZD gait's largest joint speed in its first step, more than 12 [rad/s]",
+                        nonhzd["first_speed"], low=AMES_SPEED["non_hzd_max_joint_speed"]))
+    if under is not None:
+        checks.append(stable("Sect. 6: the under-actuated gait stable; its max abs eigenvalue", under.max_eigenvalue))
+    return "\n\n".join(s for s in sections if s) + "\n", summary, checks
 
 
 def _preamble(fast: bool) -> str:

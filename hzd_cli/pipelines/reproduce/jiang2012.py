@@ -14,6 +14,7 @@ import numpy as np
 from hzd_cli.io.shipped_files import DATA_DIR
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.outputs.definitions import COMBINATIONS, JIANG_CANDIDATES
+from hzd_cli.pipelines.reproduce.checks import Check, stable
 from hzd_cli.pipelines.reproduce.experiment import (
     Experiment,
     run_experiment,
@@ -30,8 +31,8 @@ from hzd_cli.stages.fit import fit_subject
 MEAN_SUBJECT = DATA_DIR / "subject_mean.csv"
 
 
-def reproduce_jiang2012(out_dir: Path, fast: bool = False, starts: int = 3) -> tuple[str, dict]:
-    """Run the experiments; return the Markdown report and a summary of the key numbers."""
+def reproduce_jiang2012(out_dir: Path, fast: bool = False, starts: int = 3) -> tuple[str, dict, list[Check]]:
+    """Run the experiments; return the Markdown report, a summary of the key numbers and the checks."""
     out_dir.mkdir(parents=True, exist_ok=True)
     combos = ("Y1", "Y6") if fast else tuple(COMBINATIONS)
     runs = {c: run_experiment(MEAN_SUBJECT, out_dir / "gaits", combination=c, starts=1 if fast else starts,
@@ -47,7 +48,11 @@ def reproduce_jiang2012(out_dir: Path, fast: bool = False, starts: int = 3) -> t
                "costs": {c: runs[c].optimize.result.cost for c in ranking},
                "all_stable": all(r.stability is not None and r.stability.result.stable for r in runs.values()),
                "max_eigenvalue": {c: r.max_eigenvalue for c, r in runs.items()}}
-    return "\n\n".join(sections) + "\n", summary
+    checks = [stable(f"Table III: every combination stable; max abs eigenvalue of {c}", r.max_eigenvalue)
+              for c, r in runs.items()]
+    checks.append(Check("Table III: Y6 has the lowest cost; its rank among ours (1 = lowest)",
+                        ranking.index("Y6") + 1.0 if "Y6" in ranking else float("nan"), low=1.0, high=2.0))
+    return "\n\n".join(sections) + "\n", summary, checks
 
 
 def _preamble(fast: bool) -> str:

@@ -23,7 +23,9 @@ import numpy as np
 import yaml
 
 from hzd_cli.errors import HzdError
+from hzd_cli.io.artifact import write_text_atomic
 from hzd_cli.io.shipped_files import DATA_DIR, ROBOTS_DIR
+from hzd_cli.pipelines.reproduce.checks import Check, stable
 from hzd_cli.pipelines.reproduce.experiment import Experiment, run_stages, write_figures
 from hzd_cli.pipelines.reproduce.markdown import figure_list, table
 from hzd_cli.pipelines.reproduce.paper_numbers import (
@@ -32,6 +34,7 @@ from hzd_cli.pipelines.reproduce.paper_numbers import (
 )
 from hzd_cli.stages.figures.plot import FiguresConfig, run_figures
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
+from hzd_cli.stages.optimize_multi_domain import MULTI_DOMAIN_TOL
 from hzd_cli.stages.simulate import SimulateConfig, run_simulate
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 from hzd_cli.stages.stability import StabilityConfig, run_stability
@@ -67,7 +70,7 @@ def gait_experiment(name: str, out_dir: Path, optimize: OptimizeConfig, steps: i
     )
     run_stages(exp, stages)
     if exp.optimize is not None:
-        (out_dir / f"{robot}_gait.yaml").write_text(yaml.safe_dump(exp.optimize.spec.to_gait_yaml(), sort_keys=False))
+        write_text_atomic(out_dir / f"{robot}_gait.yaml", yaml.safe_dump(exp.optimize.spec.to_gait_yaml(), sort_keys=False))
     return exp
 
 
@@ -106,8 +109,8 @@ def step_output_errors(sim) -> list[float]:
     return [steps[k] for k in sorted(steps)]
 
 
-def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tuple[str, dict]:
-    """Run the experiments; return the Markdown report and a summary of the key numbers."""
+def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tuple[str, dict, list[Check]]:
+    """Run the experiments; return the Markdown report, a summary of the key numbers and the checks."""
     out_dir.mkdir(parents=True, exist_ok=True)
     amber = amber2_experiment(out_dir / "amber2", fast)
     figures = write_figures(amber, out_dir / "figures" / "amber2") if amber.optimize else []
@@ -132,7 +135,28 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
                "atrias_contraction": atrias.stability.contraction if atrias.stability else None,
                "atrias_max_eigenvalue_eps100": max_at_zhao, "atrias_perturbed_step_errors": errors,
                "atrias_steps": atrias.simulate.metrics()["steps"] if atrias.simulate else 0}
-    return "\n\n".join(sections) + "\n", summary
+    nan = float("nan")
+    checks = [*constraint_checks("AMBER2", amber), stable("Ex. 13: AMBER2's gait stable; its max abs eigenvalue",
+                                                          amber.max_eigenvalue),
+              Check("Fig. 11a: AMBER2's hip velocity follows the human's; correlation of p_hip_lin",
+                    summary["amber2_correlations"].get("p_hip_lin", nan), low=0.99),
+              *constraint_checks("ATRIAS", atrias),
+              stable(f"ATRIAS's shipped gait stable at eps = {ATRIAS_EPSILON:g}; its max abs eigenvalue",
+                     atrias.max_eigenvalue),
+              Check("ATRIAS: the perturbed simulation of the stability check contracts; its contraction",
+                    atrias.stability.contraction if atrias.stability else nan, high=1.0),
+              Check(f"Fig. 11c: the perturbed walk converges; largest abs(y2) of step {ATRIAS_PERTURBED_STEPS} over "
+                    "that of any step", errors[-1] / max(errors) if errors and max(errors) > 0 else nan, high=0.05)]
+    return "\n\n".join(sections) + "\n", summary, checks
+
+
+def constraint_checks(robot: str, exp: Experiment) -> list[Check]:
+    """The optimizer's solution of a gait meets its constraints (the rows of :func:`gait_checks`)."""
+    result = exp.optimize.result if exp.optimize is not None else None
+    return [Check(f"{robot}: largest equality residual of the optimizer's solution (the issue's tolerance)",
+                  result.max_equality if result else float("nan"), high=MULTI_DOMAIN_TOL),
+            Check(f"{robot}: smallest inequality margin of the optimizer's solution (violated by at most that)",
+                  result.worst_inequality if result else float("nan"), low=-MULTI_DOMAIN_TOL)]
 
 
 def _preamble(fast: bool) -> str:
@@ -149,8 +173,8 @@ def gait_checks(exp: Experiment, cost: str, start: str, eigenvalue: str, paper_e
     """The rows every gait's table has: constraints, cost, time, steps, the largest eigenvalue."""
     r = exp.optimize.result
     sim = exp.simulate.metrics() if exp.simulate else {}
-    return [["largest equality residual (absolute)", r.max_equality, "below 1e-6 (the issue)"],
-            ["smallest inequality margin", r.worst_inequality, ">= 0"],
+    return [["largest equality residual (absolute)", r.max_equality, f"below {MULTI_DOMAIN_TOL:g} (the issue)"],
+            ["smallest inequality margin", r.worst_inequality, f">= -{MULTI_DOMAIN_TOL:g}"],
             [cost, r.cost, "-"],
             [f"time of the optimization [s] ({start})", r.seconds, "-"],
             ["simulated steps, all admissible", sim.get("steps"), "-"],
