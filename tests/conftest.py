@@ -61,12 +61,11 @@ def exported(gait, tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
-def artifacts(tmp_path_factory) -> dict[str, Path]:
-    """One small artifact of each kind, written by the stage functions."""
+def artifacts(tmp_path_factory, gait) -> dict[str, Path]:
+    """One small artifact of each kind, written by the stage functions (the optimize one is :func:`gait`)."""
     d = tmp_path_factory.mktemp("artifacts")
-    paths = {kind: d / f"{kind}.h5" for kind in EXPECTED}
+    paths = {kind: d / f"{kind}.h5" for kind in EXPECTED} | {"optimize": gait}
     run_fit(FitConfig(subject=SUBJECT, starts=2, output=paths["fit"]))
-    run_optimize(OptimizeConfig(subject=SUBJECT, starts=1, output=paths["optimize"]))
     run_simulate(SimulateConfig(gait=paths["optimize"], steps=2, output=paths["simulate"]))
     run_stability(StabilityConfig(gait=paths["optimize"], verify=False, output=paths["stability"]))
     return paths
