@@ -2,9 +2,11 @@
 
 For ``hzd --version``, ``hzd --help`` and ``hzd COMMAND --help`` of every command (and subcommand)
 this runs the installed console script ``repeats`` times in a fresh process and prints the median
-wall time [s], beside the same invocation when every stage module is imported first, which is what
-the command line did before its stages were imported lazily (the targets of issue 20: <= 0.3 s for
---version, <= 0.5 s for a command's --help). Results: docs/performance.md.
+wall and CPU times [s] (the targets of issue 20: <= 0.3 s for --version, <= 0.5 s for a command's --help).
+Beside ``--version`` and ``--help`` it prints the same invocation with every stage and pipeline
+module imported first, which is what the command line did before its stages were imported lazily
+(that import is the same for every command, so it is timed for those two only).
+Results: docs/performance.md.
 Usage: ``.venv/bin/python bench/bench_startup.py [--repeats N]``.
 """
 
@@ -12,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import pkgutil
+import resource
 import statistics
 import subprocess
 import sys
@@ -45,25 +48,31 @@ def invocations() -> list[list[str]]:
     return found
 
 
-def median_wall_time(argv: list[str], repeats: int) -> float:
-    """Median over ``repeats`` fresh processes of the wall time of ``argv`` [s] (output discarded)."""
-    times = []
+def median_times(argv: list[str], repeats: int) -> tuple[float, float]:
+    """Medians over ``repeats`` fresh processes of the wall time and of the CPU time (user + system)
+    of ``argv`` [s] (output discarded). On a machine shared with other work the CPU time is what
+    the wall time would be on an idle one."""
+    walls, cpus = [], []
     for _ in range(repeats):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.perf_counter()
         subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+        walls.append(time.perf_counter() - start)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+    return statistics.median(walls), statistics.median(cpus)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5, help="Processes per invocation (median of them).")
     args = parser.parse_args()
-    print(f"{'invocation':36s} {'lazy [s]':>9s} {'eager [s]':>10s}")
+    print(f"{'invocation':34s} {'wall [s]':>9s} {'cpu [s]':>8s} {'eager wall':>11s} {'eager cpu':>10s}")
     for argv in invocations():
-        lazy = median_wall_time([str(SCRIPT), *argv], args.repeats)
-        eager = median_wall_time([sys.executable, "-c", EAGER, *argv], args.repeats)
-        print(f"{'hzd ' + ' '.join(argv):36s} {lazy:9.3f} {eager:10.3f}")
+        wall, cpu = median_times([str(SCRIPT), *argv], args.repeats)
+        eager = "" if argv not in (["--version"], ["--help"]) else \
+            "{:11.3f} {:10.3f}".format(*median_times([sys.executable, "-c", EAGER, *argv], args.repeats))
+        print(f"{'hzd ' + ' '.join(argv):34s} {wall:9.3f} {cpu:8.3f} {eager}")
 
 
 if __name__ == "__main__":
