@@ -16,34 +16,12 @@ from typing import Any
 import yaml
 
 from hzd_cli.errors import ConfigError
-from hzd_cli.io.artifact import write_artifact
-from hzd_cli.io.config import as_dict, setting
+from hzd_cli.io.artifact import write_artifact, write_text_atomic
+from hzd_cli.io.config import as_dict
 from hzd_cli.io.robot_library import RobotChoice, robot_yaml_path
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.robot.robot import Robot
-
-
-@dataclass
-class RobotBuildConfig:
-    """Options of ``hzd robot build``."""
-
-    subject: Path | None = setting(None, "Subject file whose segment lengths (and mass) define the kneed biped.",
-                                   metavar="SUBJECT.csv")
-    params: str | None = setting(None, "A published parameter set instead (ames_s1..3, jiang_s1..9, jiang_mean).")
-    placement: str = setting("ames", "Mass placement: point masses at the midpoints (Ames) or Winter's centres of "
-                             "mass and radii of gyration.", choices=("ames", "winter"))
-    output: Path = setting(Path("out/robots"), "Folder for <name>.urdf, <name>.yaml and <name>.robot.h5.", short="-o",
-                           metavar="DIR")
-
-
-@dataclass
-class RobotShowConfig:
-    """Options of ``hzd robot show``."""
-
-    robot: str = setting(help="Shipped robot name, robot YAML or URDF.", positional=True, metavar="ROBOT")
-    subject: Path | None = setting(None, "Subject file (for a generated robot).", metavar="SUBJECT.csv")
-    params: str | None = setting(None, "Published parameter set (for a generated robot).")
-    placement: str = setting("ames", "Mass placement of a generated kneed biped.", choices=("ames", "winter"))
+from hzd_cli.stages.robot_build_config import RobotBuildConfig, RobotShowConfig
 
 
 @dataclass
@@ -92,8 +70,8 @@ def run_robot_build(config: RobotBuildConfig) -> RobotInfo:
     with write_artifact(artifact, "robot", config=as_dict(config), inputs=inputs) as h5:
         h5.attrs["urdf"] = robot.urdf_text
         h5.attrs["parameters_yaml"] = yaml.safe_dump(asdict(choice.kneed), sort_keys=False)
-    urdf.write_text(robot.urdf_text)
-    desc.write_text(yaml.safe_dump(raw, sort_keys=False))
+    write_text_atomic(urdf, robot.urdf_text)
+    write_text_atomic(desc, yaml.safe_dump(raw, sort_keys=False))
     return RobotInfo(robot, {"urdf": urdf, "yaml": desc, "artifact": artifact})
 
 
