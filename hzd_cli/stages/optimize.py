@@ -6,6 +6,10 @@ or (C2') for full HZD; with the ankle unactuated (Ames Sect. 6) the partial zero
 dynamics are the classical ones, and periodicity of the zero dynamics over the step is
 imposed through the closed-form restricted Poincare map of the zero dynamics (one
 unactuated degree of freedom with a point contact, :mod:`hzd_cli.model.zero_dynamics.hybrid_zero_dynamics`).
+Fully actuated partial-HZD gaits are solved by multi-start IPOPT with exact derivatives
+(:mod:`hzd_cli.model.optimization.phzd_search`); full HZD (C2') and the under-actuated gaits still
+by SLSQP (:mod:`hzd_cli.model.optimization.phzd_problem`): IPOPT does not converge on (C2') from
+the fit (docs/performance.md), and the direct-collocation back-end replaces the under-actuated path.
 Writes an ``optimize`` artifact with alpha*, the fixed point and the residuals, and prints a
 table like Ames Table 2.
 """
@@ -27,7 +31,9 @@ from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization.phzd_nlp import PHZDTargets
 from hzd_cli.model.optimization.phzd_problem import OptimizationResult, PHZDProblem
+from hzd_cli.model.optimization.phzd_search import PHZDSearch
 from hzd_cli.model.outputs.definitions import COMBINATIONS, parse_output_selection
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
@@ -127,7 +133,7 @@ class OptimizeResult:
         r, p, g = self.result, self.result.point, self.spec.gait
         head = (f"{self.subject_name}: {self.combination} on '{self.spec.robot.robot}' ({self.spec.actuation} "
                 f"actuation), cost (11) {r.cost:.4f}, {'converged' if r.success else 'NOT converged: ' + r.message}; "
-                f"{r.starts} starts, {r.iterations} SLSQP iterations, {r.seconds:.2f} s")
+                f"{r.starts} starts, {r.iterations} iterations, {r.seconds:.2f} s")
         rows = [f"{'output':<11}{'v':>9}{'a1':>9}{'a2':>9}{'a3':>9}{'a4':>9}{'a5':>9}{'cost':>9}{'cor.':>9}"]
         rows.append(f"{g.velocity_output:<11}{g.v_hip:9.4f}{'':>45}{r.output_costs[g.velocity_output]:9.4f}"
                     f"{r.correlations[g.velocity_output]:9.4f}")
@@ -209,12 +215,16 @@ def run_optimize(config: OptimizeConfig) -> OptimizeResult:
         except ValueError as error:
             raise ConfigError(f"under-actuated gaits of '{config.robot}' are not supported: {error}",
                               key="actuation") from None
-    problem = PHZDProblem(constraints, data, start_gait(names, fit), full_hzd=config.hzd == "full",
-                          periodicity=periodicity, max_step_time=config.max_step_time, speed=config.speed,
-                          step_length=config.step_length)
+    template = start_gait(names, fit)
     if config.speed is not None:
-        problem.template = problem.template.with_vector(np.concatenate([[config.speed],
-                                                                         problem.template.vector()[1:]]))
+        template = template.with_vector(np.concatenate([[config.speed], template.vector()[1:]]))
+    if periodicity is None and config.hzd == "partial":
+        targets = PHZDTargets(False, data.duration if config.max_step_time is None
+                              else float(config.max_step_time), config.speed, config.step_length)
+        problem = PHZDSearch(constraints, data, template, targets)
+    else:
+        problem = PHZDProblem(constraints, data, template, full_hzd=config.hzd == "full", periodicity=periodicity,
+                              max_step_time=config.max_step_time, speed=config.speed, step_length=config.step_length)
     result = problem.solve(problem.template, starts=config.starts, seed=config.seed, tolerance=FEASIBILITY_TOL)
     if not result.success:
         best = min((result.gait.vector(), problem.template.vector()), key=problem.violation)

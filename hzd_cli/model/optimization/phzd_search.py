@@ -35,7 +35,7 @@ DENSE_FRACTIONS = np.linspace(0.1, 0.95, 18)
 CLEARANCE_ROUNDS = 3
 #: IPOPT settings: the problem is small and dense (n = 16 for four CWF outputs), so the L-BFGS
 #: Hessian keeps a history as long as n; equalities must hold to the stage's 1e-8.
-OPTIONS = IpoptOptions(tol=1e-9, constr_viol_tol=1e-10, acceptable_tol=1e-7, max_iter=500,
+OPTIONS = IpoptOptions(tol=1e-9, constr_viol_tol=1e-10, acceptable_tol=1e-7, max_iter=200,
                        limited_memory_max_history=16, progress_every=0,
                        extra={"bound_relax_factor": 1e-12})
 
