@@ -7,7 +7,9 @@ fractions become rows and the problem is re-solved from it, and again with the f
 violated then, until the dense check passes (constraint generation: a solution of the
 relaxed problem that meets every dense row solves the dense problem). The starts are the
 given gait and ``starts - 1`` seeded relative perturbations of it (the same seed gives the
-same result).
+same result). IPOPT works in the variables scaled by the cost's Gauss-Newton diagonal
+(:func:`cost_scale`, :mod:`hzd_cli.model.optimization.variable_scaling`); measurements in
+docs/performance.md.
 """
 
 from __future__ import annotations
@@ -21,10 +23,10 @@ from hzd_cli.errors import InfeasibleError
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions, solve
 from hzd_cli.model.optimization.phzd_nlp import MIN_CLEARANCE, PHZDNLP, PHZDTargets
 from hzd_cli.model.optimization.phzd_problem import OptimizationResult
-from hzd_cli.model.outputs.gait import Gait
-from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.optimization.sparse_nlp import NLPResult
 from hzd_cli.model.optimization.variable_scaling import ScaledVariables
+from hzd_cli.model.outputs.gait import Gait
+from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 
 log = logging.getLogger(__name__)

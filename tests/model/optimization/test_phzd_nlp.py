@@ -1,6 +1,7 @@
 """Theorem 1 as a SparseNLP: its gradient and Jacobian (every row, including the swing-foot
 clearance on PZ_alpha, (C2') and the step length) agree with central differences, also in the
-scaled variables IPOPT sees; where (23) has no solution the rows are NaN."""
+scaled variables IPOPT sees; where (23) has no solution the rows are NaN; the search imposes
+clearance where its best start scuffs."""
 
 import numpy as np
 import pytest
@@ -9,8 +10,9 @@ from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.optimization.derivative_check import check_derivatives
+from hzd_cli.model.optimization import phzd_nlp, phzd_search
 from hzd_cli.model.optimization.phzd_nlp import PHZDNLP, PHZDTargets
-from hzd_cli.model.optimization.phzd_search import DENSE_FRACTIONS, cost_scale
+from hzd_cli.model.optimization.phzd_search import DENSE_FRACTIONS, PHZDSearch, cost_scale
 from hzd_cli.model.optimization.variable_scaling import ScaledVariables
 from hzd_cli.model.outputs.definitions import COMBINATIONS
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
@@ -72,3 +74,19 @@ def test_rows_are_nan_where_no_guard_configuration_exists(pieces):
     assert nlp.point(x) is None
     assert np.all(np.isnan(nlp.constraints(x))) and np.all(np.isnan(nlp.jacobian_values(x)))
     assert nlp.violation(x) == float("inf")
+
+
+def test_the_search_imposes_clearance_where_the_best_start_scuffs(pieces, monkeypatch):
+    """With 3 cm required the unconstrained optimum scuffs at some of the dense fractions: the
+    search adds those rows until every dense fraction clears, at a higher cost."""
+    constraints, data, template = pieces
+    targets = PHZDTargets(full_hzd=False, max_step_time=data.duration)
+    free = PHZDSearch(constraints, data, template, targets).solve(template, starts=1)
+    heights = problem(pieces, targets).evaluation(free.gait.vector()).heights
+    assert free.success and np.any(heights < 0.03)
+    monkeypatch.setattr(phzd_nlp, "MIN_CLEARANCE", 0.03)
+    monkeypatch.setattr(phzd_search, "MIN_CLEARANCE", 0.03)
+    cleared = PHZDSearch(constraints, data, template, targets).solve(template, starts=1)
+    heights = problem(pieces, targets).evaluation(cleared.gait.vector()).heights
+    assert cleared.success and np.all(heights >= 0.03 - 1e-8)
+    assert cleared.cost > free.cost + 1e-4
