@@ -34,8 +34,9 @@ def test_impossible_step_time_is_a_clear_error_and_writes_nothing(tmp_path):
 
 
 def test_optimize_without_a_subject_names_the_option(tmp_path):
-    """A robot fitted to human data needs --subject: one error naming it, no artifact."""
+    """A robot built from a subject (the kneed biped, whose YAML names no reference subject) needs
+    --subject: one error naming it, no artifact (AMBER2 takes its YAML's subject: instead)."""
     out = tmp_path / "x.h5"
-    result = CliRunner().invoke(hzd, ["optimize", "--robot", "amber2", "-o", str(out)])
+    result = CliRunner().invoke(hzd, ["optimize", "-o", str(out)])
     assert result.exit_code != 0 and "subject" in result.output
     assert not out.exists()

@@ -2,7 +2,7 @@
 
     min_x Cost_HD(x)  (Ames (11))  over x = (v_hip, alpha) (n,), subject to
     (C1) y2(vartheta) = 0, (C2) dy2(R vartheta) R P vartheta_dot = 0 [(C2') y1 after impact = 0],
-    (C3) dh(vartheta) vartheta_dot <= -STRIKE_SPEED,  STRICT_MARGIN <= tau(vartheta) <= t^H[K],
+    (C3) dh(vartheta) vartheta_dot <= -STRIKE_SPEED,  tau(vartheta) >= STRICT_MARGIN, tau(vartheta) <= t^H[K],
 
 and the admissibility rows every walking gait meets: the impulse on the new stance foot is
 compressive, the trailing foot lifts off, the swing foot stays above the ground at chosen
@@ -107,10 +107,11 @@ class PHZDNLP:
         target = [] if t.step_length is None else [t.step_length]
         lower = [0.0] * (equal - len(target)) + target
         upper = list(lower)
-        names += ["(C3) swing foot strikes downward", "tau(vartheta) within (0, max step time]",
+        names += ["(C3) swing foot strikes downward", "tau(vartheta) > 0", "tau(vartheta) <= max step time",
                   "impact impulse compressive", "trailing foot lifts off"]
-        lower += [-np.inf, STRICT_MARGIN, STRICT_MARGIN, STRICT_MARGIN]
-        upper += [-STRIKE_SPEED, t.max_step_time, np.inf, np.inf]
+        # tau in two rows: a bound below STRICT_MARGIN makes the problem infeasible, not ill-posed
+        lower += [-np.inf, STRICT_MARGIN, -np.inf, STRICT_MARGIN, STRICT_MARGIN]
+        upper += [-STRIKE_SPEED, np.inf, t.max_step_time, np.inf, np.inf]
         names += [f"swing foot above ground at {f:.0%} of the step" for f in self.fractions]
         lower += [MIN_CLEARANCE] * self.fractions.size
         upper += [np.inf] * self.fractions.size
@@ -165,7 +166,7 @@ class PHZDNLP:
         rows = [p.c1, p.c2, [p.c2_full] if self.targets.full_hzd else []]
         if self.targets.step_length is not None:
             rows.append([self.phzd.step_length(p.q_minus)])
-        rows.append([p.c3, p.tau_end, p.impact.normal_impulse(p.impact_contact), self._trailing_lift(p)])
+        rows.append([p.c3, p.tau_end, p.tau_end, p.impact.normal_impulse(p.impact_contact), self._trailing_lift(p)])
         return np.concatenate(rows + [e.heights])
 
     def _trailing_lift(self, p: PHZDPoint) -> float:
@@ -189,7 +190,7 @@ class PHZDNLP:
         rows = [s.c1, s.c2, [s.c2_full] if self.targets.full_hzd else np.zeros((0, self.n))]
         if self.targets.step_length is not None:
             rows.append([s.step_length])
-        rows.append([s.c3, s.tau_end, s.normal_impulse, s.trailing_lift])
+        rows.append([s.c3, s.tau_end, s.tau_end, s.normal_impulse, s.trailing_lift])
         if self.fractions.size:
             rows.append(clearance_sensitivity(self.phzd, e.gait, e.point, s, self.fractions, e.configurations))
         return np.vstack(rows).ravel()

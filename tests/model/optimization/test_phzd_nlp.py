@@ -64,7 +64,7 @@ def test_scaled_variables_keep_the_derivatives_exact(pieces):
 def test_a_speed_target_fixes_v_hip_by_its_bounds(pieces):
     nlp = problem(pieces, PHZDTargets(full_hzd=False, max_step_time=1.0, speed=1.2))
     assert nlp.lbx[0] == nlp.ubx[0] == nlp.x0[0] == 1.2
-    assert np.all(np.isinf(nlp.lbx[1:])) and nlp.m == 10 + DENSE_FRACTIONS.size
+    assert np.all(np.isinf(nlp.lbx[1:])) and nlp.m == 11 + DENSE_FRACTIONS.size   # C1 3, C2 3, C3, tau twice, impulse, lift-off
 
 
 def test_rows_are_nan_where_no_guard_configuration_exists(pieces):
