@@ -14,8 +14,6 @@ periodic, with partial hybrid zero dynamics and admissible; the cost is the refe
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
-
 import numpy as np
 
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
@@ -38,15 +36,6 @@ from hzd_cli.model.outputs.gait import Gait
 
 #: A cost of the physical variables: (value, gradient (n,)).
 Cost = Callable[["GaitTranscription", np.ndarray], tuple[float, np.ndarray]]
-
-
-@dataclass
-class Evaluation:
-    """Everything at one point z: cost, its gradient, the constraint rows."""
-
-    cost: float
-    gradient: np.ndarray
-    groups: list[RowGroup]
 
 
 class GaitTranscription:
@@ -88,10 +77,6 @@ class GaitTranscription:
     def gait(self, z: np.ndarray) -> Gait:
         """The gait of a physical vector, with its tau offset."""
         return self.template.with_vector(self.layout.values(z, "alpha")).with_tau_offset(float(self.layout.values(z, "p0")))
-
-    def evaluate(self, z: np.ndarray) -> Evaluation:
-        """Cost, gradient and every row group at z (each cached for the last z)."""
-        return Evaluation(*self.cost(z), self.groups(z))
 
     def cost(self, z: np.ndarray) -> tuple[float, np.ndarray]:
         """The reference's cost and its gradient (n,) at z."""
