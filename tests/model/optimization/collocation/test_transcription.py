@@ -16,6 +16,8 @@ from hzd_cli.model.optimization.collocation.initial_guess import from_closed_loo
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
 from hzd_cli.model.optimization.derivative_check import check_derivatives
+from hzd_cli.model.optimization.design_check import STEP_TOLERANCE, check_design
+from hzd_cli.model.optimization.gait_design import read_design
 from hzd_cli.model.optimization.gait_search import search_gait
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
 from hzd_cli.model.optimization.references.human import HumanReference
@@ -113,3 +115,18 @@ def test_the_kneed_biped_without_ankle_torque_gets_a_gait_from_its_fit() -> None
     start = kneed_transcription(8)
     assert design.cost >= start.cost(start.z0)[0] - 1e-9
     assert 0.0 < design.steps[0].duration <= settings.max_duration + 1e-9
+
+
+@pytest.mark.slow
+def test_the_check_passes_the_shipped_gait_read_as_a_design_and_names_what_fails() -> None:
+    """The shipped AMBER2 gait's simulated step, read as a design: the simulator walks it, its step
+    is the designed one, the Poincare map is stable; a design off by more than the tolerance fails
+    with the reason named."""
+    tr = amber2_transcription((8, 8, 8))
+    design = read_design(tr, tr.z0, "cost")
+    check = check_design(ClosedLoop(amber2(), design.gait, 10.0), design)
+    assert check.passed, check.reason()
+    assert check.state_difference < 1e-6 and check.time_difference < 1e-6
+    assert check.simulated_steps == 3 and 0.0 < check.max_eigenvalue < 1.0
+    off = replace(check, state_difference=2 * STEP_TOLERANCE)
+    assert not off.passed and "differs from the designed one" in off.reason()
