@@ -38,7 +38,7 @@ from hzd_cli.model.outputs.definitions import COMBINATIONS  # noqa: E402
 from hzd_cli.model.outputs.human_outputs import HumanOutputs  # noqa: E402
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints  # noqa: E402
 from hzd_cli.stages.fit import fit_subject  # noqa: E402
-from hzd_cli.stages.optimize import FEASIBILITY_TOL, start_gait  # noqa: E402
+from hzd_cli.stages.optimize_theorem1 import FEASIBILITY_TOL, start_gait  # noqa: E402
 
 #: The last commit whose fully actuated path used SLSQP.
 OLD_REF = "284e7b157d20cfbdfc9aa2ac5746165d61b26280"

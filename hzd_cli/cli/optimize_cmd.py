@@ -1,4 +1,4 @@
-"""``hzd optimize``: PHZD-constrained fit of the walking functions (Ames Theorem 1)."""
+"""``hzd optimize``: the gait closest to a reference with (partial) hybrid zero dynamics."""
 
 from __future__ import annotations
 
@@ -14,7 +14,12 @@ subject to the PHZD constraints (C1)-(C3) of Ames Theorem 1, computed in closed
 form from the robot (inverse kinematics on the guard (23), zero-dynamics velocity
 (26), impact map (4)); with --actuation under the zero dynamics are integrated to
 make the fixed point periodic. Prints a table like Ames Table 2 / Jiang Table III
-and writes an 'optimize' artifact with the parameters and the fixed point.""")
+and writes an 'optimize' artifact with the parameters and the fixed point.
+
+--method picks the gait problem: theorem1 (the above, the default on a single
+domain), hio (Zhao's (52) on a multi-domain cycle, AMBER2's default), slip (Zhao's
+(63), ATRIAS's default) or collocation (any cycle as one sparse NLP by IPOPT; the
+design is written only if the simulator walks it as designed and it is stable).""")
 def optimize(config: OptimizeConfig) -> StageResult:
     """Import the stage only when the command runs (start-up: docs/performance.md)."""
     from hzd_cli.stages.optimize import run_optimize

@@ -1,201 +1,39 @@
-"""Stage ``optimize-phzd``: the parameters closest to the human data that yield PHZD.
+"""Stage ``optimize-phzd``: the gait closest to a reference that meets the hybrid zero dynamics conditions.
 
-Ames Theorem 1 / Jiang (10) on a single-domain robot: minimize the human-data cost (11)
-subject to (C1)-(C3) and tau(vartheta) <= t^H[K] (fully actuated, no simulation inside),
-or (C2') for full HZD; with the ankle unactuated (Ames Sect. 6) the partial zero
-dynamics are the classical ones, and periodicity of the zero dynamics over the step is
-imposed through the closed-form restricted Poincare map of the zero dynamics (one
-unactuated degree of freedom with a point contact, :mod:`hzd_cli.model.zero_dynamics.hybrid_zero_dynamics`).
-Fully actuated partial-HZD gaits are solved by multi-start IPOPT with exact derivatives
-(:mod:`hzd_cli.model.optimization.phzd_search`); full HZD (C2') and the under-actuated gaits still
-by SLSQP (:mod:`hzd_cli.model.optimization.phzd_problem`): IPOPT does not converge on (C2') from
-the fit (docs/performance.md), and the direct-collocation back-end replaces the under-actuated path.
-Writes an ``optimize`` artifact with alpha*, the fixed point and the residuals, and prints a
-table like Ames Table 2.
+Resolves the robot and its domain cycle, the reference subject (the robot YAML's ``subject:``
+where ``--subject`` is not given) and the method (``--method``, else the robot's default, in
+:mod:`hzd_cli.stages.optimize_methods`), then runs it: Ames Theorem 1 on a single domain,
+Zhao's HIO (52) or SLIP-inspired (63) problems on a multi-domain cycle, or direct collocation
+of any cycle. Each writes an ``optimize`` artifact.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from pathlib import Path
-from typing import Any
-
-import h5py
-import numpy as np
-import yaml
-
-from hzd_cli.errors import ConfigError, InfeasibleError
-from hzd_cli.io.artifact import write_artifact
-from hzd_cli.io.config import as_dict
-from hzd_cli.io.gait_file import GaitSpec
+from hzd_cli.errors import ConfigError
 from hzd_cli.io.robot_library import RobotChoice
-from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
-from hzd_cli.model.optimization.phzd_nlp import PHZDTargets
-from hzd_cli.model.optimization.phzd_problem import OptimizationResult, PHZDProblem
-from hzd_cli.model.optimization.phzd_search import PHZDSearch
-from hzd_cli.model.outputs.definitions import COMBINATIONS, parse_output_selection
-from hzd_cli.model.outputs.gait import Gait
-from hzd_cli.model.outputs.human_outputs import HumanOutputs
-from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import (
-    ClosedFormPeriodicity,
-    HybridZeroDynamics,
-)
-from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
-from hzd_cli.stages.fit import FitResult, fit_subject
 from hzd_cli.stages.optimize_config import OptimizeConfig
-from hzd_cli.stages.optimize_multi_domain import run_multi_domain
-from hzd_cli.stages.optimize_slip_inspired import run_slip_inspired
 from hzd_cli.stages.optimize_inputs import with_reference_subject
+from hzd_cli.stages.optimize_methods import METHODS, OptimizeOutcome, method_for
 
-#: Equality tolerance a solution must meet to be accepted (Theorem 1's (C1), (C2)).
-FEASIBILITY_TOL = 1e-8
-
-
-@dataclass
-class OptimizeResult:
-    """Result of ``hzd optimize``: alpha*, the fixed point and the fit to the human data.
-
-    Attributes:
-        step_length: Swing foot ahead of the stance foot at impact [m].
-        coordinates: The robot's coordinate names (order of the fixed point).
-    """
-
-    spec: GaitSpec
-    result: OptimizationResult
-    data: HumanOutputs
-    combination: str
-    subject_name: str
-    step_length: float
-    coordinates: list[str]
-    artifact: Path | None = None
-
-    def summary(self) -> dict[str, Any]:
-        r, p = self.result, self.result.point
-        return {"stage": "optimize-phzd", "subject": self.subject_name, "outputs": self.combination,
-                "actuation": self.spec.actuation, "cost": r.cost, "success": r.success, "seconds": r.seconds,
-                "iterations": r.iterations, "starts": r.starts, "correlations": r.correlations,
-                "residuals": {"C1": float(np.max(np.abs(p.c1))), "C2": float(np.max(np.abs(p.c2))),
-                              "C2_full": float(abs(p.c2_full)), "C3": float(p.c3)},
-                "tau_end": p.tau_end, "step_duration": self.data.duration, "v_hip": self.spec.gait.v_hip,
-                "step_length": self.step_length,
-                "gait": self.spec.gait.to_dict(), "fixed_point": p.x_minus.tolist(),
-                "artifact": str(self.artifact) if self.artifact else None}
-
-    def report(self) -> str:
-        r, p, g = self.result, self.result.point, self.spec.gait
-        head = (f"{self.subject_name}: {self.combination} on '{self.spec.robot.robot}' ({self.spec.actuation} "
-                f"actuation), cost (11) {r.cost:.4f}, {'converged' if r.success else 'NOT converged: ' + r.message}; "
-                f"{r.starts} starts, {r.iterations} iterations, {r.seconds:.2f} s")
-        rows = [f"{'output':<11}{'v':>9}{'a1':>9}{'a2':>9}{'a3':>9}{'a4':>9}{'a5':>9}{'cost':>9}{'cor.':>9}"]
-        rows.append(f"{g.velocity_output:<11}{g.v_hip:9.4f}{'':>45}{r.output_costs[g.velocity_output]:9.4f}"
-                    f"{r.correlations[g.velocity_output]:9.4f}")
-        for name in g.outputs:
-            cells = "".join(f"{a:9.4f}" for a in g.params[name])
-            rows.append(f"{name:<11}{'*':>9}{cells}{r.output_costs[name]:9.4f}{r.correlations[name]:9.4f}")
-        checks = (f"(C1) max |y2(vartheta)| = {np.max(np.abs(p.c1)):.2e}, (C2) max = {np.max(np.abs(p.c2)):.2e}, "
-                  f"(C3) dh/dt = {p.c3:.3f} m/s, tau(vartheta) = {p.tau_end:.4f} s (t_K = {self.data.duration:.4f} s)")
-        return "\n".join([head, *rows, checks] + ([f"artifact: {self.artifact}"] if self.artifact else []))
-
-    def write(self, path: Path, config: dict[str, Any], inputs: dict[str, Path]) -> None:
-        r, p = self.result, self.result.point
-        with write_artifact(path, "optimize", config=config, inputs=inputs) as h5:
-            h5.attrs["gait_yaml"] = yaml.safe_dump(self.spec.to_dict(), sort_keys=False)
-            h5.attrs["combination"] = self.combination
-            h5.attrs["subject"] = self.subject_name
-            h5.attrs["cost"] = r.cost
-            h5.attrs["success"] = r.success
-            h5.attrs["message"] = r.message
-            h5.attrs["seconds"] = r.seconds
-            g = h5.create_group("fixed_point")
-            for key in ("q_minus", "v_minus", "q_plus", "v_plus", "c1", "c2"):
-                g.create_dataset(key, data=getattr(p, key))
-            g.attrs.update({"tau_end": p.tau_end, "c3": p.c3, "c2_full": p.c2_full})
-            g.create_dataset("coordinates", data=self.coordinates, dtype=h5py.string_dtype())
-            hd = h5.create_group("human")
-            hd.create_dataset("t", data=self.data.t)
-            for name, y in self.data.y.items():
-                o = hd.create_group(name)
-                o.create_dataset("data", data=y)
-                o.attrs.update({"weight": self.data.weight[name], "cost": r.output_costs[name],
-                                "correlation": r.correlations[name]})
-            h5.create_dataset("history", data=np.array(r.history, dtype=float).reshape(-1, 3))
+__all__ = ["OptimizeConfig", "run_optimize"]
 
 
-def start_gait(names: tuple[str, ...], fit: FitResult) -> Gait:
-    """The unconstrained fit as a gait (the first start of the search)."""
-    missing = [n for n in names if n not in fit.fits]
-    if missing:
-        raise ConfigError(f"the fit artifact has no fit of '{missing[0]}'", key="fit",
-                          hint="fit the same outputs, e.g. hzd fit SUBJECT --outputs all")
-    return Gait(names[0], float(fit.fits[names[0]].params[0]), names[1:],
-                {n: fit.fits[n].function for n in names[1:]}, {n: fit.fits[n].params.copy() for n in names[1:]})
-
-
-def run_optimize(config: OptimizeConfig) -> OptimizeResult:
-    """The ``optimize-phzd`` stage."""
-    try:
-        names = parse_output_selection(config.outputs)
-    except KeyError as error:
-        raise ConfigError(str(error.args[0]), key="outputs") from None
-    if len(names) != 4 and config.robot == "kneed_biped":
-        raise ConfigError("the kneed biped needs four outputs (one velocity-modulating, three position)",
-                          key="outputs", hint="use Y1..Y6")
-    combination = next((k for k, v in COMBINATIONS.items() if v == names), ",".join(names))
+def run_optimize(config: OptimizeConfig) -> OptimizeOutcome:
+    """The ``optimize-phzd`` stage (module docstring)."""
     choice = RobotChoice.resolve(config.robot, config.subject, config.params, config.placement)
     robot = choice.build()
     cycles = list(robot.description.hybrid)
     system = HybridSystem(robot, cycles[0] if config.actuation not in cycles and len(cycles) == 1 else config.actuation)
-    if robot.description.reference == "slip":
-        return run_slip_inspired(config, choice, system)
-    config = with_reference_subject(config, robot.description)
-    if config.subject is None:
-        raise ConfigError("is required: the gait is fitted to a subject's human data and the robot YAML names "
-                          "no reference subject ('subject:')", key="subject",
-                          hint="pass --subject data/subject_mean.csv")
-    subject = read_subject_csv(config.subject)
-    if len(system) > 1:
-        return run_multi_domain(config, choice, system, subject)
-    if len(system) != 1:
-        raise ConfigError(f"the cycle '{config.actuation}' of robot '{config.robot}' has {len(system)} domains; "
-                          "hzd optimize solves single-domain cycles (Ames Theorem 1)", key="actuation",
-                          hint="choose a single-domain cycle (hzd robot show ROBOT lists them)")
-    fit = FitResult.read(config.fit) if config.fit else fit_subject(subject, names, "cwf")
-    data = HumanOutputs.of_subject(subject, names)
-    constraints = PHZDConstraints(system)
-    periodicity = None
-    if system.domains[0].actuation == "under":
-        try:
-            periodicity = ClosedFormPeriodicity(HybridZeroDynamics(system, constraints))
-        except ValueError as error:
-            raise ConfigError(f"under-actuated gaits of '{config.robot}' are not supported: {error}",
-                              key="actuation") from None
-    template = start_gait(names, fit)
-    if config.speed is not None:
-        template = template.with_vector(np.concatenate([[config.speed], template.vector()[1:]]))
-    if periodicity is None and config.hzd == "partial":
-        targets = PHZDTargets(False, data.duration if config.max_step_time is None
-                              else float(config.max_step_time), config.speed, config.step_length)
-        problem = PHZDSearch(constraints, data, template, targets)
-    else:
-        problem = PHZDProblem(constraints, data, template, full_hzd=config.hzd == "full", periodicity=periodicity,
-                              max_step_time=config.max_step_time, speed=config.speed, step_length=config.step_length)
-    result = problem.solve(problem.template, starts=config.starts, seed=config.seed, tolerance=FEASIBILITY_TOL)
-    if not result.success:
-        best = min((result.gait.vector(), problem.template.vector()), key=problem.violation)
-        violated = problem.violations(best)
-        listing = "; ".join(f"{k} (by {v:.3g})" for k, v in sorted(violated.items(), key=lambda kv: -kv[1])[:4])
-        raise InfeasibleError(f"no start satisfied the PHZD constraints to {FEASIBILITY_TOL:g}; at the best point "
-                              f"found: {listing or 'solver: ' + result.message}", domain=system.domains[0].name,
-                              residuals=violated,
-                              hint="try more --starts, another --seed, another output combination or a looser "
-                                   "bound")
-    spec = GaitSpec(choice, config.actuation, result.gait.with_tau_offset(result.point.tau_start), config.epsilon,
-                    None, result.point.x_minus, Path(config.subject))
-    out = OptimizeResult(spec, result, data, combination, subject.name,
-                         constraints.step_length(result.point.q_minus), list(system.robot.coordinates))
-    path = config.output or Path("out") / f"{Path(config.subject).stem}.{combination}.optimize.h5"
-    inputs = {"subject": config.subject} | ({"fit": config.fit} if config.fit else {})
-    out.write(path, as_dict(config), inputs)
-    out.artifact = path
-    return out
+    try:
+        method = method_for(config.method, system)
+    except ValueError as error:
+        raise ConfigError(str(error), key="method",
+                          hint="methods: " + "; ".join(f"{m.name}: {m.description}" for m in METHODS.values())) from None
+    if robot.description.reference == "human":
+        config = with_reference_subject(config, robot.description)
+        if config.subject is None:
+            raise ConfigError("is required: the gait is fitted to a subject's human data and the robot YAML names "
+                              "no reference subject ('subject:')", key="subject",
+                              hint="pass --subject data/subject_mean.csv")
+    return method.run(config, choice, system)

@@ -25,6 +25,10 @@ class OptimizeConfig:
                            "(velocity-modulating first).")
     actuation: str = setting("full", "Domain cycle: 'full' (actuated ankle) or 'under' (no ankle torque, "
                              "Ames Sect. 6); a robot with a single cycle (AMBER2, ATRIAS: 'multi_domain') uses it.")
+    method: str | None = setting(None, "Gait problem: theorem1 (Ames Theorem 1, single domain), hio (Zhao (52)), slip "
+                                 "(Zhao (63)) or collocation (any cycle, direct collocation by IPOPT) [default: "
+                                 "theorem1 for a single domain, hio for a multi-domain cycle, slip for a SLIP "
+                                 "reference].", choices=("theorem1", "hio", "slip", "collocation"))
     hzd: str = setting("partial", "Constraint (C2) for partial HZD or (C2') for full HZD (Ames Theorem 1 and "
                        "its remark).", choices=("partial", "full"))
     fit: Path | None = setting(None, "A 'fit' artifact to start from (default: fit the subject on the fly).",
@@ -54,5 +58,7 @@ class OptimizeConfig:
                                  "(robot YAML 'start:'), else the human fit].", metavar="GAIT")
     from_scratch: bool = setting(False, "Multi-domain: ignore the robot's shipped start gait (robot YAML "
                                  "'start:') and begin from the human fit or the kinematic SLIP-like start.")
+    intervals: str | None = setting(None, "Collocation: Hermite-Simpson intervals, one count for every domain or one "
+                                    "per domain (e.g. 6,10,8) [default: 8 per domain].")
     output: Path | None = setting(None, "Artifact to write [default: out/<subject>.<outputs>.optimize.h5].",
                                   short="-o", metavar="FILE")

@@ -26,6 +26,7 @@ from hzd_cli.io.artifact import write_artifact
 from hzd_cli.io.config import as_dict
 from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.io.robot_library import RobotChoice
+from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.optimization.human_inspired import (
     COST_EVALUATIONS,
@@ -124,8 +125,9 @@ def correlations_of(data: HumanOutputs, gait: Gait) -> dict[str, float]:
     return {n: data.correlation(n, functions[n], params[n]) for n in functions}
 
 
-def run_multi_domain(config, choice: RobotChoice, system: HybridSystem, subject: Subject) -> MultiDomainOptimizeResult:
-    """Solve the HIO problem for the human reference and write the artifact."""
+def run_multi_domain(config, choice: RobotChoice, system: HybridSystem) -> MultiDomainOptimizeResult:
+    """Solve the HIO problem for the subject's human reference and write the artifact."""
+    subject = read_subject_csv(config.subject)
     names = tuple(dict.fromkeys([config.velocity_output] + [n for d in system.domains for n in (d.spec.outputs or ())]))
     if len(names) < 2:
         raise ConfigError(f"the domains of cycle '{system.variant}' declare no outputs", key="actuation",

@@ -40,3 +40,15 @@ def test_optimize_without_a_subject_names_the_option(tmp_path):
     result = CliRunner().invoke(hzd, ["optimize", "-o", str(out)])
     assert result.exit_code != 0 and "subject" in result.output
     assert not out.exists()
+
+
+def test_an_unsolved_collocation_problem_names_its_domain_and_writes_nothing(tmp_path):
+    """Direct collocation stopped after 3 IPOPT iterations: the violated rows and their domain in
+    one error, exit non-zero, no artifact."""
+    out = tmp_path / "never.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "--actuation", "under",
+                                      "--method", "collocation", "--intervals", "4", "--max-iterations", "3",
+                                      "-o", str(out)])
+    assert result.exit_code != 0
+    assert "domain 'single_support'" in result.output and "not solved" in result.output
+    assert "Traceback" not in result.output and not out.exists()

@@ -15,7 +15,8 @@ import numpy as np
 from hzd_cli.errors import HzdError
 from hzd_cli.stages.figures.plot import FiguresConfig, run_figures
 from hzd_cli.stages.fit import FitConfig, FitResult, run_fit
-from hzd_cli.stages.optimize import OptimizeConfig, OptimizeResult, run_optimize
+from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
+from hzd_cli.stages.optimize_theorem1 import OptimizeResult
 from hzd_cli.stages.simulate import SimulateConfig, SimulateResult, run_simulate
 from hzd_cli.stages.stability import (
     StabilityConfig,

@@ -18,7 +18,7 @@ from hzd_cli.model.outputs.definitions import COMBINATIONS
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.stages.fit import fit_subject
-from hzd_cli.stages.optimize import start_gait
+from hzd_cli.stages.optimize_theorem1 import start_gait
 from tests.support.paths import REPO
 
 SUBJECT = REPO / "data" / "subject1.csv"

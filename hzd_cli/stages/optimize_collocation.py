@@ -1,0 +1,172 @@
+"""``hzd optimize --method collocation``: a gait of any cycle by direct collocation (Hereid et al. 2018).
+
+The human reference (Zhao (57), Ames (11)) of the subject, the cycle's outputs (``--outputs``
+on a single domain, the robot YAML's per domain otherwise) with CWFs on a single domain and
+ECWFs (Zhao (26)) on several; one Hermite-Simpson transcription of the step, solved by IPOPT
+from the fit (or from ``--start``/the robot's shipped gait, simulated and sampled on the mesh).
+The design is kept only if the product's simulator walks it, its simulated step is the
+designed one, and its Poincare map is stable (:mod:`hzd_cli.model.optimization.design_check`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+import yaml
+
+from hzd_cli.errors import ConfigError, InfeasibleError
+from hzd_cli.io.artifact import write_artifact
+from hzd_cli.io.config import as_dict
+from hzd_cli.io.gait_file import GaitSpec
+from hzd_cli.io.robot_library import RobotChoice
+from hzd_cli.io.subject_csv import read_subject_csv
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization.collocation.initial_guess import from_closed_loop
+from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
+from hzd_cli.model.optimization.design_check import DesignCheck, check_design
+from hzd_cli.model.optimization.gait_design import GaitDesign
+from hzd_cli.model.optimization.gait_search import search_gait
+from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
+from hzd_cli.model.optimization.references.human import HumanReference
+from hzd_cli.model.outputs.definitions import parse_output_selection
+from hzd_cli.model.outputs.human_outputs import gait_terms
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.stages.optimize_inputs import warm_start
+
+#: IPOPT iterations when ``--max-iterations`` is not given.
+ITERATIONS = 500
+#: Steps the check simulates admissibly before the Poincare map is linearized.
+CHECK_STEPS = 3
+
+
+@dataclass
+class CollocationOptimizeResult:
+    """A designed gait that passed its check, with what the solver and the check reported."""
+
+    spec: GaitSpec
+    design: GaitDesign
+    check: DesignCheck
+    reference: HumanReference
+    correlations: dict[str, float]
+    coordinates: list[str]
+    artifact: Path | None = None
+
+    def summary(self) -> dict[str, Any]:
+        d, c = self.design, self.check
+        return {"stage": "optimize-phzd", "method": "collocation", "subject": self.reference.subject.name,
+                "robot": self.spec.robot.robot, "actuation": self.spec.actuation, "cost": d.cost,
+                "success": True, "status": d.status, "iterations": d.iterations, "seconds": d.seconds,
+                "size": dict(zip(("variables", "constraints", "jacobian_nonzeros"), d.size)),
+                "max_violation": d.max_violation, "durations": [s.duration for s in d.steps],
+                "step_difference": c.state_difference, "time_difference": c.time_difference,
+                "max_eigenvalue": c.max_eigenvalue, "correlations": self.correlations,
+                "v_hip": self.spec.gait.v_hip, "gait": self.spec.gait.to_dict(),
+                "fixed_point": d.x_minus.tolist(), "artifact": str(self.artifact) if self.artifact else None}
+
+    def report(self) -> str:
+        d, c = self.design, self.check
+        n, m, nnz = d.size
+        lines = [f"{self.reference.subject.name}: collocation of '{self.spec.actuation}' on '{self.spec.robot.robot}', "
+                 f"{d.cost_label} {d.cost:.4f}; IPOPT {d.status} after {d.iterations} iterations, {d.seconds:.1f} s",
+                 f"NLP: {n} variables, {m} constraints, {nnz} Jacobian nonzeros; largest violation {d.max_violation:.2e}",
+                 "domains: " + ", ".join(f"{s.name} {s.duration:.4f} s" for s in d.steps),
+                 f"check: simulated minus designed step {c.state_difference:.2e} (state), {c.time_difference:.2e} s; "
+                 f"{c.simulated_steps} steps admissible; largest |lambda| {c.max_eigenvalue:.4f}",
+                 f"{'output':<12}{'correlation':>12}"]
+        lines += [f"{k:<12}{v:12.4f}" for k, v in self.correlations.items()]
+        return "\n".join(lines + ([f"artifact: {self.artifact}"] if self.artifact else []))
+
+    def write(self, path: Path, config: dict[str, Any], inputs: dict[str, Path]) -> None:
+        d, c = self.design, self.check
+        with write_artifact(path, "optimize", config=config, inputs=inputs) as h5:
+            h5.attrs["gait_yaml"] = yaml.safe_dump(self.spec.to_dict(), sort_keys=False)
+            h5.attrs.update({"combination": "collocation", "subject": self.reference.subject.name, "cost": d.cost,
+                             "success": True, "message": d.status, "seconds": d.seconds,
+                             "iterations": d.iterations, "multi_domain": len(d.steps) > 1,
+                             "step_difference": c.state_difference, "max_eigenvalue": c.max_eigenvalue})
+            h5.create_group("constraints/violations").attrs.update(d.violations)
+            h5.create_dataset("fixed_point/x_minus", data=d.x_minus)
+            h5["fixed_point"].create_dataset("coordinates", data=self.coordinates, dtype=h5py.string_dtype())
+            for s in d.steps:
+                g = h5.create_group(f"design/{s.name}")
+                g.attrs["duration"] = s.duration
+                g.create_dataset("t", data=s.t)
+                g.create_dataset("x", data=s.x)
+                g.create_dataset("u", data=s.u)
+            data = self.reference.data
+            hd = h5.create_group("human")
+            hd.create_dataset("t", data=data.t)
+            for name, y in data.y.items():
+                o = hd.create_group(name)
+                o.create_dataset("data", data=y)
+                o.attrs.update({"weight": data.weight[name], "correlation": self.correlations[name]})
+
+
+def intervals_of(text: str | None, system: HybridSystem) -> tuple[int, ...]:
+    """``--intervals``: one count for every domain or one per domain ("6,10,8"); () for the default."""
+    if text is None:
+        return ()
+    try:
+        counts = tuple(int(k) for k in str(text).split(","))
+    except ValueError:
+        raise ConfigError(f"{text!r} is not a list of whole numbers", key="intervals", hint="e.g. 12 or 6,10,8") from None
+    if len(counts) == 1:
+        counts = counts * len(system)
+    if len(counts) != len(system) or min(counts) < 2 or max(counts) > 200:
+        raise ConfigError(f"{text!r}: give one count for every domain or one per domain ({len(system)}), each 2-200",
+                          key="intervals")
+    return counts
+
+
+def reference_of(config, system: HybridSystem) -> HumanReference:
+    """The subject's human reference with the cycle's outputs (module docstring)."""
+    subject = read_subject_csv(config.subject)
+    if len(system) == 1 and not system.domains[0].spec.outputs:
+        try:
+            names = parse_output_selection(config.outputs)
+        except KeyError as error:
+            raise ConfigError(str(error.args[0]), key="outputs") from None
+        return HumanReference.of(subject, names, "cwf", system.robot)
+    names = tuple(dict.fromkeys([config.velocity_output] + [n for d in system.domains for n in (d.spec.outputs or ())]))
+    return HumanReference.of(subject, names, "ecwf", system.robot)
+
+
+def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> CollocationOptimizeResult:
+    """Design the gait, check it by simulation and the Poincare map, and write it (nothing if it fails)."""
+    reference = reference_of(config, system)
+    settings = TranscriptionSettings(
+        epsilon=config.epsilon, intervals=intervals_of(config.intervals, system), sigma=config.sigma,
+        h_max=config.h_max, min_step_length=config.min_step_length if len(system) > 1 else 0.0,
+        max_step_time=config.max_step_time or (reference.data.duration if len(system) == 1
+                                               else 2.0 * reference.data.duration))
+    warm = warm_start(config, system)
+    guess = None
+    if warm is not None:
+        loop = ClosedLoop(system, system.gait_for(warm.gait), config.epsilon)
+        guess = from_closed_loop(loop, warm.initial_state, settings.fractions_of(system))
+    options = IpoptOptions(max_iter=config.max_iterations or ITERATIONS, limited_memory_max_history=20, tol=1e-6)
+    design = search_gait(system, reference, settings, options, guess)
+    check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
+    if not check.passed:
+        domain = system.domains[-1].name if check.failure is None else check.failure.domain
+        raise InfeasibleError(f"the designed gait (cost {design.cost:.4f}, {design.status}) failed its check: "
+                              f"{check.reason()}", domain=domain,
+                              residuals={"step_difference": check.state_difference,
+                                         "max_eigenvalue": check.max_eigenvalue},
+                              hint="refine the mesh (--intervals), or start from another gait (--start)")
+    spec = GaitSpec(choice, system.variant, design.gait, config.epsilon, None, design.x_minus, Path(config.subject))
+    out = CollocationOptimizeResult(spec, design, check, reference, _correlations(reference, design),
+                                    list(system.robot.coordinates))
+    path = config.output or Path("out") / f"{Path(config.subject).stem}.{system.robot.name}.collocation.optimize.h5"
+    out.write(path, as_dict(config), {"subject": config.subject})
+    out.artifact = path
+    return out
+
+
+def _correlations(reference: HumanReference, design: GaitDesign) -> dict[str, float]:
+    functions, params = gait_terms(design.gait)
+    return {n: reference.data.correlation(n, functions[n], params[n]) for n in functions}
