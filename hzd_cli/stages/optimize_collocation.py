@@ -39,6 +39,9 @@ from hzd_cli.stages.optimize_inputs import warm_start
 
 #: IPOPT iterations when ``--max-iterations`` is not given.
 ITERATIONS = 500
+#: Longest domain, in human step durations: the cost (in tau) does not see time, and without
+#: this bound the under-actuated kneed biped's design slows to the 2 s default (docs/collocation.md).
+DURATION_BOUND = 1.5
 #: Steps the check simulates admissibly before the Poincare map is linearized.
 CHECK_STEPS = 3
 
@@ -138,11 +141,12 @@ def reference_of(config, system: HybridSystem) -> HumanReference:
 def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> CollocationOptimizeResult:
     """Design the gait, check it by simulation and the Poincare map, and write it (nothing if it fails)."""
     reference = reference_of(config, system)
+    human = reference.data.duration
     settings = TranscriptionSettings(
         epsilon=config.epsilon, intervals=intervals_of(config.intervals, system), sigma=config.sigma,
         h_max=config.h_max, min_step_length=config.min_step_length if len(system) > 1 else 0.0,
-        max_step_time=config.max_step_time or (reference.data.duration if len(system) == 1
-                                               else 2.0 * reference.data.duration))
+        max_step_time=config.max_step_time or (human if len(system) == 1 else 2.0 * human),
+        max_duration=DURATION_BOUND * human)
     warm = warm_start(config, system)
     guess = None
     if warm is not None:
