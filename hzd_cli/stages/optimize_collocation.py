@@ -35,7 +35,7 @@ from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.outputs.definitions import parse_output_selection
 from hzd_cli.model.outputs.human_outputs import gait_terms
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
-from hzd_cli.stages.optimize_inputs import warm_start
+from hzd_cli.stages.optimize_inputs import require_outputs, warm_start
 
 #: IPOPT iterations when ``--max-iterations`` is not given.
 ITERATIONS = 500
@@ -133,6 +133,7 @@ def reference_of(config, system: HybridSystem) -> HumanReference:
             names = parse_output_selection(config.outputs)
         except KeyError as error:
             raise ConfigError(str(error.args[0]), key="outputs") from None
+        require_outputs(system, names)
         return HumanReference.of(subject, names, "cwf", system.robot)
     names = tuple(dict.fromkeys([config.velocity_output] + [n for d in system.domains for n in (d.spec.outputs or ())]))
     return HumanReference.of(subject, names, "ecwf", system.robot)

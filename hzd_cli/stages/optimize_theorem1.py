@@ -45,6 +45,7 @@ from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import (
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.stages.fit import FitResult, fit_subject
 from hzd_cli.stages.optimize_config import OptimizeConfig
+from hzd_cli.stages.optimize_inputs import require_outputs
 
 #: Equality tolerance a solution must meet to be accepted (Theorem 1's (C1), (C2)).
 FEASIBILITY_TOL = 1e-8
@@ -140,6 +141,7 @@ def run_theorem1(config: OptimizeConfig, choice: RobotChoice, system: HybridSyst
         raise ConfigError("the kneed biped needs four outputs (one velocity-modulating, three position)",
                           key="outputs", hint="use Y1..Y6")
     combination = next((k for k, v in COMBINATIONS.items() if v == names), ",".join(names))
+    require_outputs(system, names)
     subject = read_subject_csv(config.subject)
     fit = FitResult.read(config.fit) if config.fit else fit_subject(subject, names, "cwf")
     data = HumanOutputs.of_subject(subject, names)

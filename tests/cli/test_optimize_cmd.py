@@ -52,3 +52,14 @@ def test_an_unsolved_collocation_problem_names_its_domain_and_writes_nothing(tmp
     assert result.exit_code != 0
     assert "domain 'single_support'" in result.output and "not solved" in result.output
     assert "Traceback" not in result.output and not out.exists()
+
+
+def test_an_output_the_robot_cannot_evaluate_is_named_before_any_work(tmp_path):
+    """Bolt has no torso segment: theta_tor is refused naming the output, the segment and the
+    robot YAML, exit non-zero, no artifact, no traceback."""
+    out = tmp_path / "never.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "bolt", "--actuation", "under", "--subject", str(SUBJECT),
+                                      "--outputs", "p_hip,m_nsl,theta_sk,theta_nsk,theta_tor", "-o", str(out)])
+    assert result.exit_code != 0
+    assert "theta_tor" in result.output and "torso" in result.output and "bolt/robot.yaml" in result.output
+    assert "Traceback" not in result.output and not out.exists()
