@@ -131,6 +131,20 @@ def start_gait(names: tuple[str, ...], fit: FitResult) -> Gait:
                 {n: fit.fits[n].function for n in names[1:]}, {n: fit.fits[n].params.copy() for n in names[1:]})
 
 
+def _require_square(system: HybridSystem, names: tuple[str, ...]) -> None:
+    """ConfigError unless the position outputs (all but the velocity-modulating one where the ankle is
+    unactuated) are as many as the domain's actuators: the decoupling matrix of (17) is square only then,
+    and one output short leaves a degree of freedom (Bolt's torso) outside the zero dynamics."""
+    domain = system.domains[0]
+    controlled = names[1:] if domain.actuation == "under" else names
+    if len(controlled) != len(domain.actuators):
+        raise ConfigError(f"{len(controlled)} controlled outputs ({', '.join(controlled)}) for the "
+                          f"{len(domain.actuators)} actuators "
+                          f"of '{system.robot.name}' in '{domain.name}': Theorem 1 needs one output per actuator",
+                          key="outputs", hint="outputs of the human data describe only the legs; a robot with a "
+                                              "torso actuated at the hips needs a torso output too")
+
+
 def run_theorem1(config: OptimizeConfig, choice: RobotChoice, system: HybridSystem) -> OptimizeResult:
     """Solve Theorem 1's problem for the subject and write the artifact (none if it is not solved)."""
     try:
@@ -142,6 +156,7 @@ def run_theorem1(config: OptimizeConfig, choice: RobotChoice, system: HybridSyst
                           key="outputs", hint="use Y1..Y6")
     combination = next((k for k, v in COMBINATIONS.items() if v == names), ",".join(names))
     require_outputs(system, names)
+    _require_square(system, names)
     subject = read_subject_csv(config.subject)
     fit = FitResult.read(config.fit) if config.fit else fit_subject(subject, names, "cwf")
     data = HumanOutputs.of_subject(subject, names)

@@ -63,3 +63,14 @@ def test_an_output_the_robot_cannot_evaluate_is_named_before_any_work(tmp_path):
     assert result.exit_code != 0
     assert "theta_tor" in result.output and "torso" in result.output and "bolt/robot.yaml" in result.output
     assert "Traceback" not in result.output and not out.exists()
+
+
+def test_too_few_outputs_for_the_actuators_is_named_before_any_work(tmp_path):
+    """Bolt's four hip and knee actuators with Y1's three position outputs would leave its torso
+    outside the zero dynamics: one error naming the counts, no artifact."""
+    out = tmp_path / "never.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "bolt", "--actuation", "under", "--subject", str(SUBJECT),
+                                      "-o", str(out)])
+    assert result.exit_code != 0
+    assert "3 controlled outputs" in result.output and "4 actuators" in result.output
+    assert "Traceback" not in result.output and not out.exists()
