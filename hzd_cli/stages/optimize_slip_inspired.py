@@ -12,6 +12,7 @@ without human data; its curves hold the robot's and the SLIP's centre-of-mass pa
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 
 from hzd_cli.errors import ConfigError, InfeasibleError
@@ -31,6 +32,8 @@ from hzd_cli.stages.optimize_multi_domain import (
 )
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
+log = logging.getLogger(__name__)
+
 #: Sampling rate of the SLIP's CoM path for the cost (59) [Hz] (about 37 samples over a step).
 REFERENCE_RATE = 100.0
 
@@ -43,6 +46,9 @@ def run_slip_inspired(config, choice: RobotChoice, system: HybridSystem) -> Mult
                           f"{', '.join(OUTPUTS)} of Zhao Ex. 10, which the SLIP-inspired optimization fits",
                           key="actuation", hint="see robots/atrias/robot.yaml")
     path = config.output or Path("out") / f"slip.{system.robot.name}.optimize.h5"
+    log.info("hzd optimize: the robot YAML's reference is a SLIP gait ('reference: slip'): the stable walk of "
+                "'hzd slip' with its defaults, written to %s%s", path.with_suffix(".slip.h5"),
+                "; --subject is not used" if config.subject is not None else "")
     slip = run_slip(SlipConfig(rate=REFERENCE_RATE, output=path.with_suffix(".slip.h5")))
     tr = slip.trajectory
     warm = warm_start(config, system)
