@@ -6,7 +6,10 @@ by their writers' ``finally`` clauses (artifacts are written to a temporary file
 :mod:`hzd_cli.io.artifact`). Some libraries catch ``BaseException`` around optional imports
 (trimesh does, for each of its optional dependencies) and would swallow the interrupt: so from
 the first SIGINT on, the interrupt is raised again every :data:`REPEAT_S` seconds until it
-reaches :func:`abort_on_interrupt`, except while it is being handled (cleanup code runs).
+reaches :func:`abort_on_interrupt`, except while it is being handled (cleanup code runs). Such a
+library may also fail later on what it swallowed (trimesh leaves a placeholder for the module whose
+import was interrupted, and the next annotation that uses it raises TypeError): any exception that
+ends the command after a SIGINT arrived is that interrupt's consequence and ends it as one.
 
 Standard library (and hzd_cli.errors) only: installed before anything heavy is imported.
 """
@@ -28,6 +31,8 @@ REPEAT_S = 0.1
 #: The one line printed on stderr.
 MESSAGE = "hzd: interrupted"
 
+_received: list[bool] = []      # non-empty once a SIGINT arrived in this process
+
 
 def _being_handled() -> bool:
     """True while an :class:`Interrupted` is propagating (an except or finally clause runs for it)."""
@@ -40,6 +45,7 @@ def _being_handled() -> bool:
 
 
 def _on_sigint(_signum: int, _frame: FrameType | None) -> None:
+    _received.append(True)
     if hasattr(signal, "setitimer"):
         signal.signal(signal.SIGALRM, _on_repeat)
         signal.setitimer(signal.ITIMER_REAL, REPEAT_S, REPEAT_S)
@@ -59,6 +65,13 @@ def _stop_repeating() -> None:
         signal.signal(signal.SIGALRM, signal.SIG_IGN)
 
 
+def _exit_interrupted() -> None:
+    _stop_repeating()
+    sys.stderr.write(MESSAGE + "\n")
+    sys.stderr.flush()
+    sys.exit(EXIT_INTERRUPTED)
+
+
 @contextlib.contextmanager
 def abort_on_interrupt() -> Iterator[None]:
     """Run the body with SIGINT raising :class:`Interrupted`; on it, print :data:`MESSAGE` and exit 130.
@@ -69,9 +82,10 @@ def abort_on_interrupt() -> Iterator[None]:
     try:
         yield
     except Interrupted:
-        _stop_repeating()
-        sys.stderr.write(MESSAGE + "\n")
-        sys.stderr.flush()
-        sys.exit(EXIT_INTERRUPTED)
+        _exit_interrupted()
+    except Exception:
+        if not _received:
+            raise
+        _exit_interrupted()
     finally:
         _stop_repeating()

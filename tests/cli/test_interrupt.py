@@ -74,3 +74,27 @@ def test_an_interrupt_a_library_swallows_is_raised_again(tmp_path):
     assert (done.returncode, done.stderr, done.stdout) == (EXIT_INTERRUPTED, MESSAGE + "\n", "")
     assert not marker.exists()
     assert time.perf_counter() - start < 4.0
+
+
+def test_an_error_from_what_a_library_swallowed_ends_as_the_interrupt(tmp_path):
+    """trimesh keeps a placeholder for a module whose import SIGINT interrupted, and its next annotation
+    using it raises TypeError: after a SIGINT that error too ends the command with 130 and one line."""
+    script = textwrap.dedent("""
+        import os, signal, time
+        from hzd_cli.cli.interrupt import abort_on_interrupt
+        with abort_on_interrupt():
+            try:
+                os.kill(os.getpid(), signal.SIGINT)
+                time.sleep(1)
+            except BaseException as swallowed:
+                placeholder = swallowed
+            placeholder | None
+    """)
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=30)
+    assert (done.returncode, done.stderr, done.stdout) == (EXIT_INTERRUPTED, MESSAGE + "\n", "")
+
+
+def test_an_error_without_an_interrupt_is_not_reported_as_one():
+    script = "from hzd_cli.cli.interrupt import abort_on_interrupt\nwith abort_on_interrupt():\n    None | 1\n"
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=30)
+    assert done.returncode == 1 and "TypeError" in done.stderr and MESSAGE not in done.stderr
