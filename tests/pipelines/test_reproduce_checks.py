@@ -53,3 +53,28 @@ def test_all_within_passes_with_the_checks_in_the_summary(tmp_path, monkeypatch)
     result = papers.run_reproduce(ReproduceConfig(paper="ames2011", output=tmp_path))
     assert [c["passed"] for c in result.summary()["checks"]] == [True, True]
     assert "2 of 2 within" in (tmp_path / "report.md").read_text()
+
+
+def test_zhao2016s_outcome_checks_miss_what_the_fast_run_must_have_written(tmp_path):
+    """The checks that hold what the fast zhao2016 reproduction must produce besides the paper's numbers
+    (CI's `make reproduce-fast` enforces them): each passes on a complete run and misses when its part
+    is absent."""
+    from hzd_cli.pipelines.reproduce.zhao2016 import outcome_checks
+    summary = {"amber2_success": True, "amber2_error": None, "amber2_max_eigenvalue": 0.13, "atrias_success": True,
+               "atrias_steps": 3, "atrias_max_eigenvalue": 0.86, "atrias_max_eigenvalue_eps100": 1.09,
+               "atrias_perturbed_step_errors": [1e-3] * 30}
+    text = "| 0.1327 | 3.422e-09 |\n| 1.0928 | 0.7135 | eps = 100, Zhao's gain |"
+    files = ["amber2/amber2_gait.yaml", "figures/amber2/simulate/simulate_outputs.png",
+             "figures/atrias/optimize/optimize_com_paths.png", "figures/atrias/perturbed/simulate_outputs.png"]
+    for name in files:
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_bytes(b"x" * 10_001)
+    assert all(c.passed for c in outcome_checks(tmp_path, summary, text, 3))
+    for key, value in [("amber2_success", False), ("amber2_error", "simulate: fell"), ("amber2_max_eigenvalue", 0.0),
+                       ("atrias_success", False), ("atrias_steps", 2), ("atrias_max_eigenvalue", math.nan),
+                       ("atrias_max_eigenvalue_eps100", 0.0), ("atrias_perturbed_step_errors", [1e-3] * 29)]:
+        assert sum(not c.passed for c in outcome_checks(tmp_path, summary | {key: value}, text, 3)) == 1, key
+    assert sum(not c.passed for c in outcome_checks(tmp_path, summary, text.replace("0.7135", "0.71"), 3)) == 1
+    (tmp_path / files[2]).write_bytes(b"x" * 10_000)                  # not above 10 kB
+    (tmp_path / files[0]).unlink()
+    assert sum(not c.passed for c in outcome_checks(tmp_path, summary, text, 3)) == 2

@@ -16,6 +16,7 @@ its shipped solution in both (its robot YAML's ``start:``); its perturbed walk (
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from pathlib import Path
 
@@ -138,8 +139,8 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
     nan = float("nan")
     checks = [*constraint_checks("AMBER2", amber), stable("Ex. 13: AMBER2's gait stable; its max abs eigenvalue",
                                                           amber.max_eigenvalue),
-              Check("Fig. 11a: AMBER2's hip velocity follows the human's; correlation of p_hip_lin",
-                    summary["amber2_correlations"].get("p_hip_lin", nan), low=0.99),
+              above("Fig. 11a: AMBER2's hip velocity follows the human's; correlation of p_hip_lin",
+                    summary["amber2_correlations"].get("p_hip_lin", nan), 0.99),
               *constraint_checks("ATRIAS", atrias),
               stable(f"ATRIAS's shipped gait stable at eps = {ATRIAS_EPSILON:g}; its max abs eigenvalue",
                      atrias.max_eigenvalue),
@@ -147,7 +148,56 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
                     atrias.stability.contraction if atrias.stability else nan, high=1.0),
               Check(f"Fig. 11c: the perturbed walk converges; largest abs(y2) of step {ATRIAS_PERTURBED_STEPS} over "
                     "that of any step", errors[-1] / max(errors) if errors and max(errors) > 0 else nan, high=0.05)]
-    return "\n\n".join(sections) + "\n", summary, checks
+    text = "\n\n".join(sections) + "\n"
+    checks += outcome_checks(out_dir, summary, text, 3 if fast else 10)
+    return text, summary, checks
+
+
+#: Smallest size of a written figure that shows more than empty axes [bytes].
+MIN_FIGURE_BYTES = 10_000
+
+
+def above(claim: str, value: float, bound: float) -> Check:
+    """``value > bound`` (strictly) as a check: its low is the next float above ``bound``."""
+    return Check(claim, float(value), low=math.nextafter(bound, math.inf))
+
+
+def outcome_checks(out_dir: Path, summary: dict, text: str, steps: int) -> list[Check]:
+    """The checks beyond the reproduced numbers (they were the assertions of a test that ran this same
+    reproduction; CI's `make reproduce-fast` now enforces them alone): both optimizers report success
+    and every AMBER2 stage ran, ATRIAS walks its steps and its perturbed walk has every step, the
+    eigenvalues are positive (a computed map), the report quotes Zhao's eigenvalues, and the gait YAML
+    and the figures of Fig. 11 are written."""
+    def flag(ok: bool) -> float:
+        return 1.0 if ok else 0.0
+
+    def size(path: Path) -> float:
+        return float(path.stat().st_size) if path.is_file() else 0.0
+
+    figures = out_dir / "figures"
+    quoted = ["3.422e-09", "0.7135", "eps = 100, Zhao's gain"]          # Ex. 13, Ex. 14 as the table prints them
+    return [Check("AMBER2: the optimizer reports success (1 = yes)", flag(summary["amber2_success"]), low=1.0),
+            Check("AMBER2: every stage ran (1 = yes)", flag(summary["amber2_error"] is None), low=1.0),
+            above("AMBER2: its max abs eigenvalue is positive (a computed map)", summary["amber2_max_eigenvalue"], 0.0),
+            Check("ATRIAS: the optimizer reports success (1 = yes)", flag(summary["atrias_success"]), low=1.0),
+            Check(f"ATRIAS: simulated steps, all admissible (exactly {steps})", summary["atrias_steps"],
+                  low=steps, high=steps + 1),
+            above("ATRIAS: its max abs eigenvalue is positive (a computed map)", summary["atrias_max_eigenvalue"], 0.0),
+            above(f"ATRIAS: its max abs eigenvalue at eps = {ZHAO_ATRIAS_EPSILON:g} is positive (a computed map)",
+                  summary["atrias_max_eigenvalue_eps100"], 0.0),
+            Check(f"Fig. 11c: the perturbed walk has every step (exactly {ATRIAS_PERTURBED_STEPS})",
+                  len(summary["atrias_perturbed_step_errors"]), low=ATRIAS_PERTURBED_STEPS,
+                  high=ATRIAS_PERTURBED_STEPS + 1),
+            Check("report: quotes Zhao's eigenvalues (Ex. 13, Ex. 14) and names Zhao's gain (1 = yes)",
+                  flag(all(q in text for q in quoted)), low=1.0),
+            Check("AMBER2's gait written as YAML (amber2/amber2_gait.yaml; 1 = yes)",
+                  flag((out_dir / "amber2" / "amber2_gait.yaml").is_file()), low=1.0),
+            above("Fig. 11a-b: AMBER2's simulated outputs figure [bytes]",
+                  size(figures / "amber2" / "simulate" / "simulate_outputs.png"), MIN_FIGURE_BYTES),
+            above("Fig. 11d: ATRIAS's CoM paths figure [bytes]",
+                  size(figures / "atrias" / "optimize" / "optimize_com_paths.png"), MIN_FIGURE_BYTES),
+            above("Fig. 11c: ATRIAS's perturbed walk's outputs figure [bytes]",
+                  size(figures / "atrias" / "perturbed" / "simulate_outputs.png"), MIN_FIGURE_BYTES)]
 
 
 def constraint_checks(robot: str, exp: Experiment) -> list[Check]:
