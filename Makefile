@@ -30,7 +30,7 @@ lock:
 
 test: $(STAMP)
 	$(BIN)/lint-imports
-	$(BIN)/python -m pytest -n 2
+	$(BIN)/python -m pytest -n 2 --dist loadgroup
 
 demo: $(STAMP)
 	$(BIN)/hzd run configs/default.yaml

@@ -25,6 +25,13 @@ from tests.support.synthetic import synthetic_subject
 SUBJECT = REPO / "data" / "subject1.csv"
 
 
+def pytest_collection_modifyitems(config, items):
+    """The slow tests first (otherwise in collection order): `pytest -n 2` hands the first tests out to
+    the two workers in turn and the rest to whichever is free, so the long ones are spread over both
+    and the many short ones fill the gaps, instead of a long one starting last on one worker."""
+    items[:] = sorted(items, key=lambda item: item.get_closest_marker("slow") is None)
+
+
 @pytest.fixture
 def synthetic_csv(tmp_path: Path) -> Path:
     path = tmp_path / "synthetic.csv"

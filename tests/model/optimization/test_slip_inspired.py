@@ -18,7 +18,7 @@ from hzd_cli.model.simulation.simulator import Simulator, Tolerances
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")   # session: the slow test using it runs first, the others later (tests/conftest.py)
 def setup():
     robot = load_robot("atrias")
     system = HybridSystem(robot, "multi_domain")
