@@ -23,6 +23,8 @@ from hzd_cli.model.zero_dynamics.surface_point import velocity_output_value
 from hzd_cli.stages.optimize_multi_domain import human_start
 
 SUBJECT = Path("data/subject1.csv")
+#: The xdist group of the tests of the shipped gait's difference Jacobians (tests/model/optimization/conftest.py).
+SHIPPED_JACOBIANS = "amber2-shipped-jacobians"
 
 
 @lru_cache(maxsize=None)

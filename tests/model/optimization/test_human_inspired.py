@@ -11,13 +11,13 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from hzd_cli.model.control.human_inspired import output_state
-from hzd_cli.model.optimization.human_inspired import FD_STEP, HIOProblem
-from hzd_cli.model.optimization.multi_domain import DifferenceJacobians
+from hzd_cli.model.optimization.human_inspired import HIOProblem
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.stages.stability import StabilityConfig, run_stability
 from tests.support.amber2 import (
     SHIPPED_GAIT,
+    SHIPPED_JACOBIANS,
     SUBJECT,
     amber2,
     flow_to_hip,
@@ -89,16 +89,15 @@ def _rows(problem: HIOProblem, prefix: str) -> np.ndarray:
 
 
 @pytest.mark.slow
-def test_the_designed_step_has_the_poincare_map_of_the_simulated_one(tmp_path: Path):
+@pytest.mark.xdist_group(SHIPPED_JACOBIANS)
+def test_the_designed_step_has_the_poincare_map_of_the_simulated_one(shipped_jacobians, tmp_path: Path):
     """The HIO constraints' Jacobian holds the Poincare map of the closed loop: the periodicity rows
     are P(x^-) - x^- with the domain ends (alpha_phip^v+, alpha_phip^vi) at the guards (the toe-strike
     and heel-force rows); eliminating them, DP = I + dF/dz - dF/dp (dG/dp)^-1 dG/dz. Its largest
     eigenvalue magnitudes are those `hzd stability` finds by simulating (central differences in its
     own chart): independent derivations of the same map (the designed step's closed forms and the
     simulator)."""
-    problem, x = new_shipped_problem()
-    with DifferenceJacobians(problem, FD_STEP, 2) as jac:
-        Je, _ = jac.both(x)
+    problem, x, Je, _ = shipped_jacobians
     n = problem.n_alpha
     z = np.arange(n + 3, x.size)                          # x^-: reduced coordinates and rates
     p = np.array([n + 2, n + 1])                          # alpha_phip^v+, alpha_phip^vi
