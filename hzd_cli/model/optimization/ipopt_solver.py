@@ -270,11 +270,17 @@ class _Progress(casadi.Callback):
                     np.log10(last["mu"]) if last.get("mu", 0) > 0 else np.nan, last.get("alpha_pr", np.nan))
 
 
-class _InterruptWarningFilter:
-    """sys.stderr during a solve, less casadi's warning about the interrupt we raise ourselves.
+#: casadi's warnings that say nothing to a user: the interrupt we raise ourselves, and a NaN or inf
+#: a problem returns where it has no value (IPOPT then backs off, the contract of such problems).
+_SILENCED = ('WARNING("KeyboardInterruptException")', " failed: NaN detected for output ",
+             " failed: Inf detected for output ")
 
-    casadi writes 'WARNING("KeyboardInterruptException")' through Python's sys.stderr when a
-    callback stops IPOPT; after a problem error that line would hide the real message.
+
+class _CasadiWarningFilter:
+    """sys.stderr during a solve, less casadi's warnings in :data:`_SILENCED`.
+
+    casadi writes them through Python's sys.stderr; after a problem error the interrupt's line
+    would hide the real message, and an evaluation error per backtracking step floods the terminal.
     """
 
     def __init__(self, stream: Any) -> None:
@@ -285,7 +291,7 @@ class _InterruptWarningFilter:
         self.pending += text
         *lines, self.pending = self.pending.split("\n")
         for line in lines:
-            if 'WARNING("KeyboardInterruptException")' not in line:
+            if not any(text in line for text in _SILENCED):
                 self.stream.write(line + "\n")
         return len(text)
 
@@ -387,7 +393,7 @@ def solve(nlp: SparseNLP, options: IpoptOptions | None = None) -> NLPResult:
     arguments = {"x0": nlp.x0, "lbx": nlp.lbx, "ubx": nlp.ubx}
     if nlp.m:
         arguments.update(lbg=nlp.lbg, ubg=nlp.ubg)
-    with contextlib.redirect_stderr(_InterruptWarningFilter(sys.stderr)) as stderr:
+    with contextlib.redirect_stderr(_CasadiWarningFilter(sys.stderr)) as stderr:
         try:
             solution = solver(**arguments)
         finally:

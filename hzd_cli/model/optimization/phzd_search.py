@@ -121,10 +121,14 @@ class PHZDSearch:
         return sol
 
     def _clear_ground(self, sol: NLPResult, tolerance: float) -> NLPResult:
-        """Re-solve with the dense fractions the swing foot violates as rows, until none is violated."""
+        """Re-solve with the dense fractions the swing foot violates as rows, until none is violated.
+
+        Only a solve IPOPT finished refines so: rounds from an infeasible point only rediscover it, each
+        with more rows (an impossible step-time bound took over 15 min).
+        """
         imposed = np.empty(0)
         for round_ in range(CLEARANCE_ROUNDS + 1):
-            if self._checker.point(sol.x) is None:
+            if not sol.success or self._checker.point(sol.x) is None:
                 return sol
             heights = self._checker.evaluation(sol.x).heights
             scuffing = DENSE_FRACTIONS[heights < MIN_CLEARANCE - tolerance]

@@ -59,9 +59,10 @@ class HumanOutputs:
         return fn.value(self.t, params) - self.y[name]
 
     def output_cost(self, name: str, fn: WalkingFunction, params: np.ndarray) -> float:
-        """beta_i sum_k (y_i^d - y_i^H)^2 for one output."""
+        """beta_i sum_k (y_i^d - y_i^H)^2 for one output (inf where it overflows: a solver's trial point)."""
         r = self.error(name, fn, params)
-        return float(self.weight[name] * r @ r)
+        with np.errstate(over="ignore"):
+            return float(self.weight[name] * r @ r)
 
     def residuals(self, functions: dict[str, WalkingFunction], params: dict[str, np.ndarray]) -> np.ndarray:
         """Cost_HD as a sum of squares: sqrt(beta_i) (y_i^d(t_k) - y_i^H[k]) for the outputs in
