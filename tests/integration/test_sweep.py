@@ -121,9 +121,7 @@ def raising_at_speed_1_1(task: dict) -> dict:
 def test_failing_items_are_recorded_with_their_reason_and_the_others_complete(tmp_path: Path) -> None:
     config = sweep_yaml(tmp_path / "s.yaml", items=[
         {"subject": subject(1), "speed": 1.0},
-        # tau(vartheta) <= 0.5 ms: infeasible (the bound of the CLI's and hzd run's infeasible tests; at 1 ms
-        # the IPOPT search spent its clearance rounds on the infeasible point: 15-18 min, measured)
-        {"subject": subject(1), "speed": 1.0, "max_step_time": 5e-4},
+        {"subject": subject(1), "speed": 1.0, "max_step_time": 1e-3},      # tau(vartheta) <= 1 ms: infeasible
         {"subject": subject(1), "speed": 1.0, "outputs": "p_hip,theta_sk"},  # two outputs: an hzd error
         {"subject": subject(1), "speed": 1.1}])                             # raises (see above)
     library = tmp_path / "lib.h5"
@@ -133,7 +131,7 @@ def test_failing_items_are_recorded_with_their_reason_and_the_others_complete(tm
         return next(e for e in result.entries if (e.options["speed"], e.options["max_step_time"],
                                                   e.options["outputs"]) == (speed, max_step_time, outputs))
 
-    ok, short, two, raising = entry(1.0), entry(1.0, 5e-4), entry(1.0, outputs="p_hip,theta_sk"), entry(1.1)
+    ok, short, two, raising = entry(1.0), entry(1.0, 1e-3), entry(1.0, outputs="p_hip,theta_sk"), entry(1.1)
     assert ok.status == "ok" and ok.cost > 0 and not ok.reason
     # infeasible; while the optimizer's trial points overflow math.exp, that surfaces as an error
     assert short.status in ("infeasible", "error") and short.reason
