@@ -1,0 +1,56 @@
+"""The collocation artifact: a design written by the stage is a gait simulate walks, with its
+transcribed step and the check's figures (the shipped AMBER2 gait's step read as a design)."""
+
+from __future__ import annotations
+
+import h5py
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from hzd_cli.cli.main import hzd
+from hzd_cli.errors import ConfigError
+from hzd_cli.io.gait_file import GaitSpec, load_gait
+from hzd_cli.io.robot_library import RobotChoice
+from hzd_cli.io.subject_csv import read_subject_csv
+from hzd_cli.model.optimization.collocation.initial_guess import from_closed_loop
+from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
+from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
+from hzd_cli.model.optimization.design_check import DesignCheck
+from hzd_cli.model.optimization.gait_design import read_design
+from hzd_cli.model.optimization.references.human import HumanReference
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.stages.optimize_collocation import CollocationOptimizeResult, intervals_of
+from tests.support.amber2 import MEAN, NAMES, SHIPPED_GAIT, amber2
+
+
+def test_a_written_design_is_a_gait_that_simulate_walks(tmp_path):
+    system, spec = amber2(), load_gait(SHIPPED_GAIT)
+    reference = HumanReference.of(read_subject_csv(MEAN), NAMES, "ecwf", system.robot)
+    settings = TranscriptionSettings(epsilon=10.0, intervals=(4, 4, 4))
+    guess = from_closed_loop(ClosedLoop(system, spec.gait, 10.0), spec.initial_state, settings.fractions_of(system))
+    tr = GaitTranscription(system, reference.template(system), settings, reference.cost, guess)
+    design = read_design(tr, tr.z0, reference.cost_label)
+    check = DesignCheck(1e-7, 1e-7, 3, None, None, None)
+    out = CollocationOptimizeResult(GaitSpec(RobotChoice("amber2"), system.variant, design.gait, 10.0, None,
+                                             design.x_minus, MEAN), design, check, reference,
+                                    {n: 1.0 for n in NAMES}, list(system.robot.coordinates))
+    path = tmp_path / "design.optimize.h5"
+    out.write(path, {}, {"subject": MEAN})
+    back = load_gait(path)
+    assert np.allclose(back.initial_state, design.x_minus) and back.gait.outputs == spec.gait.outputs
+    with h5py.File(path) as h5:
+        assert h5.attrs["combination"] == "collocation" and h5.attrs["step_difference"] == pytest.approx(1e-7)
+        for s in design.steps:
+            assert h5[f"design/{s.name}/x"].shape == s.x.shape and h5[f"design/{s.name}"].attrs["duration"] > 0
+    walked = CliRunner().invoke(hzd, ["simulate", str(path), "--steps", "1", "-o", str(tmp_path / "s.h5")])
+    assert walked.exit_code == 0, walked.output
+
+
+def test_intervals_are_one_count_or_one_per_domain():
+    system = amber2()
+    assert intervals_of(None, system) == () and intervals_of("5", system) == (5, 5, 5)
+    assert intervals_of("6,10,8", system) == (6, 10, 8)
+    for bad in ("6,10", "1", "x", "6,10,800"):
+        with pytest.raises(ConfigError, match="intervals"):
+            intervals_of(bad, system)
