@@ -64,7 +64,7 @@ def _slip(system: HybridSystem) -> str | None:
     return None if system.robot.description.reference == "slip" else "the robot YAML's reference is not 'slip'"
 
 
-def _any(system: HybridSystem) -> str | None:
+def _human_reference(system: HybridSystem) -> str | None:
     return None if system.robot.description.reference == "human" else \
         f"its reference is '{system.robot.description.reference}'; collocation fits human data"
 
@@ -78,7 +78,7 @@ METHODS: dict[str, GaitMethod] = {m.name: m for m in (
     GaitMethod("slip", "Zhao's SLIP-inspired optimization (63) over simulated steps (ATRIAS)",
                "hzd_cli.stages.optimize_slip_inspired", "run_slip_inspired", _slip),
     GaitMethod("collocation", "direct collocation of any cycle: one sparse NLP with exact derivatives, by IPOPT",
-               "hzd_cli.stages.optimize_collocation", "run_collocation", _any),
+               "hzd_cli.stages.optimize_collocation", "run_collocation", _human_reference),
 )}
 
 
