@@ -26,11 +26,11 @@ from hzd_cli.io.artifact import (
 )
 from hzd_cli.io.config import as_dict
 from hzd_cli.io.subject_csv import read_subject_csv
-from hzd_cli.model.outputs.definitions import parse_output_selection
 from hzd_cli.model.outputs.human_fit import fit_outputs, function_for
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
 from hzd_cli.model.outputs.walking_functions import walking_function
 from hzd_cli.stages.fit_config import FitConfig
+from hzd_cli.stages.output_selection import selected_outputs
 
 
 @dataclass
@@ -154,11 +154,7 @@ def fit_subject(subject: Subject, names: tuple[str, ...], function: str, *, seed
 
 def run_fit(config: FitConfig) -> FitResult:
     """The ``fit-human`` stage: read the subject, fit, write the artifact."""
-    try:
-        names = parse_output_selection(config.outputs)
-    except KeyError as error:
-        raise ConfigError(str(error.args[0]), key="outputs",
-                          hint="use 'all', Y1..Y6 or output names such as p_hip,theta_sk") from None
+    names = selected_outputs(config.outputs)
     if config.starts < 1:
         raise ConfigError("must be at least 1", key="starts")
     subject = read_subject_csv(config.subject)

@@ -15,7 +15,6 @@ from pathlib import Path
 from typing import Any
 
 import h5py
-import numpy as np
 import yaml
 
 from hzd_cli.errors import ConfigError, InfeasibleError
@@ -32,10 +31,10 @@ from hzd_cli.model.optimization.gait_design import GaitDesign
 from hzd_cli.model.optimization.gait_search import search_gait
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
 from hzd_cli.model.optimization.references.human import HumanReference
-from hzd_cli.model.outputs.definitions import parse_output_selection
-from hzd_cli.model.outputs.human_outputs import gait_terms
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.stages.optimize_inputs import require_outputs, warm_start
+from hzd_cli.stages.optimize_multi_domain import correlations_of, declared_outputs, write_human_outputs
+from hzd_cli.stages.output_selection import selected_outputs
 
 #: IPOPT iterations when ``--max-iterations`` is not given.
 ITERATIONS = 500
@@ -100,13 +99,7 @@ class CollocationOptimizeResult:
                 g.create_dataset("t", data=s.t)
                 g.create_dataset("x", data=s.x)
                 g.create_dataset("u", data=s.u)
-            data = self.reference.data
-            hd = h5.create_group("human")
-            hd.create_dataset("t", data=data.t)
-            for name, y in data.y.items():
-                o = hd.create_group(name)
-                o.create_dataset("data", data=y)
-                o.attrs.update({"weight": data.weight[name], "correlation": self.correlations[name]})
+            write_human_outputs(h5, self.reference.data, self.correlations)
 
 
 def intervals_of(text: str | None, system: HybridSystem) -> tuple[int, ...]:
@@ -129,14 +122,10 @@ def reference_of(config, system: HybridSystem) -> HumanReference:
     """The subject's human reference with the cycle's outputs (module docstring)."""
     subject = read_subject_csv(config.subject)
     if len(system) == 1 and not system.domains[0].spec.outputs:
-        try:
-            names = parse_output_selection(config.outputs)
-        except KeyError as error:
-            raise ConfigError(str(error.args[0]), key="outputs") from None
+        names = selected_outputs(config.outputs)
         require_outputs(system, names)
         return HumanReference.of(subject, names, "cwf", system.robot)
-    names = tuple(dict.fromkeys([config.velocity_output] + [n for d in system.domains for n in (d.spec.outputs or ())]))
-    return HumanReference.of(subject, names, "ecwf", system.robot)
+    return HumanReference.of(subject, declared_outputs(config, system), "ecwf", system.robot)
 
 
 def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> CollocationOptimizeResult:
@@ -164,14 +153,10 @@ def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> Colloc
                                          "max_eigenvalue": check.max_eigenvalue},
                               hint="refine the mesh (--intervals), or start from another gait (--start)")
     spec = GaitSpec(choice, system.variant, design.gait, config.epsilon, None, design.x_minus, Path(config.subject))
-    out = CollocationOptimizeResult(spec, design, check, reference, _correlations(reference, design),
+    out = CollocationOptimizeResult(spec, design, check, reference, correlations_of(reference.data, design.gait),
                                     list(system.robot.coordinates))
     path = config.output or Path("out") / f"{Path(config.subject).stem}.{system.robot.name}.collocation.optimize.h5"
     out.write(path, as_dict(config), {"subject": config.subject})
     out.artifact = path
     return out
 
-
-def _correlations(reference: HumanReference, design: GaitDesign) -> dict[str, float]:
-    functions, params = gait_terms(design.gait)
-    return {n: reference.data.correlation(n, functions[n], params[n]) for n in functions}

@@ -42,9 +42,12 @@ def with_reference_subject(config, description: RobotDescription) -> Any:
 
 
 def require_outputs(system: HybridSystem, names: tuple[str, ...]) -> None:
-    """ConfigError (key ``outputs``) naming the first output the robot lacks a segment or point for,
-    found by evaluating each at the neutral configuration before any work."""
-    robot = system.robot
+    """ConfigError (key ``outputs``) before any work unless a single-domain cycle can use the outputs
+    (the velocity-modulating one first): each can be evaluated on the robot (found at the neutral
+    configuration), and the controlled ones (all but the first where the ankle is unactuated) are
+    as many as the domain's actuators, since the decoupling matrix of Ames (17) is square only then
+    (one short leaves a degree of freedom, e.g. Bolt's torso, outside the zero dynamics)."""
+    robot, domain = system.robot, system.domains[0]
     kin = RobotKinematics(robot, robot.neutral, np.zeros(robot.nv))
     for name in names:
         try:
@@ -53,3 +56,10 @@ def require_outputs(system: HybridSystem, names: tuple[str, ...]) -> None:
             raise ConfigError(f"output '{name}' cannot be evaluated on robot '{robot.name}': {error.args[0]}",
                               key="outputs", file=robot.description.path,
                               hint="choose outputs built from the segments and points its robot YAML defines") from None
+    controlled = names[1:] if domain.actuation == "under" else names
+    if len(controlled) != len(domain.actuators):
+        raise ConfigError(f"{len(controlled)} controlled outputs ({', '.join(controlled)}) for the "
+                          f"{len(domain.actuators)} actuators of '{robot.name}' in '{domain.name}': the controller "
+                          "(Ames (17)) needs one output per actuator", key="outputs",
+                          hint="outputs of the human data describe only the legs; a robot with a torso actuated "
+                               "at the hips needs a torso output too")

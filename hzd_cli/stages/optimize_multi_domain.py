@@ -94,12 +94,7 @@ class MultiDomainOptimizeResult:
             h5.create_dataset("fixed_point/x_minus", data=r.x_minus)
             h5["fixed_point"].create_dataset("coordinates", data=self.coordinates, dtype=h5py.string_dtype())
             if self.data is not None:
-                hd = h5.create_group("human")
-                hd.create_dataset("t", data=self.data.t)
-                for name, y in self.data.y.items():
-                    o = hd.create_group(name)
-                    o.create_dataset("data", data=y)
-                    o.attrs.update({"weight": self.data.weight[name], "correlation": self.correlations[name]})
+                write_human_outputs(h5, self.data, self.correlations)
             for key, value in r.curves.items():
                 h5.create_dataset(f"curves/{key}", data=value)
 
@@ -119,6 +114,21 @@ def human_start(system: HybridSystem, subject: Subject,
     return system.gait_for(gait), p0, shares
 
 
+def write_human_outputs(h5: h5py.File, data: HumanOutputs, correlations: dict[str, float]) -> None:
+    """The ``human`` group of an optimize artifact: the human outputs the cost compares with."""
+    group = h5.create_group("human")
+    group.create_dataset("t", data=data.t)
+    for name, y in data.y.items():
+        o = group.create_group(name)
+        o.create_dataset("data", data=y)
+        o.attrs.update({"weight": data.weight[name], "correlation": correlations[name]})
+
+
+def declared_outputs(config, system: HybridSystem) -> tuple[str, ...]:
+    """The velocity-modulating output (``--velocity-output``) and every output the cycle's domains declare."""
+    return tuple(dict.fromkeys([config.velocity_output] + [n for d in system.domains for n in (d.spec.outputs or ())]))
+
+
 def correlations_of(data: HumanOutputs, gait: Gait) -> dict[str, float]:
     """Correlation of each desired output with the human data (NaN for a constant reference)."""
     functions, params = gait_terms(gait)
@@ -128,7 +138,7 @@ def correlations_of(data: HumanOutputs, gait: Gait) -> dict[str, float]:
 def run_multi_domain(config, choice: RobotChoice, system: HybridSystem) -> MultiDomainOptimizeResult:
     """Solve the HIO problem for the subject's human reference and write the artifact."""
     subject = read_subject_csv(config.subject)
-    names = tuple(dict.fromkeys([config.velocity_output] + [n for d in system.domains for n in (d.spec.outputs or ())]))
+    names = declared_outputs(config, system)
     if len(names) < 2:
         raise ConfigError(f"the domains of cycle '{system.variant}' declare no outputs", key="actuation",
                           hint="list each domain's outputs in the robot YAML (docs/robots.md)")

@@ -46,10 +46,11 @@ def run_slip_inspired(config, choice: RobotChoice, system: HybridSystem) -> Mult
                           f"{', '.join(OUTPUTS)} of Zhao Ex. 10, which the SLIP-inspired optimization fits",
                           key="actuation", hint="see robots/atrias/robot.yaml")
     path = config.output or Path("out") / f"slip.{system.robot.name}.optimize.h5"
+    reference = path.with_suffix(".slip.h5")
     log.info("hzd optimize: the robot YAML's reference is a SLIP gait ('reference: slip'): the stable walk of "
-                "'hzd slip' with its defaults, written to %s%s", path.with_suffix(".slip.h5"),
-                "; --subject is not used" if config.subject is not None else "")
-    slip = run_slip(SlipConfig(rate=REFERENCE_RATE, output=path.with_suffix(".slip.h5")))
+             "'hzd slip' with its defaults, written to %s%s", reference,
+             "; --subject is not used" if config.subject is not None else "")
+    slip = run_slip(SlipConfig(rate=REFERENCE_RATE, output=reference))
     tr = slip.trajectory
     warm = warm_start(config, system)
     if warm is not None:
@@ -69,6 +70,6 @@ def run_slip_inspired(config, choice: RobotChoice, system: HybridSystem) -> Mult
                               hint="raise --restore-evaluations, or start from a gait (--start)")
     spec = GaitSpec(choice, system.variant, result.gait, config.epsilon, None, result.x_minus, None)
     out = MultiDomainOptimizeResult(spec, result, None, "slip", {}, list(system.robot.coordinates))
-    out.write(path, as_dict(config), {"slip": path.with_suffix(".slip.h5")})
+    out.write(path, as_dict(config), {"slip": reference})
     out.artifact = path
     return out

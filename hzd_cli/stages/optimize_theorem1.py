@@ -35,7 +35,7 @@ from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.optimization.phzd_nlp import PHZDTargets
 from hzd_cli.model.optimization.phzd_problem import OptimizationResult, PHZDProblem
 from hzd_cli.model.optimization.phzd_search import PHZDSearch
-from hzd_cli.model.outputs.definitions import COMBINATIONS, parse_output_selection
+from hzd_cli.model.outputs.definitions import COMBINATIONS
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
 from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import (
@@ -46,6 +46,7 @@ from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.stages.fit import FitResult, fit_subject
 from hzd_cli.stages.optimize_config import OptimizeConfig
 from hzd_cli.stages.optimize_inputs import require_outputs
+from hzd_cli.stages.output_selection import selected_outputs
 
 #: Equality tolerance a solution must meet to be accepted (Theorem 1's (C1), (C2)).
 FEASIBILITY_TOL = 1e-8
@@ -131,32 +132,14 @@ def start_gait(names: tuple[str, ...], fit: FitResult) -> Gait:
                 {n: fit.fits[n].function for n in names[1:]}, {n: fit.fits[n].params.copy() for n in names[1:]})
 
 
-def _require_square(system: HybridSystem, names: tuple[str, ...]) -> None:
-    """ConfigError unless the position outputs (all but the velocity-modulating one where the ankle is
-    unactuated) are as many as the domain's actuators: the decoupling matrix of (17) is square only then,
-    and one output short leaves a degree of freedom (Bolt's torso) outside the zero dynamics."""
-    domain = system.domains[0]
-    controlled = names[1:] if domain.actuation == "under" else names
-    if len(controlled) != len(domain.actuators):
-        raise ConfigError(f"{len(controlled)} controlled outputs ({', '.join(controlled)}) for the "
-                          f"{len(domain.actuators)} actuators "
-                          f"of '{system.robot.name}' in '{domain.name}': Theorem 1 needs one output per actuator",
-                          key="outputs", hint="outputs of the human data describe only the legs; a robot with a "
-                                              "torso actuated at the hips needs a torso output too")
-
-
 def run_theorem1(config: OptimizeConfig, choice: RobotChoice, system: HybridSystem) -> OptimizeResult:
     """Solve Theorem 1's problem for the subject and write the artifact (none if it is not solved)."""
-    try:
-        names = parse_output_selection(config.outputs)
-    except KeyError as error:
-        raise ConfigError(str(error.args[0]), key="outputs") from None
+    names = selected_outputs(config.outputs)
     if len(names) != 4 and config.robot == "kneed_biped":
         raise ConfigError("the kneed biped needs four outputs (one velocity-modulating, three position)",
                           key="outputs", hint="use Y1..Y6")
     combination = next((k for k, v in COMBINATIONS.items() if v == names), ",".join(names))
     require_outputs(system, names)
-    _require_square(system, names)
     subject = read_subject_csv(config.subject)
     fit = FitResult.read(config.fit) if config.fit else fit_subject(subject, names, "cwf")
     data = HumanOutputs.of_subject(subject, names)
