@@ -10,6 +10,9 @@ reaches :func:`abort_on_interrupt`, except while it is being handled (cleanup co
 library may also fail later on what it swallowed (trimesh leaves a placeholder for the module whose
 import was interrupted, and the next annotation that uses it raises TypeError): any exception that
 ends the command after a SIGINT arrived is that interrupt's consequence and ends it as one.
+Where Python cannot propagate the interrupt (a weakref callback of the import system, a
+``__del__``) it would print it as "Exception ignored"; such an interrupt is dropped silently,
+since the repeated one arrives next.
 
 Standard library (and hzd_cli.errors) only: installed before anything heavy is imported.
 """
@@ -21,6 +24,7 @@ import signal
 import sys
 from collections.abc import Iterator
 from types import FrameType
+from typing import Any
 
 from hzd_cli.errors import Interrupted
 
@@ -79,6 +83,13 @@ def abort_on_interrupt() -> Iterator[None]:
     However the body ends (an error's own exit code too), the repeated interrupt is stopped first.
     """
     signal.signal(signal.SIGINT, _on_sigint)
+    previous_hook = sys.unraisablehook
+
+    def drop_interrupts(unraisable: Any) -> None:
+        if not isinstance(unraisable.exc_value, Interrupted):
+            previous_hook(unraisable)
+
+    sys.unraisablehook = drop_interrupts
     try:
         yield
     except Interrupted:
@@ -89,3 +100,4 @@ def abort_on_interrupt() -> Iterator[None]:
         _exit_interrupted()
     finally:
         _stop_repeating()
+        sys.unraisablehook = previous_hook

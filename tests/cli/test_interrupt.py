@@ -98,3 +98,23 @@ def test_an_error_without_an_interrupt_is_not_reported_as_one():
     script = "from hzd_cli.cli.interrupt import abort_on_interrupt\nwith abort_on_interrupt():\n    None | 1\n"
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=30)
     assert done.returncode == 1 and "TypeError" in done.stderr and MESSAGE not in done.stderr
+
+
+def test_an_interrupt_python_cannot_propagate_is_not_printed(tmp_path):
+    """A SIGINT during a finalizer (as in the import system's weakref callbacks) cannot propagate;
+    Python would print it as 'Exception ignored'. The repeated interrupt ends the command: one line."""
+    script = textwrap.dedent("""
+        import os, signal, time
+        from hzd_cli.cli.interrupt import abort_on_interrupt
+
+        class Finalized:
+            def __del__(self):
+                os.kill(os.getpid(), signal.SIGINT)
+                time.sleep(0.5)
+
+        with abort_on_interrupt():
+            Finalized()
+            time.sleep(5)
+    """)
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=30)
+    assert (done.returncode, done.stderr, done.stdout) == (EXIT_INTERRUPTED, MESSAGE + "\n", "")
