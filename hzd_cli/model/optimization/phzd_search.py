@@ -124,7 +124,7 @@ class PHZDSearch:
         """Re-solve with the dense fractions the swing foot violates as rows, until none is violated.
 
         Only a solve IPOPT finished refines so: rounds from an infeasible point only rediscover it, each
-        with more rows (an impossible step-time bound took over 15 min).
+        with more rows and longer.
         """
         imposed = np.empty(0)
         for round_ in range(CLEARANCE_ROUNDS + 1):
