@@ -10,8 +10,8 @@ hzd's reading of it shows up as a difference. Then the model is edited (MjSpec):
 * a ground plane and, at each contact point of the YAML, a sphere with the contact's
   friction (:class:`EngineSettings`); only these spheres collide, with the ground;
 * springs as fixed tendons (q_a - q_b) with the YAML's stiffness and damping;
-* loop closures as fixed tendons held by equality constraints (their constants set from
-  the start state, :meth:`MujocoRobot.hold_closures`);
+* loop closures as fixed tendons held by equality constraints as rigid as MuJoCo allows
+  (their constants set from the start state, :meth:`MujocoRobot.hold_closures`);
 * each actuator as a general actuator on its joint, or on a fixed tendon with the
   actuator's column of B for a relative one, with the PD law of Zhao (54) as affine bias
   (force = ctrl - k_p L - k_d dL/dt, clamped to the torque limit).
@@ -262,7 +262,8 @@ def _add_closures(spec: Any, robot: Robot, settings: EngineSettings) -> list[str
             tendon.wrap_joint(joint, c)
         names.append(f"closure_{closure.name}")
         spec.add_equality(name=names[-1], type=mj.mjtEq.mjEQ_TENDON, name1=tendon.name,
-                          solref=[settings.closure_timeconst, 1.0])
+                          solref=[settings.closure_timeconst, 1.0],
+                          solimp=[settings.closure_impedance, settings.closure_impedance, 0.001, 0.5, 2.0])
     return names
 
 
