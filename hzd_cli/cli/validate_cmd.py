@@ -13,7 +13,8 @@ Builds a MuJoCo copy of the robot from its URDF and robot YAML (planar base, gro
 contact spheres with the YAML's friction, loop closures as equality constraints, springs
 as tendons, torque limits on the actuators), plays the gait's exported step with joint PD
 tracking (and feed-forward torques), state-based through tau as 'hzd simulate
---controller pd' does (Zhao (54)-(55)), and reports steps walked (a fall or a slip ends
+--controller pd' does (Zhao (54)-(55)), or with --controller io applies the gait's
+human-inspired controller computed on hzd's model at the engine's state, and reports steps walked (a fall or a slip ends
 the run), step time and length per step beside hzd's, tracking error rms, largest torque,
 slip, penetration and impact duration. Writes a 'validation' artifact; --video renders
 the walk offscreen (EGL or OSMesa).""")

@@ -5,7 +5,8 @@ plastic impacts); an error common to them passes every internal check. This stag
 builds a MuJoCo copy of the robot from its URDF and YAML (soft contacts with Coulomb
 friction, springs, closures as equality constraints, torque limits), plays the gait's
 exported step with joint PD (and feed-forward) tracking state-based through tau, as
-``hzd simulate --controller pd`` does (Zhao (54)-(55)), and sets its steps beside those
+``hzd simulate --controller pd`` does (Zhao (54)-(55)), or applies the gait's human-inspired
+controller evaluated on hzd's model at the engine's state (``--controller io``), and sets its steps beside those
 of hzd's own simulation of the gait. It writes the ``validation`` artifact and, with
 ``--video``, an offscreen-rendered animation.
 """
@@ -90,13 +91,14 @@ def run_validate(config: ValidateConfig) -> ValidateResult:
     trajectory = trajectory if trajectory is not None else _export(loop, spec, config.rate)
     _check_trajectory(loop, trajectory, config)
     settings = EngineSettings(contact_timeconst=config.contact_timeconst)
-    engine = build_mujoco_robot(loop.robot, tuple(trajectory.actuators), config.kp, config.kd, settings,
+    kp, kd = (0.0, 0.0) if config.controller == "io" else (config.kp, config.kd)   # io: the torques alone
+    engine = build_mujoco_robot(loop.robot, tuple(trajectory.actuators), kp, kd, settings,
                                 _link_scale(config.scale_link))
     if config.video is not None:
         check_video_target(config.video)
         check_rendering(engine)
     x0 = start_state(spec, loop)
-    replay = ReplaySettings(config.steps, config.kp, config.kd, config.controller == "pd+ff", config.slip_limit)
+    replay = ReplaySettings(config.steps, kp, kd, config.controller, config.slip_limit)
     t0 = time.perf_counter()
     record = Replay(engine, loop, trajectory, replay,
                     on_step=lambda k, t: log.info(f"validate: step {k}/{config.steps} at t = {t:.3f} s")).run(x0)

@@ -22,9 +22,11 @@ class ValidateConfig:
     engine: str = setting("mujoco", "Physics engine of the replay.", choices=("mujoco",))
     steps: int = setting(20, "Steps to walk (foot strikes after the first).")
     controller: str = setting("pd+ff", "Joint PD tracking with the exported feed-forward torques (pd+ff) or "
-                              "without them (pd, Zhao (54)).", choices=("pd", "pd+ff"))
-    kp: float = setting(1000.0, "PD proportional gain [N m/rad].")
-    kd: float = setting(40.0, "PD derivative gain [N m s/rad].")
+                              "without them (pd, Zhao (54)), or the gait's human-inspired controller (io, Ames "
+                              "(17) / Zhao (32), (34): the loop hzd stability analyses) evaluated on hzd's model at "
+                              "the engine's state.", choices=("pd", "pd+ff", "io"))
+    kp: float = setting(1000.0, "PD proportional gain [N m/rad] (pd, pd+ff).")
+    kd: float = setting(40.0, "PD derivative gain [N m s/rad] (pd, pd+ff).")
     rate: float = setting(500.0, "Samples per second of the trajectory exported from a gait [Hz].")
     slip_limit: float = setting(0.01, "A contact point sliding farther than this along the ground while it "
                                 "touches it ends the run [m].")

@@ -14,8 +14,9 @@ def report_lines(result: Any) -> list[str]:
     """Lines of the report of a :class:`~hzd_cli.stages.validate.ValidateResult`."""
     s, config = result.summary_, result.config
     verdict = "PASSED" if s.passed else "FAILED"
+    gains = f"eps {result.loop.epsilon:g}" if config.controller == "io" else f"kp {config.kp:g}, kd {config.kd:g}"
     lines = [f"{verdict}: MuJoCo replay of '{result.spec.robot.robot}' ({result.spec.actuation}), {config.controller} "
-             f"(kp {config.kp:g}, kd {config.kd:g}): walked {s.walked} of {s.steps} steps"
+             f"({gains}): walked {s.walked} of {s.steps} steps"
              + (f"; {s.outcome}: {s.reason}" if s.outcome != "walked" else "") + f" ({result.seconds:.1f} s)",
              f"reference: {result.reference}"]
     if len(s.table.time):

@@ -10,6 +10,7 @@ import h5py
 import numpy as np
 import pinocchio as pin
 import pytest
+import yaml
 from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
@@ -28,6 +29,7 @@ from tests.support.paths import REPO
 
 AMBER2_GAIT = REPO / "robots" / "amber2" / "gait_subject_mean.yaml"
 ATRIAS_GAIT = REPO / "robots" / "atrias" / "gait_slip.yaml"
+KNEED_UNDER_GAIT = Path(__file__).with_name("validation_kneed_biped_under.yaml")
 ROBOTS = [("amber2", "multi_domain"), ("atrias", "multi_domain"), ("bolt", "under"), ("kneed_biped", "under")]
 
 
@@ -137,7 +139,41 @@ def test_atrias_walks_two_steps_with_its_springs_and_closures(tmp_path):
     summary = json.loads(result.output)
     assert summary["walked"] == 2 and summary["outcome"] == "walked", summary["reason"]
     assert summary["max_time_difference"] < 0.05
-    assert summary["max_closure_violation"] < 1.0            # rotor rad: 0.02 motor rad through the gear of 50
+    assert summary["max_closure_violation"] < 0.1            # rotor rad: 2 mrad of motor angle through the gear of 50
+
+
+@pytest.fixture(scope="module")
+def kneed_under(tmp_path_factory):
+    """The under-actuated kneed biped of subject 1 (its gait YAML with the subject's absolute path), and its
+    2-step validation under the human-inspired controller."""
+    folder = tmp_path_factory.mktemp("kneed_under")
+    gait = yaml.safe_load(KNEED_UNDER_GAIT.read_text())
+    gait["subject"] = str(REPO / gait["subject"])
+    (folder / "gait.yaml").write_text(yaml.safe_dump(gait))
+    result = _invoke("validate", folder / "gait.yaml", "--controller", "io", "--steps", "2", "-o", folder / "ok.h5",
+                     "--json")
+    assert result.exit_code == 0, result.output
+    return folder, json.loads(result.output)
+
+
+def test_the_human_inspired_controller_walks_the_under_actuated_kneed_biped_at_hzds_step_time(kneed_under):
+    """PD tracking (54) of this orbit is unstable in hzd's own model; the controller its stability belongs to walks."""
+    _, summary = kneed_under
+    assert summary["passed"] and summary["walked"] == 2 and summary["controller"] == "io"
+    times, hzd_times = np.array(summary["table"]["time"]), np.array(summary["table"]["hzd_time"])
+    assert np.all(np.abs(times - hzd_times) / hzd_times < 0.05)
+    assert max(summary["tracking_rms"].values()) < 0.01 and summary["max_slip"] < 0.005
+    assert max(summary["torque_ratio"].values()) <= 1.0 + 1e-9
+
+
+def test_a_thigh_thirty_percent_heavier_in_mujoco_only_shows_under_the_human_inspired_controller(kneed_under):
+    """The controller's model is hzd's, the engine's copy is wrong: the strikes and the tracking drift apart."""
+    folder, correct = kneed_under
+    result = _invoke("validate", folder / "gait.yaml", "--controller", "io", "--steps", "2", "--scale-link",
+                     "left_thigh_link=1.3", "-o", folder / "wrong.h5", "--json")
+    wrong = json.loads(result.output)
+    assert max(wrong["table"]["angle_difference"]) > 3.0 * max(correct["table"]["angle_difference"])
+    assert wrong["max_time_difference"] > 3.0 * correct["max_time_difference"]
 
 
 def test_a_machine_without_offscreen_opengl_gets_one_error_and_no_artifact(amber2, tmp_path):

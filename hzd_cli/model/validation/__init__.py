@@ -11,7 +11,9 @@ Adapters only: no file I/O, no printing (progress goes to ``logging``). One conc
 * :mod:`~hzd_cli.model.validation.phase_schedule` -- the exported step as a function of tau;
 * :mod:`~hzd_cli.model.validation.position_kinematics` -- tau(q) cheaply, at every physics step;
 * :mod:`~hzd_cli.model.validation.contact_sensing` -- the engine's contact forces, depths and point motion;
-* :mod:`~hzd_cli.model.validation.replay` -- :class:`Replay`: PD tracking of the step, foot strikes, falls, slips;
+* :mod:`~hzd_cli.model.validation.human_inspired_feedback` -- the gait's human-inspired controller at an engine state;
+* :mod:`~hzd_cli.model.validation.replay` -- :class:`Replay`: PD tracking of the step (or the human-inspired
+  controller), foot strikes, falls, slips;
 * :mod:`~hzd_cli.model.validation.step_figures` -- a walk as per-step figures; hzd's own steps;
 * :mod:`~hzd_cli.model.validation.validation_summary` -- the figures of a replay against hzd's;
 * :mod:`~hzd_cli.model.validation.video_frames` -- offscreen frames (arrays; the stage writes the file).

@@ -8,7 +8,10 @@ and u_ff(tau), and each actuator (its length L = b^T q) gets
 
 as MuJoCo's affine actuator ctrl - k_p L - k_d dL/dt with ctrl = u_ff + k_p b^T q_d +
 k_d b^T v_d (the derivative term implicit in the integrator), clamped to the torque limit.
-With ``feedforward`` off, u_ff = 0 (Zhao's pure PD law (54)).
+With ``pd``, u_ff = 0 (Zhao's pure PD law (54)). With ``io`` the actuators carry no PD bias
+and get the human-inspired controller's torques, Ames (17) / Zhao (32), (34), evaluated on
+hzd's model at the engine's state (:class:`HumanInspiredFeedback`): the closed loop whose
+Poincare stability ``hzd stability`` computes, PD tracking (54) being another one.
 
 A step ends when the canonical swing foot's guard point (the last domain's height guard)
 touches the ground after having left it and past mid-phase; then the labels swap (Ames
@@ -28,13 +31,14 @@ from typing import Any
 
 import numpy as np
 
-from hzd_cli.errors import RobotModelError
+from hzd_cli.errors import RobotModelError, SingularDecouplingError
 from hzd_cli.model.control.joint_trajectory import JointTrajectory
 from hzd_cli.model.outputs.definitions import output
 from hzd_cli.model.outputs.jet import value_of
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.model.validation.contact_sensing import ContactReading, ContactSensor
 from hzd_cli.model.validation.engine import mujoco_module
+from hzd_cli.model.validation.human_inspired_feedback import HumanInspiredFeedback
 from hzd_cli.model.validation.mujoco_model import MujocoRobot
 from hzd_cli.model.validation.phase_schedule import PhaseSchedule
 from hzd_cli.model.validation.position_kinematics import PositionKinematics
@@ -49,9 +53,10 @@ class ReplaySettings:
 
     Attributes:
         steps: Steps to walk (foot strikes after the first).
-        kp: Proportional gain k_p [N m/rad] (as the model's actuators were built).
-        kd: Derivative gain k_d [N m s/rad].
-        feedforward: Add the exported feed-forward torques u_ff(tau).
+        kp: Proportional gain k_p [N m/rad] (as the model's actuators were built; 0 for ``io``).
+        kd: Derivative gain k_d [N m s/rad] (likewise).
+        controller: ``pd+ff`` (54) with the exported feed-forward torques u_ff(tau), ``pd``
+            (without them) or ``io`` (the gait's human-inspired controller on hzd's model).
         slip_limit: Largest travel of a touching contact point along the ground [m].
         fall_fraction: A fall is the hip below this fraction of its lowest exported height.
         stall_factor: A stall is no foot strike within this many exported step times.
@@ -61,7 +66,7 @@ class ReplaySettings:
     steps: int
     kp: float
     kd: float
-    feedforward: bool = True
+    controller: str = "pd+ff"
     slip_limit: float = 0.01
     fall_fraction: float = 0.5
     stall_factor: float = 2.0
@@ -91,7 +96,8 @@ class ReplayRecord:
         closure: Largest |sum_j c_j q_j - const| of the loop closures (N,) [rad].
         roles: Contact roles (k,); actuators: canonical actuator names (m,).
         strikes: The foot strikes, the first at the start.
-        outcome: ``walked``, ``fell``, ``slipped``, ``stalled`` or ``stumbled``; reason: one sentence.
+        outcome: ``walked``, ``fell``, ``slipped``, ``stalled``, ``stumbled`` or ``singular`` (the
+            human-inspired controller's decoupling matrix); reason: one sentence.
     """
 
     t: np.ndarray
@@ -133,11 +139,12 @@ class _Walk:
 
 
 class Replay:
-    """Replays an exported step with PD tracking on a MuJoCo copy of the robot.
+    """Replays an exported step with PD tracking (or the human-inspired controller) on a MuJoCo copy.
 
     Args:
         engine: The MuJoCo copy (its actuators are the trajectory's, in its order).
-        loop: hzd's closed loop of the gait (for y_sa, tau and the guard of the last domain).
+        loop: hzd's closed loop of the gait with its human-inspired controllers (for y_sa, tau, the
+            guard of the last domain, and the torques of ``io``).
         trajectory: The exported step (canonical labels).
         settings: Gains, stop criteria.
         on_step: Called with (steps done, time [s]) at each completed step (progress).
@@ -152,6 +159,7 @@ class Replay:
         self.schedule = PhaseSchedule(trajectory)
         self.labels = StanceLabels(self.robot, engine.columns)
         self.sensor = ContactSensor(engine)
+        self.feedback = HumanInspiredFeedback(loop) if settings.controller == "io" else None
         self.velocity_output = output(loop.gait.velocity_output)
         self.guard_role = _strike_role(loop)
         self.step_time = trajectory.step_time
@@ -186,7 +194,11 @@ class Replay:
                 if len(strikes) > self.settings.steps:
                     break
             time = float(data.time)
-            sample = self._control(data, q, v, tau, walk)
+            try:
+                sample = self._control(data, q, v, tau, walk)
+            except SingularDecouplingError as error:
+                outcome, reason = "singular", f"at t = {time:.3f} s: {error}"
+                break
             mj.mj_step2(self.engine.model, data)            # forces of this state and ctrl, then integration
             slip = self._slip(reading, walk)
             self._append(rows, time, data, q, v, walk, sample, reading, slip,
@@ -206,16 +218,21 @@ class Replay:
         return (self._y_sa(self.labels.canonical(q, walk.odd)) - walk.tau_start) / self.loop.gait.v_hip
 
     def _control(self, data: Any, q: np.ndarray, v: np.ndarray, tau: float, walk: _Walk) -> dict[str, Any]:
-        """Set ctrl for (54)-(55) at phase tau; returns the canonical error, u_ff and domain."""
+        """Set ctrl for (54)-(55), or the human-inspired torques, at phase tau; returns the canonical
+        tracking error, the nominal u_ff (the exported one; 0 for ``pd``) and the domain."""
         s = self.settings
         domain, q_d, v_d, u_ff = self.schedule.at(tau)
-        u_ff = u_ff if s.feedforward else np.zeros_like(u_ff)
         B = self.engine.columns
-        target = B @ self.labels.physical(q_d, walk.odd)
-        rate = B @ self.labels.physical(v_d, walk.odd)
-        data.ctrl[:] = self.labels.to_physical(u_ff, walk.odd) + s.kp * target + s.kd * rate
-        error = B @ (self.labels.canonical(q, walk.odd) - q_d)
-        return {"domain": domain, "error": error, "feedforward": u_ff, "tau": tau}
+        q_c = self.labels.canonical(q, walk.odd)
+        if self.feedback is not None:
+            u = self.feedback.torques(domain, q_c, self.labels.canonical(v, walk.odd), walk.tau_start)
+            data.ctrl[:] = self.labels.to_physical(u, walk.odd)
+        else:
+            u_ff = u_ff if s.controller == "pd+ff" else np.zeros_like(u_ff)
+            target = B @ self.labels.physical(q_d, walk.odd)
+            rate = B @ self.labels.physical(v_d, walk.odd)
+            data.ctrl[:] = self.labels.to_physical(u_ff, walk.odd) + s.kp * target + s.kd * rate
+        return {"domain": domain, "error": B @ (q_c - q_d), "feedforward": u_ff, "tau": tau}
 
     # -- events ---------------------------------------------------------------
     def _strikes(self, reading: ContactReading, walk: _Walk, tau: float) -> bool:
