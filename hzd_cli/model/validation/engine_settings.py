@@ -46,10 +46,11 @@ class EngineSettings:
             the sphere touches the ground where the rigid model's point does. The rigid
             model's point feet have no size and pivot about a fixed point; a sphere rolls,
             its contact point advancing by r dtheta as its link turns through dtheta, and
-            touches down r (1 - cos theta) before the point at a link pitch theta (ATRIAS's
-            lower leg turns through 0.57 rad a step and strikes at up to 0.9 rad: 2.9 mm and
-            1.9 mm at the former 5 mm, which shortened its steps by 6 % in 10 steps under
-            the human-inspired controller; 1 mm and 0.2 mm agree within 0.15 %,
+            lies r (1 - cos theta) below the point at a link pitch theta, touching down
+            earlier and lifting off later (ATRIAS's lower leg turns through 0.57 rad a
+            step, strikes at -0.33 rad and leaves at -0.91 rad: 2.9 mm of rolling, 0.28 mm
+            and 1.9 mm at the former 5 mm, which shortened its steps by 6 % in 10 steps
+            under the human-inspired controller; 1 mm and 0.2 mm agree within 0.15 %,
             docs/validation.md).
         min_mass: Lower bound on every body's mass [kg] (MuJoCo refuses massless moving
             bodies: ATRIAS's rotor and gearbox links carry inertia, no mass).
