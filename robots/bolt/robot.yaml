@@ -11,12 +11,14 @@ base: [x, z, pitch]          # base_link: x forward (the HAA axis), z up; pitch 
 lock: [FL_HAA, FR_HAA]
 sides: {stance: FL, swing: FR}
 points:
+  torso_top: base_link       # the base's origin, 0.0386 m straight above the hip axis
   hip: FL_HFE                # both HFE axes pass through the same sagittal point (x 0, z -0.0386)
   stance_knee: "{stance}_KFE"
   swing_knee: "{swing}_KFE"
   stance_ankle: "{stance}_FOOT"
   swing_ankle: "{swing}_FOOT"
 segments:                    # [upper, lower]: pitch from the downward vertical, lower end ahead positive
+  torso: [torso_top, hip]            # the base: positive when it leans back (theta_tor)
   stance_thigh: [hip, stance_knee]   # = base pitch - HFE (the URDF's HFE axis is +y)
   stance_shank: [stance_knee, stance_ankle]
   swing_thigh: [hip, swing_knee]
