@@ -21,8 +21,9 @@ class OptimizeConfig:
                                  "(ames_s1..3, jiang_s1..9, jiang_mean).")
     placement: str = setting("ames", "Kneed-biped mass placement: point masses at the segment midpoints (Ames) "
                              "or Winter's centres of mass and radii of gyration.", choices=("ames", "winter"))
-    outputs: str = setting("Y1", "Output combination Y1..Y6 (Jiang Table III; Y1 is Ames 2011's) or four names "
-                           "(velocity-modulating first).")
+    outputs: str | None = setting(None, "Output combination Y1..Y6 (Jiang Table III; Y1 is Ames 2011's) or names "
+                                  "(velocity-modulating first) [default: the robot YAML's optimize.outputs, else "
+                                  "Y1].")
     actuation: str = setting("full", "Domain cycle: 'full' (actuated ankle) or 'under' (no ankle torque, "
                              "Ames Sect. 6); a robot with a single cycle (AMBER2, ATRIAS: 'multi_domain') uses it.")
     method: str | None = setting(None, "Gait problem: theorem1 (Ames Theorem 1, single domain), hio (Zhao (52)), slip "
@@ -59,6 +60,7 @@ class OptimizeConfig:
     from_scratch: bool = setting(False, "Multi-domain: ignore the robot's shipped start gait (robot YAML "
                                  "'start:') and begin from the human fit or the kinematic SLIP-like start.")
     intervals: str | None = setting(None, "Collocation: Hermite-Simpson intervals, one count for every domain or one "
-                                    "per domain (e.g. 6,10,8) [default: 8 per domain].")
+                                    "per domain (e.g. 6,10,8) [default: the robot YAML's optimize.intervals, else 8 per "
+                                    "domain].")
     output: Path | None = setting(None, "Artifact to write [default: out/<subject>.<outputs>.optimize.h5].",
                                   short="-o", metavar="FILE")

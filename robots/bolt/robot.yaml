@@ -7,6 +7,10 @@ description: >-
   plane: base link with planar x, z, pitch; hip (HFE) and knee (KFE) flexion joints per leg.
 urdf: {example_robot_data: bolt_description/robots/bolt.urdf}
 subject: ../../data/subject_mean.csv  # the human reference hzd optimize uses without --subject
+optimize:                    # hzd optimize's defaults for Bolt (README.md: why); flags win
+  method: collocation        # torque bounds (2.7 N m) and ground forces at every point; Theorem 1 has neither
+  outputs: p_hip,m_nsl,theta_sk,theta_nsk,theta_tor   # four actuators, four outputs: the legs' three and the base upright
+  intervals: 24              # Hermite-Simpson intervals: the design is the simulated step to 5e-3 (README.md)
 base: [x, z, pitch]          # base_link: x forward (the HAA axis), z up; pitch counter-clockwise
 lock: [FL_HAA, FR_HAA]
 sides: {stance: FL, swing: FR}

@@ -55,22 +55,23 @@ def test_an_unsolved_collocation_problem_names_its_domain_and_writes_nothing(tmp
 
 
 def test_an_output_the_robot_cannot_evaluate_is_named_before_any_work(tmp_path):
-    """Bolt has no torso segment: theta_tor is refused naming the output, the segment and the
-    robot YAML, exit non-zero, no artifact, no traceback."""
+    """Bolt has point feet: theta_nsf (the swing foot's pitch) is refused naming the output, the
+    foot and the robot YAML, exit non-zero, no artifact, no traceback."""
     out = tmp_path / "never.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--robot", "bolt", "--actuation", "under", "--subject", str(SUBJECT),
-                                      "--outputs", "p_hip,m_nsl,theta_sk,theta_nsk,theta_tor", "-o", str(out)])
+                                      "--outputs", "p_hip,m_nsl,theta_sk,theta_nsk,theta_nsf", "-o", str(out)])
     assert result.exit_code != 0
-    assert "theta_tor" in result.output and "torso" in result.output and "bolt/robot.yaml" in result.output
+    assert "theta_nsf" in result.output and "swing_foot" in result.output and "bolt/robot.yaml" in result.output
     assert "Traceback" not in result.output and not out.exists()
 
 
 def test_too_few_outputs_for_the_actuators_is_named_before_any_work(tmp_path):
-    """Bolt's four hip and knee actuators with Y1's three position outputs would leave its torso
-    outside the zero dynamics: one error naming the counts, no artifact."""
+    """Bolt's four hip and knee actuators with Y1's three position outputs (given instead of its
+    YAML's, which add the torso) would leave its torso outside the zero dynamics: one error
+    naming the counts, no artifact."""
     out = tmp_path / "never.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--robot", "bolt", "--actuation", "under", "--subject", str(SUBJECT),
-                                      "-o", str(out)])
+                                      "--outputs", "Y1", "--method", "theorem1", "-o", str(out)])
     assert result.exit_code != 0
     assert "3 controlled outputs" in result.output and "4 actuators" in result.output
     assert "Traceback" not in result.output and not out.exists()

@@ -1,6 +1,7 @@
 """The registry of gait problems: each robot's default method, and a method that cannot pose a
 robot's problem refused with the reason, from the stage and from the command line."""
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -9,6 +10,10 @@ from click.testing import CliRunner
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.errors import ConfigError
+from hzd_cli.io.robot_file import load_robot_description
+from hzd_cli.io.robot_library import robot_yaml_path
+from hzd_cli.stages.optimize import OptimizeConfig, with_robot_options
 from hzd_cli.stages.optimize_methods import METHODS, method_for
 from tests.support.paths import REPO
 
@@ -45,3 +50,22 @@ def test_the_command_refuses_a_method_for_the_wrong_robot_before_any_work(tmp_pa
     assert result.exit_code != 0
     assert "method" in result.output and "3 domains" in result.output
     assert "Traceback" not in result.output and not out.exists()
+
+
+def test_a_robot_yaml_sets_its_own_optimize_options_and_flags_win():
+    """Bolt's YAML (``optimize:``) asks for collocation with a torso output on 24 intervals; a
+    flag given for an option keeps it, and an option neither gives stays unset."""
+    bolt = load_robot_description(robot_yaml_path("bolt"))
+    mine = with_robot_options(OptimizeConfig(robot="bolt"), bolt)
+    assert (mine.method, mine.intervals) == ("collocation", "24") and "theta_tor" in mine.outputs
+    flags = with_robot_options(OptimizeConfig(robot="bolt", method="theorem1", outputs="Y1"), bolt)
+    assert (flags.method, flags.outputs, flags.intervals) == ("theorem1", "Y1", "24")
+    kneed = with_robot_options(OptimizeConfig(), load_robot_description(robot_yaml_path("kneed_biped")))
+    assert (kneed.method, kneed.outputs, kneed.intervals) == (None, None, None)
+
+
+def test_an_unknown_method_in_a_robot_yaml_names_the_file_and_key():
+    bolt = load_robot_description(robot_yaml_path("bolt"))
+    with pytest.raises(ConfigError, match="optimize.method") as info:
+        with_robot_options(OptimizeConfig(robot="bolt"), replace(bolt, optimize={"method": "snopt"}))
+    assert "bolt/robot.yaml" in str(info.value) and "snopt" in str(info.value)

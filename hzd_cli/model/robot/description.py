@@ -142,6 +142,7 @@ class RobotDescription:
     reference: str = "human"
     start: Path | None = None
     subject: Path | None = None
+    optimize: dict[str, str] = field(default_factory=dict)
 
     @property
     def directory(self) -> Path:
@@ -156,7 +157,9 @@ class RobotDescription:
 
 TOP_KEYS = {"name", "description", "urdf", "base", "sides", "points", "segments", "feet", "lengths", "contacts",
             "actuators", "relabel", "guard_seed", "hybrid", "lock", "springs", "closures", "outputs", "reference",
-            "start", "subject"}
+            "start", "subject", "optimize"}
+#: Options of ``hzd optimize`` a robot YAML may set for the robot (``optimize:``); flags win.
+OPTIMIZE_KEYS = ("method", "outputs", "intervals")
 #: What ``hzd optimize`` fits a robot's gait to: human data (Ames (20), Zhao (52)) or a SLIP
 #: walking gait (Zhao (63)).
 REFERENCES = ("human", "slip")
@@ -211,9 +214,14 @@ def parse_robot_description(raw: dict[str, Any], path: Path) -> RobotDescription
                               name="reference")
     start = None if raw.get("start") is None else p.parent / str(raw["start"])
     subject = None if raw.get("subject") is None else Path(os.path.normpath(p.parent / str(raw["subject"])))
+    optimize = {k: str(v) for k, v in r.mapping("optimize", (str, int), optional=True).items()}
+    for key in optimize:
+        if key not in OPTIMIZE_KEYS:
+            raise RobotModelError(f"unknown key 'optimize.{key}'; use some of {', '.join(OPTIMIZE_KEYS)}", file=p,
+                                  name=f"optimize.{key}")
     return RobotDescription(p, r.get("name", str), str(raw.get("description", "")), r.get("urdf", dict), base, sides,
                             points, segments, feet, lengths, contacts, actuators, swap, negate, seed, hybrid, lock,
-                            springs, closures, joint_outputs, reference, start, subject)
+                            springs, closures, joint_outputs, reference, start, subject, optimize)
 
 
 def _joint_output(r: _Reader, key: str, raw: dict[str, Any]) -> dict[str, float]:

@@ -19,6 +19,8 @@ from tests.support.kneed_biped import robot_files
     (lambda d: d["hybrid"]["full"][0]["contacts"].append("stance_hand"), "stance_hand"),
     (lambda d: d["hybrid"]["full"][0].update(guard={"speed": "hip"}), "guard"),
     (lambda d: d.update(sides={"stance": "left", "swing": "left"}), "sides"),
+    (lambda d: d.update(optimize={"solver": "snopt"}), "optimize.solver"),
+    (lambda d: d.update(optimize={"intervals": [8, 8]}), "optimize.intervals"),
 ])
 def test_bad_yaml_entries(tmp_path, edit, expected):
     path = robot_files(tmp_path, edit)

@@ -35,10 +35,12 @@ def points(intervals: int) -> int:
     return 2 * intervals + 1
 
 
-def interval_fractions(intervals: int, first: float = 1.0) -> np.ndarray:
-    """Interval lengths as fractions of the domain (K,): uniform, but the first intervals shorter,
-    from ``first`` times the others' length back to it over about two intervals (1: uniform)."""
-    w = 1.0 - (1.0 - first) * np.exp(-np.arange(intervals) / 1.5)
+def interval_fractions(intervals: int, first: float = 1.0, last: float = 1.0) -> np.ndarray:
+    """Interval lengths as fractions of the domain (K,): uniform, but the first (last) intervals
+    shorter, from ``first`` (``last``) times the others' length back to it over about two
+    intervals (1: uniform)."""
+    k = np.arange(intervals)
+    w = (1.0 - (1.0 - first) * np.exp(-k / 1.5)) * (1.0 - (1.0 - last) * np.exp(-k[::-1] / 1.5))
     return w / w.sum()
 
 

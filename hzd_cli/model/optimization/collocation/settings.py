@@ -34,6 +34,8 @@ class TranscriptionSettings:
         friction: Impose the friction cones (Zhao (15)); Ames 2011's pinned point feet have none.
         first_interval: In domains that an impact starts, the first interval's length relative to
             the domain's others (the outputs' transients right after an impact are fastest).
+        last_interval: In domains that end in an impact, the last interval's length relative to
+            the others (the swing leg brakes fastest just before it strikes).
     """
 
     epsilon: float = 20.0
@@ -51,6 +53,7 @@ class TranscriptionSettings:
     transversality: float = 0.01
     friction: bool = True
     first_interval: float = 0.25
+    last_interval: float = 0.25
     scale_by_start: bool = False
 
     @property
@@ -58,9 +61,10 @@ class TranscriptionSettings:
         return 2.0 * self.epsilon if self.y1_gain is None else float(self.y1_gain)
 
     def fractions_of(self, system) -> list[np.ndarray]:
-        """Each domain's interval fractions (K,): graded where an impact enters the domain."""
-        n = len(system)
-        return [hs.interval_fractions(K, self.first_interval if system.domains[(i - 1) % n].spec.impact else 1.0)
+        """Each domain's interval fractions (K,): graded where an impact enters or ends the domain."""
+        n, d = len(system), system.domains
+        return [hs.interval_fractions(K, self.first_interval if d[(i - 1) % n].spec.impact else 1.0,
+                                      self.last_interval if d[i].spec.impact else 1.0)
                 for i, K in enumerate(self.intervals_of(n))]
 
     def intervals_of(self, domains: int) -> list[int]:

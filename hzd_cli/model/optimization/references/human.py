@@ -1,11 +1,14 @@
 """Human walking data as the reference of a gait (Ames (11), Jiang (9), Zhao (57)).
 
 The cost is the weighted least-squares distance of the gait's walking functions from the
-subject's human outputs over the human step's time. The hip position (the velocity-modulating
-output) is compared in units of leg length: the subject's data are scaled by the robot's leg
-length over the subject's, so that a robot of another size (bolt, a smaller AMBER2) is fitted
-to the human's motion rather than to its metres (for the kneed biped built from the subject the
-factor is one). The start from nothing reconstructs the step from the fitted walking functions
+subject's human outputs over the human step's time. A robot of another size (bolt, a smaller
+AMBER2) is fitted to the human's motion at the same Froude number (dynamic similarity,
+Alexander and Jayes 1983): with s the robot's leg length over the subject's, the hip position
+(the velocity-modulating output) is scaled by s and the step's time by sqrt(s), so the angles
+keep their human shape and the speed is sqrt(s) times the human's. For the kneed biped built
+from the subject s is one.
+
+The start from nothing reconstructs the step from the fitted walking functions
 (:func:`~hzd_cli.model.optimization.collocation.initial_guess.from_walking_functions`) with
 the domains' durations from the human step's events (foot flat, heel lift).
 """
@@ -39,8 +42,8 @@ class HumanReference:
         subject: The subject file's data.
         names: The velocity-modulating output, then the position outputs.
         function: Walking function of the position outputs (``cwf``: Ames, ``ecwf``: Zhao (26)).
-        scale: Robot leg length over the subject's (the hip position's unit).
-        data: The human outputs the cost compares with (hip position scaled).
+        scale: Robot leg length over the subject's, s (the hip position's unit; time's is sqrt(s)).
+        data: The human outputs the cost compares with (hip position and time scaled).
     """
 
     subject: Subject
@@ -52,10 +55,11 @@ class HumanReference:
 
     @classmethod
     def of(cls, subject: Subject, names: tuple[str, ...], function: str, robot) -> "HumanReference":
-        """The reference for a robot: the subject's outputs, the hip position in the robot's leg lengths."""
+        """The reference for a robot: the subject's outputs at the robot's size (module docstring)."""
         scale = (robot.lengths["thigh"] + robot.lengths["shank"]) / (subject.thigh_length + subject.calf_length)
         data = HumanOutputs.of_subject(subject, names)
         data.y[names[0]] = data.y[names[0]] * scale
+        data.t = data.t * np.sqrt(scale)
         return cls(subject, names, function, scale, data)
 
     def cost(self, problem, z: np.ndarray) -> tuple[float, np.ndarray]:

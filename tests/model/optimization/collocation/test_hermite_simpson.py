@@ -22,9 +22,9 @@ def layout(P: int, nv: int) -> dict[str, np.ndarray]:
     return {n: k * P * nv + np.arange(P * nv).reshape(P, nv) for k, n in enumerate(("q", "v", "a"))}
 
 
-@pytest.mark.parametrize("first", [1.0, 0.25])
-def test_defects_vanish_on_a_cubic_for_any_grading(first: float) -> None:
-    T, f = 0.7, hs.interval_fractions(5, first)
+@pytest.mark.parametrize("first, last", [(1.0, 1.0), (0.25, 1.0), (0.25, 0.25)])
+def test_defects_vanish_on_a_cubic_for_any_grading(first: float, last: float) -> None:
+    T, f = 0.7, hs.interval_fractions(5, first, last)
     q, v, a = cubic(T * hs.point_fractions(f))
     group = hs.defects("d", {"q": q, "v": v, "a": a}, layout(q.shape[0], 2), T, 999, f)
     assert np.max(np.abs(group.values)) < 1e-12
@@ -38,6 +38,13 @@ def test_fractions_sum_to_one_and_the_first_interval_is_shorter() -> None:
     p = hs.point_fractions(f)
     assert p.size == hs.points(8) and p[0] == 0.0 and p[-1] == 1.0
     assert np.allclose(p[1::2], 0.5 * (p[:-1:2] + p[2::2]))
+
+
+def test_grading_at_both_ends_is_symmetric() -> None:
+    """Graded towards the guard as well (``last``): the mesh mirrors the one graded at the impact."""
+    f = hs.interval_fractions(12, 0.25, 0.25)
+    assert f.sum() == pytest.approx(1.0) and np.allclose(f, f[::-1])
+    assert f[0] == pytest.approx(0.25 * f[6], rel=0.05) and f[0] < f[1] < f[2]
 
 
 def test_defect_derivatives_match_differences() -> None:
