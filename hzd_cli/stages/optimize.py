@@ -29,7 +29,7 @@ def run_optimize(config: OptimizeConfig) -> OptimizeOutcome:
     robot = choice.build()
     cycles = list(robot.description.hybrid)
     system = HybridSystem(robot, cycles[0] if config.actuation not in cycles and len(cycles) == 1 else config.actuation)
-    config = with_robot_options(config, robot.description)
+    config = with_robot_options(replace(config, actuation=system.variant), robot.description)
     try:
         method = method_for(config.method, system)
     except ValueError as error:

@@ -69,3 +69,17 @@ def test_an_unknown_method_in_a_robot_yaml_names_the_file_and_key():
     with pytest.raises(ConfigError, match="optimize.method") as info:
         with_robot_options(OptimizeConfig(robot="bolt"), replace(bolt, optimize={"method": "snopt"}))
     assert "bolt/robot.yaml" in str(info.value) and "snopt" in str(info.value)
+
+
+def test_a_robot_with_one_cycle_runs_it_under_its_own_name(monkeypatch):
+    """Bolt has only 'under': the method sees that name, not the 'full' default, so its artifact
+    names a cycle the robot has (a Theorem-1 gait of Bolt once said 'full', which simulate refused)."""
+    import hzd_cli.stages.optimize as stage
+
+    class Recorder:
+        def run(self, config, choice, system):
+            return config, system
+
+    monkeypatch.setattr(stage, "method_for", lambda name, system: Recorder())
+    config, system = stage.run_optimize(OptimizeConfig(robot="bolt", subject=SUBJECT))
+    assert config.actuation == system.variant == "under"
