@@ -10,7 +10,7 @@ from click.testing import CliRunner
 from hzd_cli.cli.main import hzd
 from hzd_cli.errors import HzdError
 from hzd_cli.pipelines.reproduce import papers
-from hzd_cli.pipelines.reproduce.checks import Check, missed_message, stable
+from hzd_cli.pipelines.reproduce.checks import Check, missed_message, quotes, stable
 from hzd_cli.pipelines.reproduce.config import ReproduceConfig
 
 
@@ -20,6 +20,13 @@ from hzd_cli.pipelines.reproduce.config import ReproduceConfig
     (Check("x", math.nan, low=12.0), False), (Check("x", math.nan, high=1.0), False)])
 def test_a_check_allows_low_up_to_below_high(check, passed):
     assert check.passed is passed
+
+
+def test_a_quote_check_misses_unless_the_report_has_every_quoted_string():
+    text = "| subject | cost (11) |\n| paper S1 | 0.2152 |"
+    assert quotes("Table 2", text, ["| paper S1 |", "0.2152"]).passed
+    assert not quotes("Table 2", text, ["| paper S1 |", "0.2153"]).passed
+    assert not quotes("Table 2", text.replace("paper S1", "paper S2"), ["| paper S1 |", "0.2152"]).passed
 
 
 def test_the_message_names_every_missed_check_only():

@@ -1,34 +1,35 @@
-"""The fast variants of the paper reproductions, through the CLI as `make reproduce-*` runs them.
+"""The fast paper reproductions are CI's: `.ci/run` runs `make test` and then `make reproduce-fast`, which
+runs `hzd reproduce PAPER --fast` for every paper and fails when any of its checks misses
+(:mod:`hzd_cli.pipelines.reproduce.checks`).
 
-Zhao 2016's fast reproduction is not run here: CI's `make reproduce-fast` (`.ci/run`) runs it and fails
-when any of its checks misses, which hold everything a test of it asserted (hzd_cli/pipelines/reproduce/
-zhao2016.py, :func:`~hzd_cli.pipelines.reproduce.zhao2016.outcome_checks`); running it here too took
-5-7 min of the suite's worker time.
+No reproduction runs here. The tests that ran the fast ames2011 and jiang2012 reproductions (and before
+them zhao2016's) repeated exactly the computation `make reproduce-fast` runs again; what they asserted
+is now in the reproductions' checks: every gait stable (a stability check per gait, NaN when a stage
+failed), the non-HZD gait's first-step joint speed above 12 rad/s, Y6 ranked first, the report quoting
+Table 2's cost of subject 1 and Table III's cost of Y6 (ames2011.py, jiang2012.py), and zhao2016's
+:func:`~hzd_cli.pipelines.reproduce.zhao2016.outcome_checks`. tests/pipelines/test_reproduce_checks.py
+checks that those checks miss when their part is absent; this module checks that CI still runs them.
 """
 
-import json
+import re
 
-import pytest
-from click.testing import CliRunner
-
-from hzd_cli.cli.main import hzd
-
-#: Every test here takes more than 10 s (docs/testing.md).
-pytestmark = pytest.mark.slow
+from hzd_cli.pipelines.reproduce.config import PAPER_NAMES
+from tests.support.paths import REPO
 
 
-@pytest.mark.parametrize("paper", ["ames2011", "jiang2012"])
-def test_fast_reproduction_writes_a_report_with_the_papers_numbers(paper, tmp_path):
-    result = CliRunner().invoke(hzd, ["reproduce", paper, "--fast", "-o", str(tmp_path), "--json"])
-    assert result.exit_code == 0, result.output
-    summary = json.loads(result.output)
-    assert summary["all_stable"]
-    text = (tmp_path / "report.md").read_text()
-    assert "paper" in text and "| subject" in text or "| Y" in text
-    if paper == "ames2011":
-        assert summary["non_hzd_first_step_speed"] > 12.0            # Ames Sect. 4: more than 12 rad/s
-        assert "paper S1" in text and "0.2152" in text             # Table 2's cost of subject 1
-    else:
-        assert summary["ranking"][0] == "Y6"                        # Jiang Table III: Y6 has the lowest cost
-        assert "1.5300" in text
+def make_target(name: str) -> list[str]:
+    """The recipe lines of a Makefile target."""
+    text = (REPO / "Makefile").read_text()
+    match = re.search(rf"^{re.escape(name)}:.*\n((?:\t.*\n)+)", text, re.MULTILINE)
+    assert match, f"no target {name} in the Makefile"
+    return [line.strip() for line in match.group(1).splitlines()]
 
+
+def test_make_reproduce_fast_runs_every_paper_fast():
+    recipe = make_target("reproduce-fast")
+    for paper in PAPER_NAMES:
+        assert f"$(BIN)/hzd reproduce {paper} --fast" in recipe, paper
+
+
+def test_ci_runs_the_fast_reproductions_after_the_suite():
+    assert "make test && make reproduce-fast" in (REPO / ".ci" / "run").read_text()

@@ -19,7 +19,7 @@ from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
 from hzd_cli.model.stability.poincare import section_point, stability
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
-from hzd_cli.pipelines.reproduce.checks import Check, stable
+from hzd_cli.pipelines.reproduce.checks import Check, quotes, stable
 from hzd_cli.pipelines.reproduce.experiment import (
     Experiment,
     run_experiment,
@@ -69,7 +69,10 @@ def reproduce_ames2011(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
                         nonhzd["first_speed"], low=AMES_SPEED["non_hzd_max_joint_speed"]))
     if under is not None:
         checks.append(stable("Sect. 6: the under-actuated gait stable; its max abs eigenvalue", under.max_eigenvalue))
-    return "\n\n".join(s for s in sections if s) + "\n", summary, checks
+    text = "\n\n".join(s for s in sections if s) + "\n"
+    checks.append(quotes("report: Table 2's row of the paper's subject 1 with its cost beside ours", text,
+                         ["| paper S1 |", f"{AMES_TABLE2_COST[1]:.4f}", "| subject |"]))
+    return text, summary, checks
 
 
 def _preamble(fast: bool) -> str:

@@ -53,6 +53,12 @@ def stable(claim: str, max_eigenvalue: float) -> Check:
     return Check(claim, float(max_eigenvalue), 0.0, 1.0)
 
 
+def quotes(claim: str, text: str, quoted: list[str]) -> Check:
+    """The report quotes every string of ``quoted`` (the paper's numbers as its tables print them):
+    1 if all are in ``text``, else 0, which misses."""
+    return Check(f"{claim} (1 = yes)", 1.0 if all(q in text for q in quoted) else 0.0, low=1.0)
+
+
 def checks_section(checks: list[Check]) -> str:
     """The report's table of every check, its value, its tolerance and whether it passed."""
     missed = sum(not c.passed for c in checks)

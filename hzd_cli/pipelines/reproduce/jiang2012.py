@@ -14,7 +14,7 @@ import numpy as np
 from hzd_cli.io.shipped_files import DATA_DIR
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.outputs.definitions import COMBINATIONS, JIANG_CANDIDATES
-from hzd_cli.pipelines.reproduce.checks import Check, stable
+from hzd_cli.pipelines.reproduce.checks import Check, quotes, stable
 from hzd_cli.pipelines.reproduce.experiment import (
     Experiment,
     run_experiment,
@@ -52,7 +52,10 @@ def reproduce_jiang2012(out_dir: Path, fast: bool = False, starts: int = 3) -> t
               for c, r in runs.items()]
     checks.append(Check("Table III: Y6 has the lowest cost; its rank among ours (1 = lowest)",
                         ranking.index("Y6") + 1.0 if "Y6" in ranking else float("nan"), low=1.0, high=2.0))
-    return "\n\n".join(sections) + "\n", summary, checks
+    text = "\n\n".join(sections) + "\n"
+    checks.append(quotes("report: Table III's cost of Y6 beside ours, in the combinations' table", text,
+                         [f"{JIANG_TABLE3['Y6'][0]:.4f}", "| Y |"]))
+    return text, summary, checks
 
 
 def _preamble(fast: bool) -> str:

@@ -7,7 +7,7 @@ Writes ``report.md``, the artifacts and the figures into one folder.
 AMBER2 starts from the shipped solution ``robots/amber2/gait_subject_mean.yaml`` (its robot
 YAML's ``start:``, what ``hzd optimize`` does by default). The full run then fits the mean
 subject by the cost phase (57) (its default 300 evaluations; times in docs/performance.md); the fast
-variant (the tests') skips it, so that its restoration returns at once, and simulates three
+variant (CI's make reproduce-fast) skips it, so that its restoration returns at once, and simulates three
 steps instead of ten. (From the ECWF fit itself, ``--from-scratch``, the solver has not
 converged since the friction rows were added: docs/limits.md.) ATRIAS starts from
 its shipped solution in both (its robot YAML's ``start:``); its perturbed walk (Fig. 11c) has
@@ -26,7 +26,7 @@ import yaml
 from hzd_cli.errors import HzdError
 from hzd_cli.io.artifact import write_text_atomic
 from hzd_cli.io.shipped_files import DATA_DIR, ROBOTS_DIR
-from hzd_cli.pipelines.reproduce.checks import Check, stable
+from hzd_cli.pipelines.reproduce.checks import Check, quotes, stable
 from hzd_cli.pipelines.reproduce.experiment import Experiment, run_stages, write_figures
 from hzd_cli.pipelines.reproduce.markdown import figure_list, table
 from hzd_cli.pipelines.reproduce.paper_numbers import (
@@ -188,8 +188,7 @@ def outcome_checks(out_dir: Path, summary: dict, text: str, steps: int) -> list[
             Check(f"Fig. 11c: the perturbed walk has every step (exactly {ATRIAS_PERTURBED_STEPS})",
                   len(summary["atrias_perturbed_step_errors"]), low=ATRIAS_PERTURBED_STEPS,
                   high=ATRIAS_PERTURBED_STEPS + 1),
-            Check("report: quotes Zhao's eigenvalues (Ex. 13, Ex. 14) and names Zhao's gain (1 = yes)",
-                  flag(all(q in text for q in quoted)), low=1.0),
+            quotes("report: quotes Zhao's eigenvalues (Ex. 13, Ex. 14) and names Zhao's gain", text, quoted),
             Check("AMBER2's gait written as YAML (amber2/amber2_gait.yaml; 1 = yes)",
                   flag((out_dir / "amber2" / "amber2_gait.yaml").is_file()), low=1.0),
             above("Fig. 11a-b: AMBER2's simulated outputs figure [bytes]",
