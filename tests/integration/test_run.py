@@ -12,6 +12,7 @@ from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.artifact import artifact_inputs
+from tests.support.amber2 import AMBER2_RUN
 from tests.support.paths import REPO
 
 FAST = REPO / "configs" / "fast.yaml"
@@ -120,13 +121,27 @@ def test_a_failing_stage_stops_the_run_with_its_message_and_keeps_the_stages_bef
     assert list(manifest["stages"]) == ["fit-human"]
 
 
+#: What `hzd run` of a zhao2016 config writes, from optimize (warm start) to export and figures.
+ZHAO2016_FILES = ("optimize-phzd.h5", "simulate.h5", "stability.h5", "export-trajectory.csv",
+                  "figures/simulate/simulate_outputs.png")
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("robot", ["amber2", "atrias"])
-def test_the_zhao2016_configs_run_every_stage(robot: str, tmp_path: Path):
-    """configs/zhao2016_<robot>.yaml: the multi-domain gait from optimize (warm start) to export and
-    figures; ATRIAS's optimize takes no subject (its reference is the SLIP)."""
-    code, summary, err = hzd_run(REPO / "configs" / f"zhao2016_{robot}.yaml", "-o", tmp_path)
+@pytest.mark.xdist_group(AMBER2_RUN)
+def test_the_zhao2016_amber2_config_runs_every_stage(amber2_run) -> None:
+    """configs/zhao2016_amber2.yaml: AMBER2's three-domain gait on the mean subject (the shared run of
+    tests/integration/conftest.py)."""
+    folder, summary = amber2_run
+    assert summary["ran"] == [*STAGES[2:], "figures/optimize-phzd", "figures/simulate", "figures/stability"]
+    for name in ZHAO2016_FILES:
+        assert (folder / name).is_file(), name
+
+
+@pytest.mark.slow
+def test_the_zhao2016_atrias_config_runs_every_stage(tmp_path: Path) -> None:
+    """configs/zhao2016_atrias.yaml: ATRIAS's two-domain gait; its optimize takes no subject (its
+    reference is the SLIP)."""
+    code, _, err = hzd_run(REPO / "configs" / "zhao2016_atrias.yaml", "-o", tmp_path)
     assert code == 0, err
-    for name in ("optimize-phzd.h5", "simulate.h5", "stability.h5", "export-trajectory.csv",
-                 "figures/simulate/simulate_outputs.png"):
+    for name in ZHAO2016_FILES:
         assert (tmp_path / name).is_file(), name

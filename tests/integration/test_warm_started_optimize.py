@@ -1,5 +1,9 @@
 """Multi-domain gaits from optimize (warm-started from the shipped gait) to simulate: AMBER2 on the
-mean subject, ATRIAS on its SLIP reference."""
+mean subject, ATRIAS on its SLIP reference.
+
+AMBER2's warm start is the optimize of `hzd run configs/zhao2016_amber2.yaml` (the same options), so its
+test reads that one run (the session fixture ``amber2_run`` of tests/integration/conftest.py, shared
+with tests/integration/test_run.py) instead of optimizing again."""
 
 from __future__ import annotations
 
@@ -14,7 +18,8 @@ from click.testing import CliRunner
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.gait_file import load_gait
 from hzd_cli.model.optimization import slip_inspired as so
-from tests.support.amber2 import MEAN, SHIPPED_GAIT
+from tests.support.amber2 import AMBER2_RUN, SHIPPED_GAIT
+from tests.support.hzd_run import stage_summary
 from tests.support.paths import REPO
 
 #: Every test here takes more than 10 s (docs/testing.md).
@@ -23,13 +28,13 @@ pytestmark = pytest.mark.slow
 SHIPPED = REPO / "robots" / "atrias" / "gait_slip.yaml"
 
 
-def test_warm_started_optimize_writes_an_artifact_simulate_reads(tmp_path: Path):
-    out = tmp_path / "amber2.optimize.h5"
-    result = CliRunner().invoke(hzd, ["optimize", "--subject", str(MEAN), "--robot", "amber2", "--epsilon", "10",
-                                      "--start", str(SHIPPED_GAIT), "--max-iterations", "0", "--workers", "1",
-                                      "-o", str(out), "--json"])
-    assert result.exit_code == 0, result.output
-    summary = json.loads(result.output)
+@pytest.mark.xdist_group(AMBER2_RUN)
+def test_warm_started_optimize_writes_an_artifact_simulate_reads(amber2_run):
+    """AMBER2 from the shipped gait with no cost phase: every row to 1e-6 at once, the shipped fixed
+    point kept, an artifact with the periodicity rows and the human data, which simulate walks."""
+    folder, run = amber2_run
+    out = folder / "optimize-phzd.h5"
+    summary = stage_summary(run, "optimize-phzd")
     assert summary["success"] and summary["max_equality"] < 1e-6 and summary["worst_inequality"] >= -1e-8
     spec = load_gait(out)
     assert spec.actuation == "multi_domain" and spec.initial_state.shape == (18,)
@@ -37,9 +42,8 @@ def test_warm_started_optimize_writes_an_artifact_simulate_reads(tmp_path: Path)
     with h5py.File(out) as h5:
         assert h5.attrs["multi_domain"] and "periodicity" in " ".join(h5["constraints/equalities"].attrs)
         assert h5["human/theta_sk/data"].shape == h5["human/t"].shape
-    again = CliRunner().invoke(hzd, ["simulate", str(out), "--steps", "2", "-o", str(tmp_path / "s.h5")])
-    assert again.exit_code == 0, again.output
-    assert "admissible" in again.output
+    walked = stage_summary(run, "simulate")
+    assert walked["gait"] == str(out) and walked["steps"] == 10 and walked["contact_violations"] == 0
 
 
 def test_warm_started_optimize_on_atrias_writes_a_gait_simulate_walks(tmp_path):

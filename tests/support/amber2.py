@@ -25,6 +25,9 @@ from hzd_cli.stages.optimize_multi_domain import human_start
 SUBJECT = Path("data/subject1.csv")
 #: The xdist group of the tests of the shipped gait's difference Jacobians (tests/model/optimization/conftest.py).
 SHIPPED_JACOBIANS = "amber2-shipped-jacobians"
+#: The xdist group of the tests that read the one `hzd run` of configs/zhao2016_amber2.yaml
+#: (tests/integration/conftest.py).
+AMBER2_RUN = "zhao2016-amber2-run"
 
 
 @lru_cache(maxsize=None)
