@@ -83,8 +83,20 @@ def test_fast_run_writes_every_artifact_and_skips_what_is_unchanged(tmp_path: Pa
     code, figure, _ = hzd_run(edited(tmp_path, "eps.yaml", "optimize-phzd", "epsilon", 25.0), "-o", out)
     assert code == 0 and figure["ran"] == ["figures/stability"]
 
-    code, forced, _ = hzd_run(FAST, "-o", out, "--force")
-    assert code == 0 and forced["ran"] == ALL
+
+def test_force_runs_every_job_again(tmp_path: Path) -> None:
+    """--force runs a stage and its figures although nothing changed (on a fit alone: what --force does
+    does not depend on the stage, and the whole fast chain again would double the test above)."""
+    config = tmp_path / "fit.yaml"
+    config.write_text("fit-human: {subject: data/subject1.csv, outputs: Y1}\nfigures: {}\n")
+    out = tmp_path / "out"
+    jobs = ["fit-human", "figures/fit-human"]
+    code, first, stderr = hzd_run(config, "-o", out)
+    assert code == 0 and first["ran"] == jobs, stderr
+    code, again, _ = hzd_run(config, "-o", out)
+    assert code == 0 and again["skipped"] == jobs
+    code, forced, _ = hzd_run(config, "-o", out, "--force")
+    assert code == 0 and forced["ran"] == jobs and forced["skipped"] == []
 
 
 @pytest.mark.parametrize("section, key, value, message", [
