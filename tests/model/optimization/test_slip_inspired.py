@@ -156,26 +156,27 @@ def test_simulated_lift_off_does_not_depend_on_the_rounding_of_the_foot_height(s
 
 @pytest.fixture(scope="module")
 def short_run(setup):
-    """optimize_slip_inspired with two evaluations per phase (fast settings): not solved, but
-    every constraint is named in the result."""
+    """optimize_slip_inspired with one evaluation per phase (the start's, so no difference Jacobian,
+    whose columns are the run's cost: each a simulated step): not solved, but every constraint is
+    named in the result. The phases' Levenberg-Marquardt steps are tested in test_feasibility.py."""
     _, system, slip, start, problem = setup
     ev0 = problem.evaluate(problem.beta(*start))
     tr = slip.trajectory
     res = so.optimize_slip_inspired(system, (tr.t, tr.x, tr.z), slip.gait.model.touchdown_angle, start,
-                                    restore_evaluations=2, steps=1,
+                                    restore_evaluations=1, steps=1,
                                     tolerances=Tolerances(1e-6, 1e-6, 1.5, so.CLEARANCE))
     return ev0, res
 
 
-@pytest.mark.slow
 def test_short_run_returns_a_named_result(short_run):
     ev0, res = short_run
     one_step = {n for n in ev0.eq_names if "[step" not in n or n.endswith("[step 1]")}     # the run's steps=1
     assert one_step == set(res.equalities) and set(ev0.ineq_names) == set(res.inequalities)
     assert {"t", "com_x_robot", "com_z_robot", "com_x_slip", "com_z_slip"} <= set(res.curves)
     assert res.gait.tau_offset is not None and res.x_minus.shape == (38,)
-    assert res.iterations == 2 and res.evaluations >= 2
-    assert not res.success and "SC1-SC9: evaluation limit reached" in res.message
+    assert res.iterations == 0 and res.evaluations >= 2
+    assert not res.success
+    assert res.message == "SC1-SC9: evaluation limit reached; periodic over 1 step: evaluation limit reached"
 
 
 def test_cost_residuals_are_the_cost_59_and_their_jacobian_its_derivative(setup):
