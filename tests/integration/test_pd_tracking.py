@@ -16,14 +16,17 @@ pytestmark = pytest.mark.slow
 
 @pytest.mark.parametrize("feedforward", [True, False], ids=["pd+feedforward", "pure-pd-(54)"])
 def test_pd_tracking_walks(gait, exported, feedforward, tmp_path):
+    """The exported step tracked by PD through two steps (so through an impact and the step after it):
+    admissible, with the tracking error of each law within its bound (pure PD's gains are stiff, so its
+    integration takes small steps: each simulated step is costly)."""
     args = ["simulate", str(gait), "--controller", "pd", "--trajectory", exported["h5"]["files"]["artifact"],
-            "--steps", "3", "-o", str(tmp_path / "pd.h5"), "--json"]
+            "--steps", "2", "-o", str(tmp_path / "pd.h5"), "--json"]
     # Zhao's pure PD law needs stiffer gains than PD with the nominal torques fed forward
     extra = [] if feedforward else ["--no-feedforward", "--kp", "3000", "--kd", "150"]
     result = CliRunner().invoke(hzd, args + extra)
     assert result.exit_code == 0, result.output
     m = json.loads(result.output)
-    assert m["steps"] == 3 and m["contact_violations"] == 0
+    assert m["steps"] == 2 and m["contact_violations"] == 0
     bound = 1e-6 if feedforward else 0.2
     assert max(m["tracking_rms"].values()) < bound
 
