@@ -1,4 +1,10 @@
-"""``hzd run``: the fast configuration end to end, the skip rule, config errors and a failing stage."""
+"""``hzd run``: the fast configuration end to end, the skip rule and --force, config errors, a failing
+stage, every shipped configuration planned, and AMBER2's zhao2016 configuration run.
+
+ATRIAS's zhao2016 configuration is planned here but not run: its run repeated what CI's `make
+reproduce-fast` runs and checks (the zhao2016 reproduction's ATRIAS gait, from the same optimize to
+the Poincare map and the figures; hzd_cli/pipelines/reproduce/zhao2016.py), see
+:func:`test_every_shipped_run_config_plans_every_stage`."""
 
 from __future__ import annotations
 
@@ -12,6 +18,11 @@ from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.artifact import artifact_inputs
+from hzd_cli.io.config import load_yaml
+from hzd_cli.pipelines.run.config import RunConfig
+from hzd_cli.pipelines.run.plan import plan
+from hzd_cli.pipelines.run.stages_table import SECTIONS
+from hzd_cli.pipelines.run.stages_table import STAGES as RUN_STAGES
 from tests.support.amber2 import AMBER2_RUN
 from tests.support.paths import REPO
 
@@ -133,7 +144,7 @@ def test_a_failing_stage_stops_the_run_with_its_message_and_keeps_the_stages_bef
     assert list(manifest["stages"]) == ["fit-human"]
 
 
-#: What `hzd run` of a zhao2016 config writes, from optimize (warm start) to export and figures.
+#: What `hzd run` of AMBER2's zhao2016 config writes, from optimize (warm start) to export and figures.
 ZHAO2016_FILES = ("optimize-phzd.h5", "simulate.h5", "stability.h5", "export-trajectory.csv",
                   "figures/simulate/simulate_outputs.png")
 
@@ -149,11 +160,26 @@ def test_the_zhao2016_amber2_config_runs_every_stage(amber2_run) -> None:
         assert (folder / name).is_file(), name
 
 
-@pytest.mark.slow
-def test_the_zhao2016_atrias_config_runs_every_stage(tmp_path: Path) -> None:
-    """configs/zhao2016_atrias.yaml: ATRIAS's two-domain gait; its optimize takes no subject (its
-    reference is the SLIP)."""
-    code, _, err = hzd_run(REPO / "configs" / "zhao2016_atrias.yaml", "-o", tmp_path)
-    assert code == 0, err
-    for name in ZHAO2016_FILES:
-        assert (tmp_path / name).is_file(), name
+def run_configs() -> list[Path]:
+    """The shipped YAML files that are `hzd run` configurations (not gaits, not sweeps)."""
+    configs = []
+    for path in sorted((REPO / "configs").glob("*.yaml")):
+        sections = set(load_yaml(path))
+        if sections <= set(SECTIONS) and any(stage.name in sections for stage in RUN_STAGES):
+            configs.append(path)
+    return configs
+
+
+def test_every_shipped_run_config_plans_every_stage(tmp_path: Path) -> None:
+    """Every shipped run configuration is valid: each section and each job resolves (what `hzd run`
+    checks before it runs anything). zhao2016_atrias.yaml's run itself is in CI: `make reproduce-fast`
+    runs that gait's optimize (the same options), simulation, Poincare map (checked: stable, a computed
+    map) and figures (checked: written), tests/integration/test_warm_started_optimize.py its optimize
+    from the robot's start, its simulation and its export, and AMBER2's config test the chain of a
+    multi-domain run."""
+    configs = run_configs()
+    assert {"default.yaml", "fast.yaml", "zhao2016_amber2.yaml", "zhao2016_atrias.yaml"} <= {p.name for p in configs}
+    for path in configs:
+        _, jobs = plan(load_yaml(path), path, RunConfig(config=path, output=tmp_path / path.stem))
+        assert [j.name for j in jobs if not j.name.startswith("figures/")] == [
+            stage.name for stage in RUN_STAGES if stage.name in load_yaml(path)], path.name

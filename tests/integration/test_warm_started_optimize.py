@@ -49,7 +49,8 @@ def test_warm_started_optimize_writes_an_artifact_simulate_reads(amber2_run):
 def test_warm_started_optimize_on_atrias_writes_a_gait_simulate_walks(tmp_path):
     """hzd optimize --robot atrias (reference: slip, no subject) starts from the robot's shipped gait
     (its YAML's start:): every row to 1e-6 at once, an artifact without human data whose gait
-    simulate walks (its outputs are the robot's declared ones, read back in a fresh load)."""
+    simulate walks (its outputs are the robot's declared ones, read back in a fresh load) and
+    export-trajectory writes as CSV."""
     out = tmp_path / "atrias.optimize.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--robot", "atrias", "--epsilon", "100", "--max-iterations", "0",
                                       "--workers", "1", "-o", str(out), "--json"])
@@ -67,3 +68,7 @@ def test_warm_started_optimize_on_atrias_writes_a_gait_simulate_walks(tmp_path):
     assert again.exit_code == 0, again.output
     m = json.loads(again.output)
     assert m["steps"] == 2 and m["contact_violations"] == 0
+    traj = tmp_path / "atrias.csv"                            # as configs/zhao2016_atrias.yaml exports it
+    exported = CliRunner().invoke(hzd, ["export-trajectory", str(out), "--format", "csv", "-o", str(traj)])
+    assert exported.exit_code == 0, exported.output
+    assert traj.stat().st_size > 1000
