@@ -1,4 +1,10 @@
-"""``hzd run``: the fast configuration end to end, the skip rule, config errors and a failing stage."""
+"""``hzd run``: the fast configuration end to end, the skip rule and --force, config errors, a failing
+stage, every shipped configuration planned, and AMBER2's zhao2016 configuration run.
+
+ATRIAS's zhao2016 configuration is planned here but not run: its run repeated what CI's `make
+reproduce-fast` runs and checks (the zhao2016 reproduction's ATRIAS gait, from the same optimize to
+the Poincare map and the figures; hzd_cli/pipelines/reproduce/zhao2016.py), see
+:func:`test_every_shipped_run_config_plans_every_stage`."""
 
 from __future__ import annotations
 
@@ -12,6 +18,12 @@ from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.artifact import artifact_inputs
+from hzd_cli.io.config import load_yaml
+from hzd_cli.pipelines.run.config import RunConfig
+from hzd_cli.pipelines.run.plan import plan
+from hzd_cli.pipelines.run.stages_table import SECTIONS
+from hzd_cli.pipelines.run.stages_table import STAGES as RUN_STAGES
+from tests.support.amber2 import AMBER2_RUN
 from tests.support.paths import REPO
 
 FAST = REPO / "configs" / "fast.yaml"
@@ -82,8 +94,20 @@ def test_fast_run_writes_every_artifact_and_skips_what_is_unchanged(tmp_path: Pa
     code, figure, _ = hzd_run(edited(tmp_path, "eps.yaml", "optimize-phzd", "epsilon", 25.0), "-o", out)
     assert code == 0 and figure["ran"] == ["figures/stability"]
 
-    code, forced, _ = hzd_run(FAST, "-o", out, "--force")
-    assert code == 0 and forced["ran"] == ALL
+
+def test_force_runs_every_job_again(tmp_path: Path) -> None:
+    """--force runs a stage and its figures although nothing changed (on a fit alone: what --force does
+    does not depend on the stage, and the whole fast chain again would double the test above)."""
+    config = tmp_path / "fit.yaml"
+    config.write_text("fit-human: {subject: data/subject1.csv, outputs: Y1}\nfigures: {}\n")
+    out = tmp_path / "out"
+    jobs = ["fit-human", "figures/fit-human"]
+    code, first, stderr = hzd_run(config, "-o", out)
+    assert code == 0 and first["ran"] == jobs, stderr
+    code, again, _ = hzd_run(config, "-o", out)
+    assert code == 0 and again["skipped"] == jobs
+    code, forced, _ = hzd_run(config, "-o", out, "--force")
+    assert code == 0 and forced["ran"] == jobs and forced["skipped"] == []
 
 
 @pytest.mark.parametrize("section, key, value, message", [
@@ -120,13 +144,42 @@ def test_a_failing_stage_stops_the_run_with_its_message_and_keeps_the_stages_bef
     assert list(manifest["stages"]) == ["fit-human"]
 
 
+#: What `hzd run` of AMBER2's zhao2016 config writes, from optimize (warm start) to export and figures.
+ZHAO2016_FILES = ("optimize-phzd.h5", "simulate.h5", "stability.h5", "export-trajectory.csv",
+                  "figures/simulate/simulate_outputs.png")
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("robot", ["amber2", "atrias"])
-def test_the_zhao2016_configs_run_every_stage(robot: str, tmp_path: Path):
-    """configs/zhao2016_<robot>.yaml: the multi-domain gait from optimize (warm start) to export and
-    figures; ATRIAS's optimize takes no subject (its reference is the SLIP)."""
-    code, summary, err = hzd_run(REPO / "configs" / f"zhao2016_{robot}.yaml", "-o", tmp_path)
-    assert code == 0, err
-    for name in ("optimize-phzd.h5", "simulate.h5", "stability.h5", "export-trajectory.csv",
-                 "figures/simulate/simulate_outputs.png"):
-        assert (tmp_path / name).is_file(), name
+@pytest.mark.xdist_group(AMBER2_RUN)
+def test_the_zhao2016_amber2_config_runs_every_stage(amber2_run) -> None:
+    """configs/zhao2016_amber2.yaml: AMBER2's three-domain gait on the mean subject (the shared run of
+    tests/integration/conftest.py)."""
+    folder, summary = amber2_run
+    assert summary["ran"] == [*STAGES[2:], "figures/optimize-phzd", "figures/simulate", "figures/stability"]
+    for name in ZHAO2016_FILES:
+        assert (folder / name).is_file(), name
+
+
+def run_configs() -> list[Path]:
+    """The shipped YAML files that are `hzd run` configurations (not gaits, not sweeps)."""
+    configs = []
+    for path in sorted((REPO / "configs").glob("*.yaml")):
+        sections = set(load_yaml(path))
+        if sections <= set(SECTIONS) and any(stage.name in sections for stage in RUN_STAGES):
+            configs.append(path)
+    return configs
+
+
+def test_every_shipped_run_config_plans_every_stage(tmp_path: Path) -> None:
+    """Every shipped run configuration is valid: each section and each job resolves (what `hzd run`
+    checks before it runs anything). zhao2016_atrias.yaml's run itself is in CI: `make reproduce-fast`
+    runs that gait's optimize (the same options), simulation, Poincare map (checked: stable, a computed
+    map) and figures (checked: written), tests/integration/test_warm_started_optimize.py its optimize
+    from the robot's start, its simulation and its export, and AMBER2's config test the chain of a
+    multi-domain run."""
+    configs = run_configs()
+    assert {"default.yaml", "fast.yaml", "zhao2016_amber2.yaml", "zhao2016_atrias.yaml"} <= {p.name for p in configs}
+    for path in configs:
+        _, jobs = plan(load_yaml(path), path, RunConfig(config=path, output=tmp_path / path.stem))
+        assert [j.name for j in jobs if not j.name.startswith("figures/")] == [
+            stage.name for stage in RUN_STAGES if stage.name in load_yaml(path)], path.name
