@@ -39,11 +39,14 @@ from hzd_cli.errors import ConfigError
 from hzd_cli.io.artifact import sha256_of
 from hzd_cli.io.config import is_required, load_yaml, resolve, section_of
 from hzd_cli.io.path_checks import check_paths
+from hzd_cli.io.robot_file import load_robot_description
+from hzd_cli.io.robot_library import robot_yaml_path
 from hzd_cli.pipelines.keys import work_key
 from hzd_cli.pipelines.library.families import options_label, varying_options
 from hzd_cli.pipelines.stage_options import input_files, plain, reject_reserved
 from hzd_cli.pipelines.sweep.config import SweepConfig
 from hzd_cli.stages.optimize import OptimizeConfig
+from hzd_cli.stages.output_selection import DEFAULT_OUTPUTS
 from hzd_cli.stages.stability import StabilityConfig
 
 #: Keys of the sweep's YAML mapping (the scalars are :class:`SweepConfig`'s, flags win over them).
@@ -141,7 +144,7 @@ def _keyed_items(option_sets: list[dict[str, Any]], stability: dict[str, Any], f
         if "subject" not in options:
             raise ConfigError("an item has no subject: give one in 'base' or as an axis", file=file,
                               key=f"{prefix}axes.subject")
-        options = _resolved(OptimizeConfig, options, {}, ("output",))
+        options = _with_outputs(_resolved(OptimizeConfig, options, {}, ("output",)))
         files = input_files(OptimizeConfig(**options), ("output",))
         inputs |= {str(p): p for p in files}
         for p in files:
@@ -212,6 +215,15 @@ def _resolved(cls: type, options: dict[str, Any], placeholders: dict[str, Any],
     """Every option of a stage (defaults filled in) but those the sweep sets itself."""
     config = cls(**placeholders, **options)
     return {f.name: getattr(config, f.name) for f in dataclasses.fields(cls) if f.name not in drop}
+
+
+def _with_outputs(options: dict[str, Any]) -> dict[str, Any]:
+    """The outputs as ``hzd optimize`` resolves them (the robot YAML's ``optimize.outputs``, else
+    :data:`DEFAULT_OUTPUTS`), so that the library records the combination each item used."""
+    if options["outputs"] is not None:
+        return options
+    description = load_robot_description(robot_yaml_path(options["robot"]))
+    return {**options, "outputs": description.optimize.get("outputs", DEFAULT_OUTPUTS)}
 
 
 def _hash(path: Path, file: Path) -> str:
