@@ -16,7 +16,7 @@ SUBJECT = REPO / "data" / "subject1.csv"
 def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Path):
     out = tmp_path / "amber2.optimize.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "--robot", "amber2",
-                                      "--max-iterations", "1", "--restore-evaluations", "2", "--workers", "1",
+                                      "--max-iterations", "1", "--restore-evaluations", "1", "--workers", "1",
                                       "--from-scratch", "-o", str(out)])
     assert result.exit_code != 0
     assert "domain 'pre_impact'" in result.output and "RC" in result.output
