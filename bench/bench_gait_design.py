@@ -18,8 +18,10 @@ import tempfile
 import time
 from pathlib import Path
 
+from hzd_cli.io.robot_file import load_robot_description
+from hzd_cli.io.robot_library import robot_yaml_path
+
 HZD = [str(Path(sys.executable).with_name("hzd"))]   # the console script beside this interpreter
-OUTPUTS = "p_hip,m_nsl,theta_sk,theta_nsk,theta_tor"
 
 
 def hzd_json(*args: str) -> tuple[dict, float]:
@@ -37,10 +39,11 @@ def main() -> None:
     parser.add_argument("--subject", default="data/subject1.csv")
     subject = parser.parse_args().subject
     folder = Path(tempfile.mkdtemp(prefix="bench-gait-design-"))
+    outputs = load_robot_description(robot_yaml_path("bolt")).optimize["outputs"]   # both methods fit the same
     print(f"{'method':<12}{'wall [s]':>10}{'cost':>10}{'torque / bound':>16}{'pulls':>8}  outcome")
     for method in ("theorem1", "collocation"):
         gait = folder / f"{method}.h5"
-        opt, seconds = hzd_json("optimize", "--robot", "bolt", "--subject", subject, "--outputs", OUTPUTS,
+        opt, seconds = hzd_json("optimize", "--robot", "bolt", "--subject", subject, "--outputs", outputs,
                                 "--method", method, "-o", str(gait))
         if "error" in opt:
             print(f"{method:<12}{seconds:10.1f}{'':>10}{'':>16}{'':>8}  {opt['error']}")

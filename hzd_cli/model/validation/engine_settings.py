@@ -2,27 +2,14 @@
 
 Everything MuJoCo-specific that is not in the URDF or the robot YAML is here, with its
 reason. hzd's model has rigid contacts and rigid loop closures, so both are as stiff as
-MuJoCo allows: a solref time constant of two physics steps (MuJoCo clamps smaller ones).
-MuJoCo's own default, 0.02 s, is "roughly speaking, a hard rubber surface" (its tuning
-guide, doc/modeling.rst, MuJoCo 4.2), which also recommends elliptic cones and impratio
-10-100 for legged robots whose foot slip matters. Measured on the shipped gaits before
-this choice (docs/validation.md): at 0.02 s AMBER2's toe sank 38 mm under its ankle torque,
-its steps slowed from 0.55 s to 1.11 s and its toe slid 10 mm in step 4; at 0.005 s (the
-guide's range for rigid contacts) AMBER2 walked, but ATRIAS's light point feet sank 17 mm
-and slid 10 mm in step 4 (MuJoCo's soft-contact penetration grows with the unconstrained
-acceleration, large for a light foot between stiff springs); at 0.001 s no foot sinks
-more than 2 mm. ATRIAS's
-gear closures, which couple a 0.0029 kg m^2 gearbox to a rotor reflected as 3.75 kg m^2,
-slipped by 0.5 rad of rotor angle within 0.2 s at 0.005 s, by 0.02 rad at 0.001 s; over a
-walk by 0.39 rad at 0.001 s with MuJoCo's default impedance (solimp 0.9-0.95, which leaves
-5-10 % of the force that holds a constraint to its reference spring), by 0.05 rad at the
-closures' impedance of 0.9999. A closure that gives way turns the 3.75 kg m^2 the motor
-torque should accelerate into the 0.0029 kg m^2 gearbox for a millisecond: PD tracking,
-whose damping the integrator treats implicitly, does not notice, but the human-inspired
-controller (explicit torques computed for the rigid gear) saturated every motor and
-stumbled in step 2 at 0.9-0.95, and walked at 0.9999 (docs/validation.md). The
-figures a validation reports (penetration, impact duration, slip) are those of this engine
-with these settings; ``hzd validate --contact-timeconst`` shows another stiffness's.
+MuJoCo allows: a solref time constant of two physics steps (MuJoCo clamps smaller ones) and,
+for the closures, MuJoCo's largest impedance (a closure that gives way lets a geared rotor's
+reflected inertia drop out of the motor's load, which explicit controller torques then
+over-drive). MuJoCo's tuning guide (doc/modeling.rst, MuJoCo 4.2) also recommends elliptic
+cones and impratio 10-100 for legged robots whose foot slip matters. The figures a
+validation reports (penetration, impact duration, slip) are those of this engine with these
+settings; ``hzd validate --contact-timeconst`` shows another stiffness's. The measurements
+behind each choice are in docs/validation.md (engine settings).
 """
 
 from __future__ import annotations
@@ -44,14 +31,9 @@ class EngineSettings:
         contact_radius: Radius of the sphere at every contact point of the YAML [m]; its
             centre lies this far above the point (up as at the neutral configuration), so
             the sphere touches the ground where the rigid model's point does. The rigid
-            model's point feet have no size and pivot about a fixed point; a sphere rolls,
-            its contact point advancing by r dtheta as its link turns through dtheta, and
-            lies r (1 - cos theta) below the point at a link pitch theta, touching down
-            earlier and lifting off later (ATRIAS's lower leg turns through 0.57 rad a
-            step, strikes at -0.33 rad and leaves at -0.91 rad: 2.9 mm of rolling, 0.28 mm
-            and 1.9 mm at the former 5 mm, which shortened its steps by 6 % in 10 steps
-            under the human-inspired controller; 1 mm and 0.2 mm agree within 0.15 %,
-            docs/validation.md).
+            model's point feet have no size and pivot about a fixed point; a sphere rolls
+            (its contact point advances by r dtheta as its link turns) and touches down
+            earlier and lifts off later, so the radius is small (docs/validation.md).
         min_mass: Lower bound on every body's mass [kg] (MuJoCo refuses massless moving
             bodies: ATRIAS's rotor and gearbox links carry inertia, no mass).
         min_inertia: Lower bound on every body's principal inertia [kg m^2] (the kneed
@@ -62,7 +44,7 @@ class EngineSettings:
         closure_timeconst: solref[0] of the loop-closure equalities [s] (damping ratio 1).
         closure_impedance: solimp d (its dmin = dmax) of the loop-closure equalities: the
             fraction of the force that holds a constraint the solver applies at once; MuJoCo's
-            largest, since hzd's closures are rigid (its default 0.9-0.95 let ATRIAS's gears slip).
+            largest, since hzd's closures are rigid.
         cone: Friction cone, ``elliptic`` (isotropic Coulomb) or ``pyramidal``.
         impratio: Ratio of frictional to normal constraint impedance (stiffer static friction,
             less creep of a foot below the friction limit).

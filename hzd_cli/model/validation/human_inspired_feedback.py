@@ -30,7 +30,6 @@ class HumanInspiredFeedback:
 
     def __init__(self, loop: ClosedLoop) -> None:
         self.loop = loop
-        self.n = loop.robot.nq
 
     def torques(self, domain: int, q: np.ndarray, v: np.ndarray, tau_start: float) -> np.ndarray:
         """Inputs (m,) [N m] of domain ``domain``'s controller at canonical q (nq,) [m, rad],

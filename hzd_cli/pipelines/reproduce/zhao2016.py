@@ -163,11 +163,10 @@ def above(claim: str, value: float, bound: float) -> Check:
 
 
 def outcome_checks(out_dir: Path, summary: dict, text: str, steps: int) -> list[Check]:
-    """The checks beyond the reproduced numbers (they were the assertions of a test that ran this same
-    reproduction; CI's `make reproduce-fast` now enforces them alone): both optimizers report success
-    and every AMBER2 stage ran, ATRIAS walks its steps and its perturbed walk has every step, the
-    eigenvalues are positive (a computed map), the report quotes Zhao's eigenvalues, and the gait YAML
-    and the figures of Fig. 11 are written."""
+    """The checks beyond the reproduced numbers, which CI's `make reproduce-fast` enforces: both
+    optimizers report success and every AMBER2 stage ran, ATRIAS walks its steps and its perturbed
+    walk has every step, the eigenvalues are positive (a computed map), the report quotes Zhao's
+    eigenvalues, and the gait YAML and the figures of Fig. 11 are written."""
     def flag(ok: bool) -> float:
         return 1.0 if ok else 0.0
 

@@ -45,7 +45,7 @@ from hzd_cli.pipelines.keys import work_key
 from hzd_cli.pipelines.library.families import options_label, varying_options
 from hzd_cli.pipelines.stage_options import input_files, plain, reject_reserved
 from hzd_cli.pipelines.sweep.config import SweepConfig
-from hzd_cli.stages.optimize import OptimizeConfig
+from hzd_cli.stages.optimize import OptimizeConfig, with_robot_options
 from hzd_cli.stages.output_selection import DEFAULT_OUTPUTS
 from hzd_cli.stages.stability import StabilityConfig
 
@@ -218,12 +218,11 @@ def _resolved(cls: type, options: dict[str, Any], placeholders: dict[str, Any],
 
 
 def _with_outputs(options: dict[str, Any]) -> dict[str, Any]:
-    """The outputs as ``hzd optimize`` resolves them (the robot YAML's ``optimize.outputs``, else
-    :data:`DEFAULT_OUTPUTS`), so that the library records the combination each item used."""
-    if options["outputs"] is not None:
-        return options
+    """The outputs as ``hzd optimize`` resolves them (the robot YAML's, :func:`with_robot_options`,
+    else :data:`DEFAULT_OUTPUTS`), so that the library records the combination each item used."""
     description = load_robot_description(robot_yaml_path(options["robot"]))
-    return {**options, "outputs": description.optimize.get("outputs", DEFAULT_OUTPUTS)}
+    resolved = with_robot_options(OptimizeConfig(**options), description).outputs
+    return {**options, "outputs": resolved or DEFAULT_OUTPUTS}
 
 
 def _hash(path: Path, file: Path) -> str:
