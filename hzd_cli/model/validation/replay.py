@@ -92,7 +92,9 @@ class ReplayRecord:
         tau: Phase (N,) [s]; domain: index of the exported part tracked (N,).
         error: Tracking error b^T (q_c - q_d) per canonical actuator (N, m) [rad].
         torque: Actuator torque per canonical actuator (N, m) [N m]; feedforward: u_ff (N, m).
-        normal_force, depth, slip: Per contact role (N, k) [N, m, m]; position, velocity (N, k, 2).
+        normal_force, depth, slip: Per contact role (N, k) [N, m, m]: the normal force MuJoCo applied
+            over the physics step from the sample, the penetration and slip at the sample; position,
+            velocity (N, k, 2).
         closure: Largest |sum_j c_j q_j - const| of the loop closures (N,) [rad].
         roles: Contact roles (k,); actuators: canonical actuator names (m,).
         strikes: The foot strikes, the first at the start.
@@ -201,7 +203,7 @@ class Replay:
                 break
             mj.mj_step2(self.engine.model, data)            # forces of this state and ctrl, then integration
             slip = self._slip(reading, walk)
-            self._append(rows, time, data, q, v, walk, sample, reading, slip,
+            self._append(rows, time, data, q, v, walk, sample, reading, self.sensor.normal_forces(data), slip,
                          np.max(np.abs(self.robot.closure_matrix @ q - closure0), initial=0.0))
             outcome, reason = self._stop(time, q, slip, strikes)
             if outcome != "walked":
@@ -238,8 +240,7 @@ class Replay:
     def _strikes(self, reading: ContactReading, walk: _Walk, tau: float) -> bool:
         """Whether the canonical swing guard point strikes now (touching after having left the ground)."""
         k = reading.roles.index(self.labels.role(self.guard_role, walk.odd))
-        touching = reading.normal_force[k] > 0.0
-        if not touching:
+        if not reading.touching[k]:
             walk.armed = True
             return False
         return walk.armed and (walk.step == 0 or tau >= self.schedule.tau_mid)
@@ -253,9 +254,9 @@ class Replay:
     def _slip(self, reading: ContactReading, walk: _Walk) -> np.ndarray:
         """Travel of each touching contact point along the ground since it touched down [m]."""
         slip = np.zeros(len(reading.roles))
-        for k, force in enumerate(reading.normal_force):
+        for k, touching in enumerate(reading.touching):
             x = float(reading.position[k, 0])
-            if force > 0.0:
+            if touching:
                 slip[k] = abs(x - walk.anchors.setdefault(k, x))
             else:
                 walk.anchors.pop(k, None)
@@ -280,12 +281,14 @@ class Replay:
         return "walked", ""
 
     def _append(self, rows: dict[str, list], time: float, data: Any, q: np.ndarray, v: np.ndarray, walk: _Walk,
-                sample: dict[str, Any], reading: ContactReading, slip: np.ndarray, closure: float) -> None:
-        """Record one sample; ``data`` has just made the step from it, so its actuator force is the sample's."""
+                sample: dict[str, Any], reading: ContactReading, normal_force: np.ndarray, slip: np.ndarray,
+                closure: float) -> None:
+        """Record one sample; ``data`` has just made the step from it, so its actuator force and the
+        contacts' ``normal_force`` (ContactSensor.normal_forces) are the sample's."""
         torque = self.labels.to_canonical(np.asarray(data.actuator_force, dtype=float).copy(), walk.odd)
         values = {"t": time, "q": q, "v": v, "step": walk.step, "tau": sample["tau"], "domain": sample["domain"],
                   "error": sample["error"], "torque": torque, "feedforward": sample["feedforward"],
-                  "normal_force": reading.normal_force, "depth": reading.depth, "slip": slip,
+                  "normal_force": normal_force, "depth": reading.depth, "slip": slip,
                   "position": reading.position, "velocity": reading.velocity, "closure": closure}
         for key, value in values.items():
             rows[key].append(value)
