@@ -62,6 +62,7 @@ class SimulateResult:
             "max_joint_speed_last_step": max_joint_speed(last),
             "max_torque": float(max(np.max(np.abs(s.samples["u"])) if s.samples["u"].size else 0.0 for s in segs)),
             "min_normal_force": float(min(s.min_normal_force for s in segs)),
+            "min_lift_off_speed": min((v for s in segs for v in s.lift_off.values()), default=None),
             "max_friction_ratio": float(max(s.max_friction_ratio for s in segs)),
             "torque_limit_ratio": self._torque_ratios(),
             "tracking_rms": self._tracking_rms(),
@@ -110,7 +111,7 @@ class SimulateResult:
         times = ", ".join(f"{t:.4f}" for t in m["step_times"])
         if m["contact_violations"]:
             verdict = (f"NOT admissible with unilateral contacts (simulated with pinned contacts): "
-                       f"{m['contact_violations']} samples pull on the ground, first: {m['first_contact_violation']}")
+                       f"{m['contact_violations']} contact violations, first: {m['first_contact_violation']}")
         else:
             verdict = (f"admissible (stance normal force >= {m['min_normal_force']:.1f} N, max |F_x|/F_z = "
                        f"{m['max_friction_ratio']:.3f})")
@@ -123,6 +124,9 @@ class SimulateResult:
                  f"max joint speed: first step {m['max_joint_speed_first_step']:.2f} rad/s, last step "
                  f"{m['max_joint_speed_last_step']:.2f} rad/s; max |u| {m['max_torque']:.1f} N m",
                  f"change of the pre-impact state over the last step: {m['final_state_change']:.2e}"]
+        if m["min_lift_off_speed"] is not None:
+            lines.append(f"contacts released by the impacts rise at >= {m['min_lift_off_speed']:+.4f} m/s just after "
+                         "them (< 0: into the ground, the impact model invalid)")
         if m["tracking_rms"] is not None:
             lines.append("PD tracking error rms [rad]: " + ", ".join(f"{k} {v:.2e}" for k, v in m["tracking_rms"].items()))
         over = {k: v for k, v in m["torque_limit_ratio"].items() if v > 1.0}

@@ -10,7 +10,15 @@ rounding of the point's height there. A step ends at the relabelling edge; tau r
 there. The run stops with a :class:`SimulationError` where the motion leaves the
 admissible set (Zhao (15)): a held contact pulling on the ground or slipping, a swing foot
 striking behind the stance foot or going into the ground as it leaves it, a fall of the
-hip, a guard never reached.
+hip, a guard never reached, and an impact that is not a valid model of the strike: one whose
+impulse on a held contact pulls, or after which a contact it releases (the trailing foot of a
+single-support gait) moves into the ground. The plastic impact (Ames (4), Zhao (18)) holds only
+the contacts of the next domain; it describes the strike only if every other contact then
+leaves the ground (the impact hypotheses of Grizzle, Abba and Plestan 2001 and Westervelt,
+Grizzle and Koditschek 2003: at the strike the former stance leg lifts off without interaction
+with the ground; the HZD book, Westervelt et al. 2007, checks it as the sign of that leg end's
+vertical velocity after the impact). A released point moving into the ground would need an
+impulse of its own: the strike is then a double support, which the model of the gait lacks.
 """
 
 from __future__ import annotations
@@ -31,6 +39,10 @@ log = logging.getLogger(__name__)
 
 #: Relative excess over mu a friction check tolerates (rounding of a cone met with equality).
 FRICTION_TOLERANCE = 1e-6
+#: Downward speed [m/s] of a contact point released by an impact that the lift-off check tolerates:
+#: above the rounding of a velocity computed from a state on the guard, well below the lift speed a
+#: design asks (phzd_problem's trailing-foot row: 1e-3 m/s).
+LIFT_OFF_TOLERANCE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -58,6 +70,9 @@ class Segment:
         tau_start: y_sa at the beginning of the step.
         impact: Impact at the reset leaving the domain (None if smooth).
         x_plus: State after that reset.
+        lift_off: Per contact that impact releases (held in the domain, not after it): the vertical
+            velocity of its point just after the impact [m/s] (> 0: it lifts off, as the impact model
+            assumes; the trailing foot of a single-support gait).
         relabels: Whether that reset ends the step (relabelling).
         below_ground: Time [s] where the guard's point sank ``Tolerances.clearance`` below the
             ground before its guard was armed (it left the ground downwards), else None.
@@ -75,6 +90,7 @@ class Segment:
     impact: ImpactResult | None = None
     x_plus: np.ndarray | None = None
     relabels: bool = False
+    lift_off: dict[str, float] = field(default_factory=dict)
     below_ground: float | None = None
     min_normal_force: float = np.inf
     max_friction_ratio: float = 0.0
@@ -225,14 +241,14 @@ class Simulator:
         i = 0 if domain is None else domain
         t = 0.0
         if start_with_reset:
-            x, impact = self._reset(last, x, 0, check, 0.0)
+            x, impact, _ = self._reset(last, x, 0, check, 0.0)
         tau_start = self.loop.tau_start(x)
         step = 0
         while step < steps:
             seg = self.flow(i, x, t, tau_start, step, record)
             if check:
                 self._check_segment(seg)
-            x_plus, impact = self._reset(i, seg.x[-1], step, check, float(seg.t[-1]))
+            x_plus, impact, seg.lift_off = self._reset(i, seg.x[-1], step, check, float(seg.t[-1]))
             seg.impact, seg.x_plus = impact, x_plus
             seg.relabels = system.domains[i].spec.relabel
             trajectory.segments.append(seg)
@@ -246,16 +262,39 @@ class Simulator:
         return trajectory
 
     def _reset(self, i: int, x: np.ndarray, step: int, check: bool,
-               time: float) -> tuple[np.ndarray, ImpactResult | None]:
+               time: float) -> tuple[np.ndarray, ImpactResult | None, dict[str, float]]:
+        """The reset leaving domain i at x: the state after it, the impact, and the lift-off speed of
+        each contact the impact releases; checked (``check``) against a pulling impulse and a released
+        contact moving into the ground."""
         n = self.loop.n
         q, v, impact = self.loop.system.reset(i, x[:n], x[n:])
+        lift_off = {} if impact is None else self.lift_off_speeds(i, x[:n], impact)
         if check and impact is not None:
+            domain = self.loop.system.domains[i].name
             for role in impact.rows:
                 if impact.compressive_margin(role) < 0:
                     self._violation(SimulationError(f"the impact on '{role}' pulls on the ground (normal impulse "
                                                     f"{impact.normal_impulse(role):.3g} N s)", step=step, time=time,
-                                                    domain=self.loop.system.domains[i].name, reason="impulse"))
-        return np.concatenate([q, v]), impact
+                                                    domain=domain, reason="impulse"))
+            for role, speed in lift_off.items():
+                if speed < -LIFT_OFF_TOLERANCE:
+                    self._violation(SimulationError(
+                        f"'{role}' moves into the ground at {speed:.3g} m/s after the impact on "
+                        f"{', '.join(repr(r) for r in impact.rows)}: the impact model, which releases it, is not "
+                        "valid here (a released contact must lift off)", step=step, time=time, domain=domain,
+                        reason="lift_off", hint="the strike is a double support the gait's model does not have; "
+                                                "design the gait with the trailing foot lifting off after the impact"))
+        return np.concatenate([q, v]), impact, lift_off
+
+    def lift_off_speeds(self, i: int, q: np.ndarray, impact: ImpactResult) -> dict[str, float]:
+        """Vertical velocity [m/s] just after ``impact`` (the reset leaving domain i, configuration q
+        before relabelling) of each contact point domain i holds and the impact does not."""
+        robot = self.loop.robot
+        released = [c for c in self.loop.system.domains[i].contacts if c not in impact.rows]
+        if not released:
+            return {}
+        kin = RobotKinematics(robot, q, impact.v_plus)
+        return {c: float(kin.point(robot.description.contacts[c].point)[1].rate) for c in released}
 
     def _check_segment(self, seg: Segment) -> None:
         """Record inputs, forces and outputs at the samples and check admissibility (Zhao (15))."""

@@ -190,8 +190,9 @@ def nonhzd_section(nonhzd: dict, runs: list[Experiment]) -> str:
             + table(["gait", "max joint speed, first step [rad/s]", "max joint speed on the orbit [rad/s]",
                      "max abs eigenvalue", "paper [rad/s]"], rows)
             + f"\n\nThe non-HZD gait was simulated for {nonhzd['steps']} steps from the PHZD point of its parameters "
-              f"with the stance foot pinned (Ames's model (1)); {nonhzd['violations']} samples would pull on the ground "
-              f"with a unilateral contact. Its orbit's fixed point (Newton from the last step, distance "
+              f"with the stance foot pinned (Ames's model (1)); with unilateral contacts it would violate them "
+              f"{nonhzd['violations']} times (a sample pulling on the ground, an impact after which the trailing foot "
+              f"moves into it). Its orbit's fixed point (Newton from the last step, distance "
               f"{nonhzd['distance']:.2e}) is {'stable' if nonhzd['stable'] else 'unstable'}.")
 
 

@@ -139,3 +139,53 @@ def test_a_guard_not_reached_within_the_longest_domain_time_stops_the_run(table2
     assert (e.step, e.domain, e.reason) == (0, "single_support", "guard_not_reached")
     assert e.time == pytest.approx(0.05, abs=1e-12)
     assert "the guard (height of swing_ankle) was not reached within 0.05 s" in str(e) and e.hint
+
+
+#: Ames 2011 Sect. 4's gait without hybrid zero dynamics: its impact leaves the trailing foot moving down.
+NONHZD = REPO / "configs" / "ames2011_nonhzd_gait.yaml"
+#: The under-actuated kneed biped's gait that `hzd validate` replays (its trailing foot lifts at 1 mm/s).
+KNEED_UNDER = REPO / "tests" / "stages" / "validation_kneed_biped_under.yaml"
+
+
+def released_point_velocity(loop: ClosedLoop, q: np.ndarray, v_plus: np.ndarray, point: str) -> np.ndarray:
+    """World (x, z) velocity of a point at (q, v_plus) by central differences of its position along
+    v_plus (independent of the frame velocities the simulator reads) [m/s]."""
+    model, h = loop.robot.model, 1e-7
+    ahead, behind = pin.integrate(model, q, h * v_plus), pin.integrate(model, q, -h * v_plus)
+    return (loop.robot.point_position(ahead, point) - loop.robot.point_position(behind, point)) / (2.0 * h)
+
+
+def test_each_impact_records_how_fast_the_contact_it_releases_lifts_off():
+    """The kneed biped's trailing foot (the domain's stance foot, released by the strike): its vertical
+    velocity just after every impact, as a difference quotient of its height along the post-impact
+    velocity; at this gait's fixed point +1e-3 m/s, the bound of the design's trailing-foot row."""
+    spec = load_gait(KNEED_UNDER)
+    loop = closed_loop_of(spec)
+    n = loop.n
+    trajectory = Simulator(loop).run(start_state(spec, loop), 2, record=False)
+    for seg in trajectory.segments:
+        assert list(seg.lift_off) == ["stance_foot"]
+        velocity = released_point_velocity(loop, seg.x[-1][:n], seg.impact.v_plus, "stance_ankle")
+        assert seg.lift_off["stance_foot"] == pytest.approx(velocity[1], abs=1e-8)
+        assert seg.lift_off["stance_foot"] == pytest.approx(1e-3, abs=1e-7)
+        assert velocity[0] == pytest.approx(-0.0476, abs=1e-4)       # sliding back 48 times faster than it rises
+
+
+def test_an_impact_after_which_the_trailing_foot_moves_into_the_ground_is_recorded_or_refused():
+    """The impact model holds the striking foot only; the trailing foot must then leave the ground.
+    Ames's non-HZD gait (simulated with pinned contacts, as its experiment is) drives it down at 2.4 and
+    3.0 mm/s at the end of its first two steps: recorded as violations at those impacts; a checked run
+    from the first step's pre-impact state stops at that reset naming the foot, its speed and the reason."""
+    spec = load_gait(NONHZD)
+    loop = closed_loop_of(spec)
+    pinned = Simulator(loop, unilateral=False).run(start_state(spec, loop), 2, record=False)
+    lifts = [v for v in pinned.violations if v.reason == "lift_off"]
+    assert [(v.step, v.time) for v in lifts] == [(seg.step, seg.t[-1]) for seg in pinned.segments]
+    for seg in pinned.segments:
+        assert -0.0035 < seg.lift_off["stance_foot"] < -0.002
+    with pytest.raises(SimulationError) as error:
+        Simulator(loop).run(pinned.segments[0].x[-1], 1)
+    e = error.value
+    assert (e.step, e.time, e.domain, e.reason) == (0, 0.0, "single_support", "lift_off")
+    assert "'stance_foot' moves into the ground at -0.00236 m/s after the impact on 'swing_foot'" in str(e)
+    assert e.hint
