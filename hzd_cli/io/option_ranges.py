@@ -97,6 +97,7 @@ RANGES: dict[str, Range] = {
     "slip_limit": above(0.0),
     "stride_tolerance": above(0.0),
     "contact_timeconst": above(0.0),
+    "contact_dampratio": above(0.0),
     # slip
     "stiffness": above(0.0),
     "rest_length": above(0.0, 10.0),

@@ -90,7 +90,7 @@ def run_validate(config: ValidateConfig) -> ValidateResult:
     loop = closed_loop_of(spec)
     trajectory = trajectory if trajectory is not None else _export(loop, spec, config.rate)
     _check_trajectory(loop, trajectory, config)
-    settings = EngineSettings(contact_timeconst=config.contact_timeconst)
+    settings = EngineSettings(contact_timeconst=config.contact_timeconst, contact_dampratio=config.contact_dampratio)
     kp, kd = (0.0, 0.0) if config.controller == "io" else (config.kp, config.kd)   # io: the torques alone
     engine = build_mujoco_robot(loop.robot, tuple(trajectory.actuators), kp, kd, settings,
                                 _link_scale(config.scale_link))

@@ -35,6 +35,8 @@ class ValidateConfig:
     contact_timeconst: float = setting(EngineSettings.contact_timeconst, "MuJoCo contact stiffness as its solref "
                                        "time constant [s] (at least two physics steps; MuJoCo's own default is "
                                        "0.02, a hard rubber).")
+    contact_dampratio: float = setting(EngineSettings.contact_dampratio, "Damping ratio of MuJoCo's contacts, its "
+                                       "solref[1] (MuJoCo's own default is 1, critical damping).")
     reference: Path | None = setting(None, "hzd's steps from a 'simulate' artifact of this gait (e.g. hzd simulate "
                                      "--controller pd) instead of simulating its closed loop here.",
                                      metavar="SIMULATE.h5")

@@ -8,8 +8,9 @@ reflected inertia drop out of the motor's load, which explicit controller torque
 over-drive). MuJoCo's tuning guide (doc/modeling.rst, MuJoCo 4.2) also recommends elliptic
 cones and impratio 10-100 for legged robots whose foot slip matters. The figures a
 validation reports (penetration, impact duration, slip) are those of this engine with these
-settings; ``hzd validate --contact-timeconst`` shows another stiffness's. The measurements
-behind each choice are in docs/validation.md (engine settings).
+settings; ``hzd validate --contact-timeconst`` and ``--contact-dampratio`` show another
+stiffness's or damping's. The measurements behind each choice are in docs/validation.md
+(engine settings).
 """
 
 from __future__ import annotations
@@ -40,7 +41,10 @@ class EngineSettings:
             biped's segments are point masses without rotational inertia).
         friction_torsion: MuJoCo's torsional friction of a contact [m] (its default).
         friction_rolling: MuJoCo's rolling friction of a contact [m] (its default).
-        contact_timeconst: solref[0] of the contacts [s] (damping ratio 1), at least 2 timesteps.
+        contact_timeconst: solref[0] of the contacts [s], at least 2 timesteps.
+        contact_dampratio: solref[1] of the contacts, the damping ratio of MuJoCo's reference
+            dynamics of a penetration r (MuJoCo's impedance d near 1): r'' = -(2 / timeconst) r' - r / (timeconst
+            dampratio)^2.
         closure_timeconst: solref[0] of the loop-closure equalities [s] (damping ratio 1).
         closure_impedance: solimp d (its dmin = dmax) of the loop-closure equalities: the
             fraction of the force that holds a constraint the solver applies at once; MuJoCo's
@@ -58,6 +62,7 @@ class EngineSettings:
     friction_torsion: float = 0.005
     friction_rolling: float = 0.0001
     contact_timeconst: float = 0.001
+    contact_dampratio: float = 1.0
     closure_timeconst: float = 0.001
     closure_impedance: float = 0.9999
     cone: str = "elliptic"

@@ -225,7 +225,7 @@ def _add_contact_spheres(spec: Any, robot: Robot, bodies: dict[str, str], settin
                                  size=[settings.contact_radius, 0.0, 0.0], pos=list(settings.contact_radius * up),
                                  friction=[mu, settings.friction_torsion, settings.friction_rolling], condim=3,
                                  priority=1, contype=0, conaffinity=1, density=0.0, rgba=[0.9, 0.3, 0.2, 1.0],
-                                 solref=[settings.contact_timeconst, 1.0])
+                                 solref=[settings.contact_timeconst, settings.contact_dampratio])
     return names
 
 
