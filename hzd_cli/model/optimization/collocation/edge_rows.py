@@ -4,6 +4,8 @@
   normal force is zero, a height guard crossed downward (transversality, RC4/RC7, SC2);
 * the impact on the edge leaving v (Zhao (18), Ames (4)): M (v+ - v-) = Jc^T Lambda with the
   contacts the impact holds at rest after it, Jc v+ = 0; their normal impulses compressive;
+  every contact of v the impact does not hold (the trailing foot) rising after it at
+  ``lift_speed`` at least (the impact model's validity: the former stance leg lifts off);
 * the reset: the next domain starts at (R q, R v+) (identity without relabelling; v- for a
   smooth edge); the edge closing the cycle carries every coordinate but the base's x:
   periodicity modulo the step's forward translation;
@@ -70,7 +72,25 @@ def impact_rows(robot, plan: DomainPlan, end: PointData, lay: VariableLayout, z:
     h = RowGroup.equal(f"contacts held at rest after the impact after {plan.name} (Zhao (18))", c.velocity)
     h.derivative(np.arange(c.velocity.size), end.index["q"], c.velocity_q)
     h.derivative(np.arange(c.velocity.size), vp_idx, c.jacobian)
-    return [g, h, _impulse_rows(robot, plan, imp, imp_idx, c.rows, settings)]
+    return [g, h, _impulse_rows(robot, plan, imp, imp_idx, c.rows, settings)] + _lift_rows(robot, plan, end, vp,
+                                                                                           vp_idx, settings)
+
+
+def _lift_rows(robot, plan: DomainPlan, end: PointData, vp: np.ndarray, vp_idx: np.ndarray,
+               settings: TranscriptionSettings) -> list[RowGroup]:
+    """The vertical velocity after the impact of each contact point the impact releases, at least
+    ``lift_speed`` [m/s]; none where the impact holds every contact of the domain."""
+    released = [c for c in plan.domain.contacts if c not in plan.held_after]     # pre-relabel names
+    if not released:
+        return []
+    kin = MotionKinematics(robot, end.q, vp, np.zeros(robot.nv))
+    heights = [kin.point(robot.description.contacts[c].point)[1] for c in released]
+    g = RowGroup.at_least(f"released contacts lift off after the impact after {plan.name} (impact model) [m/s]",
+                          [z.rate for z in heights], settings.lift_speed)
+    for r, z in enumerate(heights):
+        g.derivative([r], end.index["q"], z.rate_q[None, :])
+        g.derivative([r], vp_idx, z.J[None, :])
+    return [g]
 
 
 def _impulse_rows(robot, plan: DomainPlan, imp: np.ndarray, imp_idx: np.ndarray, rows: dict[str, slice],

@@ -31,6 +31,11 @@ class TranscriptionSettings:
             the striking contact's (the boundary between held and released).
         min_duration, max_duration: Bounds on each domain's duration [s].
         transversality: Smallest downward speed of a height guard's point at its strike [m/s].
+        lift_speed: Smallest upward speed [m/s] just after an impact of each contact the impact
+            releases (the trailing foot of a single-support gait): the impact model holds only the
+            next domain's contacts and is valid only if the others lift off; a margin, since at
+            0.001 m/s (the kneed biped's Theorem 1 gait) the states of a neighbouring orbit already
+            drive the foot into the ground (docs/validation.md).
         friction: Impose the friction cones (Zhao (15)); Ames 2011's pinned point feet have none.
         first_interval: In domains that an impact starts, the first interval's length relative to
             the domain's others (the outputs' transients right after an impact are fastest).
@@ -51,6 +56,7 @@ class TranscriptionSettings:
     min_duration: float = 0.005
     max_duration: float = 2.0
     transversality: float = 0.01
+    lift_speed: float = 0.02
     friction: bool = True
     first_interval: float = 0.25
     last_interval: float = 0.25

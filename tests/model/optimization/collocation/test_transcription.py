@@ -23,6 +23,7 @@ from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
 from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.outputs.definitions import parse_output_selection
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.model.simulation.simulator import Simulator
 from tests.support.amber2 import MEAN, NAMES, SHIPPED_GAIT, amber2
 from tests.support.paths import REPO
 
@@ -71,6 +72,40 @@ def test_kneed_biped_derivatives_match_central_differences() -> None:
     tr = kneed_transcription(3)
     worst = check_derivatives(tr, nudged(tr))
     assert worst.error < 1e-5, worst
+
+
+def test_the_trailing_foot_rises_after_the_impact_by_a_row_with_exact_derivatives() -> None:
+    """The kneed biped's strike releases its stance foot: one row, the foot's vertical velocity at
+    (q-, v+) against lift_speed; with v+ the plastic impact's it is what the simulator records for
+    that impact; each derivative block equals central differences of that row alone. AMBER2's
+    impacts release no contact (the heel strike holds the trailing toe): no such row."""
+    tr = kneed_transcription(3)
+    name = "released contacts lift off after the impact after single_support (impact model) [m/s]"
+
+    def lift_row(z: np.ndarray):
+        (row,) = [g for g in tr.groups(z) if g.name == name]
+        return row
+
+    z = tr.physical(nudged(tr))
+    row = lift_row(z)
+    assert row.values.size == 1 and row.lower[0] == KNEED.lift_speed == 0.02
+    for _, cols, block, dense in row.parts:
+        assert dense
+        for k, col in enumerate(cols):
+            h = 1e-6 * max(1.0, abs(z[col]))
+            ahead, behind = z.copy(), z.copy()
+            ahead[col] += h
+            behind[col] -= h
+            difference = (lift_row(ahead).values[0] - lift_row(behind).values[0]) / (2.0 * h)
+            assert block[0, k] == pytest.approx(difference, abs=1e-6)
+    q, v = tr.layout.values(z, "q[0]")[-1], tr.layout.values(z, "v[0]")[-1]
+    _, _, impact = tr.system.reset(0, q, v)
+    at_impact = z.copy()
+    tr.layout.values(at_impact, "v_plus[0]")[:] = impact.v_plus
+    recorded = Simulator(ClosedLoop(tr.system, tr.gait(z), 20.0)).lift_off_speeds(0, q, impact)
+    assert lift_row(at_impact).values[0] == pytest.approx(recorded["stance_foot"], abs=1e-12)
+    amber = amber2_transcription((2, 2, 2))
+    assert not [g for g in amber.groups(amber.z0) if g.name.startswith("released contacts")]
 
 
 def test_amber2_derivatives_match_central_differences() -> None:
