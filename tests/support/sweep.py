@@ -9,9 +9,14 @@ import yaml
 from tests.support.paths import REPO
 
 
+#: The stability options of configs/sweep_fast.yaml (its fast Poincare map).
+FAST_STABILITY = {"verify": False, "rtol": 1e-8, "atol": 1e-8}
+
+
 def sweep_yaml(path: Path, **section) -> Path:
-    """A sweep YAML with absolute subject paths (so that it runs from any folder)."""
-    path.write_text(yaml.safe_dump({"sweep": {"base": {"starts": 1}, **section}}))
+    """A sweep YAML with absolute subject paths (so that it runs from any folder), with the fast
+    sweep's stability options unless ``section`` gives its own."""
+    path.write_text(yaml.safe_dump({"sweep": {"base": {"starts": 1}, "stability": FAST_STABILITY, **section}}))
     return path
 
 

@@ -106,7 +106,8 @@ def test_the_designed_step_has_the_poincare_map_of_the_simulated_one(shipped_jac
     F_z, F_p = Je[np.ix_(per, z)] + np.eye(z.size), Je[np.ix_(per, p)]
     G_z, G_p = Je[np.ix_(guards, z)], Je[np.ix_(guards, p)]
     designed = np.sort(np.abs(np.linalg.eigvals(F_z - F_p @ np.linalg.solve(G_p, G_z))))[::-1]
-    simulated = run_stability(StabilityConfig(gait=SHIPPED_GAIT, verify=False, output=tmp_path / "s.h5"))
+    simulated = run_stability(StabilityConfig(gait=SHIPPED_GAIT, verify=False, rtol=1e-8, atol=1e-8,
+                                              output=tmp_path / "s.h5"))
     magnitudes = simulated.result.magnitudes
     assert magnitudes[0] > 0.1
     assert np.allclose(designed[:3], magnitudes[:3], rtol=1e-3, atol=1e-4), (designed[:4], magnitudes[:4])
