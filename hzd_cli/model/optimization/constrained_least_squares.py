@@ -201,6 +201,8 @@ def solve_constrained_least_squares(constraints: Callable[[np.ndarray], tuple[np
     message, Je, Jg, age = "evaluation limit reached", None, None, refresh
     while evaluations < max_evaluations:
         fresh = age >= refresh
+        if fresh and evaluations + 1 >= max_evaluations:
+            break                       # no evaluation would be left for a step from a new Jacobian
         if fresh:
             Je, Jg = jacobians(x)
             njev, evaluations, age = njev + 1, evaluations + 1, 0

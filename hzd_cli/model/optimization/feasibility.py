@@ -142,6 +142,8 @@ def solve_feasibility(constraints: Callable[[np.ndarray], tuple[np.ndarray, np.n
             message = f"constraints hold to {tolerance:g}"
             break
         fresh = age >= refresh
+        if fresh and evaluations + 1 >= max_evaluations:
+            break                       # no evaluation would be left for a step from a new Jacobian
         if fresh:
             Je, Jg = jacobians(x)
             njev += 1

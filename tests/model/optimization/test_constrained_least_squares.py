@@ -83,6 +83,29 @@ def test_arc_converges_in_few_jacobians():
         assert np.allclose(sol.x, [np.sqrt(0.5), np.sqrt(0.5)], atol=1e-7) and sol.njev <= 15, (start, sol.njev)
 
 
+@pytest.mark.parametrize("limit", range(3, 12))
+def test_no_jacobian_is_taken_that_no_step_could_use(limit):
+    """At the evaluation limit the last call is a constraint evaluation, never a Jacobian (one costs
+    n + 1 simulations in the multi-domain problems), from the near start of the arc above, where
+    every step is accepted. A trial step with its second-order correction counts two, so the limit
+    may be passed by one."""
+    calls: list[str] = []
+
+    def constraints(x):
+        calls.append("evaluation")
+        return circle(x)
+
+    def jacobians(x):
+        calls.append("jacobian")
+        return circle_jacobians(x)
+
+    objective = (lambda x: x - 2.0, lambda x: np.eye(2))
+    sol = solve_constrained_least_squares(constraints, jacobians, objective, np.array([0.75, np.sqrt(1 - 0.75 ** 2)]),
+                                          tolerance=1e-10, ftol=1e-14, max_evaluations=limit, refresh=1)
+    assert sol.nfev <= limit + 1 and calls[-1] == "evaluation", calls
+    assert sol.njev == calls.count("jacobian") >= 1
+
+
 def test_curvature_update_meets_the_measured_curvature():
     """s^T B+ s equals the measured curvature (from B = 0 and from a positive definite B), and with
     a negative one it is zero and B+ stays positive semidefinite."""

@@ -90,6 +90,26 @@ def test_broyden_updates_between_jacobians_reach_the_same_root(refresh):
         assert sol.njev < plain.njev
 
 
+@pytest.mark.parametrize("limit", range(3, 12))
+def test_no_jacobian_is_taken_that_no_step_could_use(limit):
+    """At the evaluation limit the last call is a constraint evaluation, never a Jacobian (a Jacobian
+    costs n + 1 simulations in the multi-domain problems): each Jacobian is followed by a trial step."""
+    calls: list[str] = []
+
+    def constraints(x):
+        calls.append("evaluation")
+        return banana(x)
+
+    def jacobians(x):
+        calls.append("jacobian")
+        return banana_jacobians(x)
+
+    sol = solve_feasibility(constraints, jacobians, np.array([-1.2, 1.0, 3.0]), tolerance=1e-12,
+                            max_evaluations=limit)
+    assert not sol.success and sol.nfev <= limit and calls[-1] == "evaluation", calls
+    assert sol.njev == calls.count("jacobian") >= 1
+
+
 def test_broyden_update_is_the_least_change_meeting_the_secant_condition():
     """J+ d = c, and J+ - J is rank one along d (Nocedal & Wright (11.27))."""
     from hzd_cli.model.optimization.feasibility import broyden_update
