@@ -18,7 +18,7 @@ positive (the classical restricted Poincare map, Westervelt et al. 2003).
 from __future__ import annotations
 
 from collections import OrderedDict
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
@@ -66,12 +66,16 @@ class RestrictedPoincare:
         work: W(tau_end) [kg^2 m^4 / s^2] (twice the kinetic-energy-like scale of zeta).
         zeta_minus: zeta at the gait's pre-impact state (L- of vartheta_dot).
         zeta_min: Smallest zeta along the step from zeta+ = delta^2 zeta_minus.
+        configurations, velocities: q and w = dq/dtau [1/s] at the Gauss nodes (NODES of (nv,)), for the
+            derivatives (:mod:`hzd_cli.model.zero_dynamics.restricted_map_sensitivity`).
     """
 
     delta: float
     work: float
     zeta_minus: float
     zeta_min: float
+    configurations: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
+    velocities: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
 
     @property
     def periodicity(self) -> float:
@@ -108,11 +112,12 @@ class HybridZeroDynamics:
         taus = 0.5 * point.tau_end * (nodes + 1.0)
         integrand, q = [], point.q_plus.copy()
         guesses = self._guesses if self._guesses is not None and len(self._guesses) == NODES else None
-        configurations = []
+        configurations, velocities = [], []
         for k, tau in enumerate(taus):
             q = self.constraints.configuration_at(gait, float(tau), tau_start, guesses[k] if guesses else q)
             configurations.append(q)
             w = self.constraints.zero_dynamics_velocity(q, gait, tau_start, gait.v_hip)  # dq/dtau (tau_dot = 1)
+            velocities.append(w)
             a, torque = momentum_terms(robot, self.contact_point, q, w)
             integrand.append(torque * a)
         self._guesses = configurations
@@ -128,7 +133,8 @@ class HybridZeroDynamics:
         delta = l_plus / l_minus
         zeta_minus = 0.5 * l_minus**2
         zeta_plus = delta**2 * zeta_minus
-        return RestrictedPoincare(delta, work, zeta_minus, float(zeta_plus + np.min(cumulative)))
+        return RestrictedPoincare(delta, work, zeta_minus, float(zeta_plus + np.min(cumulative)), tuple(configurations),
+                                  tuple(velocities))
 
 
 class ClosedFormPeriodicity:

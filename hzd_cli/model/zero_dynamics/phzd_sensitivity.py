@@ -103,7 +103,7 @@ def parameter_columns(gait: Gait) -> dict[str, slice]:
     return columns
 
 
-def _parameter_jacobians(gait: Gait, times: np.ndarray) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+def parameter_jacobians(gait: Gait, times: np.ndarray) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """Per output, d y_d/d alpha and d y_d'/d alpha at the times (K,), each (K, n_params): one call per output."""
     found = {}
     for name in gait.outputs:
@@ -155,7 +155,7 @@ def point_sensitivity(constraints: PHZDConstraints, gait: Gait, p: PHZDPoint) ->
     kin_plus = MotionKinematics(robot, p.q_plus, p.v_plus, zero)
     contacts = kin_minus.contact_terms(domain.contacts)
     tau_plus = (output(gait.velocity_output)(kin_plus).value - p.tau_start) / gait.v_hip   # zero up to rounding
-    jacobians = _parameter_jacobians(gait, np.array([p.tau_end, tau_plus, 0.0]))
+    jacobians = parameter_jacobians(gait, np.array([p.tau_end, tau_plus, 0.0]))
     before = _output_terms(kin_minus, gait, p.tau_start, {n: (j[0][0], j[1][0]) for n, j in jacobians.items()})
     after = _output_terms(kin_plus, gait, p.tau_start, {n: (j[0][1], j[1][1]) for n, j in jacobians.items()})
 
@@ -202,17 +202,44 @@ def point_sensitivity(constraints: PHZDConstraints, gait: Gait, p: PHZDPoint) ->
                            _rate_total(kin_plus.point(guard)[1], dq_plus, dv_plus), step)
 
 
-def _position_jacobian(constraints: PHZDConstraints, kin: RobotKinematics) -> np.ndarray:
-    """Rows of the contacts that fix a point of PZ_alpha (closures, every component of the first
-    contact, the non-x components of the others), as in SurfacePoints.configuration."""
-    contacts = constraints.domain.contacts
-    J, _, _, rows = contact_constraints(kin, contacts)
-    keep = list(range(constraints.robot.closure_matrix.shape[0]))
+def position_rows(constraints: PHZDConstraints) -> list[int]:
+    """Indices of the contact rows that fix a point of PZ_alpha (closures, every component of the first
+    contact, the non-x components of the others), as in SurfacePoints.configuration, in the row order of
+    :func:`~hzd_cli.model.dynamics.contact_dynamics.contact_constraints`."""
+    robot, contacts = constraints.robot, constraints.domain.contacts
+    keep, start = list(range(robot.closure_matrix.shape[0])), robot.closure_matrix.shape[0]
     for k, role in enumerate(contacts):
-        for c, name in enumerate(CONTACT_TYPES[constraints.robot.description.contacts[role].type]):
+        for c, name in enumerate(CONTACT_TYPES[robot.description.contacts[role].type]):
             if k == 0 or name != "x":
-                keep.append(rows[role].start + c)
-    return J[keep]
+                keep.append(start + c)
+        start += len(CONTACT_TYPES[robot.description.contacts[role].type])
+    return keep
+
+
+def surface_jacobian(gait: Gait, positions: np.ndarray, kin) -> np.ndarray:
+    """G_q (nv, nv) of G(q, x) = [c(q); y_a2(q) - y_d2(tau_k, alpha); y_sa(q) - tau_start - v_hip tau_k]
+    (the reconstruction (43) at a fixed tau_k), given the rows ``positions`` = dc/dq of the contacts."""
+    return np.vstack([positions, *[output(name)(kin).J[None, :] for name in gait.outputs],
+                      output(gait.velocity_output)(kin).J[None, :]])
+
+
+def surface_parameter_jacobian(gait: Gait, tau: float, dtau: np.ndarray, dtau_start: np.ndarray,
+                               alpha_rows: dict[str, np.ndarray], k: int) -> np.ndarray:
+    """G_x (nv, n) of the same G along tau_k(x) [s] and tau_start(x) [m]: the total x-derivative at fixed q.
+
+    Args:
+        dtau: d tau_k/dx (n,) [s]; dtau_start: d tau_start/dx (n,) [m].
+        alpha_rows: Per output, d y_d/d alpha at tau_k (n_params,).
+        k: Number of contact rows (the rows of G_x above the outputs, zero).
+    """
+    n = gait.vector().size
+    G_x = np.zeros((k + len(gait.outputs) + 1, n))
+    for i, (name, cols) in enumerate(parameter_columns(gait).items()):
+        G_x[k + i] = -gait.function(name).derivatives(tau, gait.params[name])[1] * dtau
+        G_x[k + i, cols] -= alpha_rows[name]
+    G_x[-1] = -(dtau_start + gait.v_hip * dtau)
+    G_x[-1, 0] -= tau
+    return G_x
 
 
 def clearance_sensitivity(constraints: PHZDConstraints, gait: Gait, p: PHZDPoint, sensitivity: PHZDSensitivity,
@@ -226,23 +253,13 @@ def clearance_sensitivity(constraints: PHZDConstraints, gait: Gait, p: PHZDPoint
     robot, n = constraints.robot, gait.vector().size
     guard = constraints.domain.spec.guard[1]
     zero = np.zeros(robot.nv)
-    columns = parameter_columns(gait)
-    jacobians = _parameter_jacobians(gait, np.asarray(fractions, dtype=float) * p.tau_end)
+    keep = position_rows(constraints)
+    jacobians = parameter_jacobians(gait, np.asarray(fractions, dtype=float) * p.tau_end)
     rows = []
     for j, (f, q) in enumerate(zip(fractions, configurations)):
-        tau_k = float(f) * p.tau_end
-        dtau_k = float(f) * sensitivity.tau_end
         kin = RobotKinematics(robot, q, zero)
-        positions = _position_jacobian(constraints, kin)
-        G_q = np.vstack([positions, *[output(name)(kin).J[None, :] for name in gait.outputs],
-                         output(gait.velocity_output)(kin).J[None, :]])
-        G_x = np.zeros((robot.nv, n))
-        k = positions.shape[0]
-        for i, (name, cols) in enumerate(columns.items()):
-            fn, a = gait.function(name), gait.params[name]
-            G_x[k + i] = -fn.derivatives(tau_k, a)[1] * dtau_k
-            G_x[k + i, cols] -= jacobians[name][0][j]
-        G_x[-1] = -(sensitivity.tau_start + gait.v_hip * dtau_k)
-        G_x[-1, 0] -= tau_k
+        G_q = surface_jacobian(gait, contact_constraints(kin, constraints.domain.contacts)[0][keep], kin)
+        G_x = surface_parameter_jacobian(gait, float(f) * p.tau_end, float(f) * sensitivity.tau_end,
+                                         sensitivity.tau_start, {k: v[0][j] for k, v in jacobians.items()}, len(keep))
         rows.append(kin.point(guard)[1].J @ -np.linalg.solve(G_q, G_x))
     return np.array(rows).reshape(len(rows), n)

@@ -1,0 +1,70 @@
+"""The exact derivatives of the restricted Poincare map (delta, W, zeta-, zeta_min) in the gait
+parameters agree with central differences of HybridZeroDynamics.restricted_map, on subject 1's
+under-actuated kneed biped at the fit and near it."""
+
+import numpy as np
+import pytest
+
+from hzd_cli.io.robot_library import RobotChoice
+from hzd_cli.io.subject_csv import read_subject_csv
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.outputs.definitions import COMBINATIONS
+from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import HybridZeroDynamics, momentum_terms
+from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
+from hzd_cli.model.zero_dynamics.phzd_sensitivity import point_sensitivity
+from hzd_cli.model.zero_dynamics.restricted_map_sensitivity import grid_weights, restricted_map_sensitivity
+from hzd_cli.stages.fit import fit_subject
+from hzd_cli.stages.optimize_theorem1 import start_gait
+from tests.support.paths import REPO
+
+SUBJECT = REPO / "data" / "subject1.csv"
+#: Largest accepted error relative to the largest entry of each derivative (measured: below 1e-8).
+TOLERANCE = 1e-6
+#: Relative difference step (the map's Newton solutions are accurate to ~1e-11).
+STEP = 1e-5
+QUANTITIES = ("delta", "work", "zeta_minus", "zeta_min")
+
+
+@pytest.fixture(scope="module")
+def pieces():
+    names = COMBINATIONS["Y1"]
+    subject = read_subject_csv(SUBJECT)
+    system = HybridSystem(RobotChoice.resolve("kneed_biped", SUBJECT).build(), "under")
+    constraints = PHZDConstraints(system)
+    return constraints, HybridZeroDynamics(system, constraints), start_gait(names, fit_subject(subject, names, "cwf"))
+
+
+def integrand(zero_dynamics, q: np.ndarray, w: np.ndarray) -> float:
+    """m g (x_com - x_c) a at a node, as the map integrates it."""
+    a, torque = momentum_terms(zero_dynamics.robot, zero_dynamics.contact_point, q, w)
+    return a * torque
+
+
+def values(pieces, x: np.ndarray) -> np.ndarray:
+    constraints, zero_dynamics, template = pieces
+    gait = template.with_vector(x)
+    r = zero_dynamics.restricted_map(gait, constraints.point(gait))
+    return np.array([getattr(r, name) for name in QUANTITIES])
+
+
+@pytest.mark.parametrize("perturbation", [0.0, 0.02])
+def test_every_derivative_of_the_restricted_map_agrees_with_central_differences(pieces, perturbation):
+    constraints, zero_dynamics, template = pieces
+    x = template.vector() * (1.0 + perturbation * np.random.default_rng(1).standard_normal(template.vector().size))
+    gait = template.with_vector(x)
+    point = constraints.point(gait)
+    r = zero_dynamics.restricted_map(gait, point)
+    # a well-conditioned point: the dense grid's smallest W is apart from the next smallest by far more than a
+    # difference step moves them (so both differences see the same argmin)
+    grid = np.sort(grid_weights(len(r.configurations)) @ np.array(
+        [integrand(zero_dynamics, q, w) for q, w in zip(r.configurations, r.velocities)]))
+    assert grid[1] - grid[0] > 1e-4 * abs(grid[0])
+    exact = restricted_map_sensitivity(zero_dynamics, gait, point, r, point_sensitivity(constraints, gait, point))
+    steps = STEP * np.maximum(1.0, np.abs(x))
+    columns = [(values(pieces, x + h * e) - values(pieces, x - h * e)) / (2 * h) for h, e in zip(steps, np.eye(x.size))]
+    differences = np.stack(columns, axis=1)
+    for name, row in zip(QUANTITIES, differences):
+        derivative = getattr(exact, name)
+        assert derivative.shape == x.shape
+        error = np.max(np.abs(derivative - row)) / np.max(np.abs(row))
+        assert error < TOLERANCE, (name, error)
