@@ -38,10 +38,8 @@ from hzd_cli.model.optimization.phzd_search import PHZDSearch
 from hzd_cli.model.outputs.definitions import COMBINATIONS
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
-from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import (
-    ClosedFormPeriodicity,
-    HybridZeroDynamics,
-)
+from hzd_cli.model.zero_dynamics.closed_form_periodicity import ClosedFormPeriodicity
+from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import HybridZeroDynamics
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 from hzd_cli.stages.fit import FitResult, fit_subject
 from hzd_cli.stages.optimize_config import OptimizeConfig

@@ -29,6 +29,11 @@ from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints, PHZDPoint
+from hzd_cli.model.zero_dynamics.phzd_sensitivity import (
+    PHZDSensitivity,
+    clearance_sensitivity,
+    point_sensitivity,
+)
 
 log = logging.getLogger(__name__)
 
@@ -46,7 +51,8 @@ DENSE_FRACTIONS = np.linspace(0.1, 0.95, 18)
 MIN_CLEARANCE = 1e-4
 #: Constraint value returned where (23) has no solution, so SLSQP backs off.
 INFEASIBLE_VALUE = 1.0
-#: Parameter vectors whose PHZD points are kept (more than one difference-quotient sweep).
+#: Parameter vectors whose PHZD points, clearances and derivatives are kept (SLSQP evaluates the values and
+#: the Jacobians of the equalities and inequalities at the same points).
 CACHE_SIZE = 64
 
 
@@ -89,7 +95,8 @@ class PHZDProblem:
         template: A gait fixing the outputs and their walking functions.
         full_hzd: Use (C2') instead of (C2).
         periodicity: For under-actuated gaits, the zero-dynamics periodicity (an extra
-            equality, ``residual``, and ``n_inequalities`` more inequalities), or None.
+            equality, ``residual``, and ``n_inequalities`` more inequalities, with their derivatives
+            ``residual_jacobian`` and ``inequality_jacobian``), or None.
         max_step_time: Upper bound on tau(vartheta) [s] (default t^H[K], the human step).
         speed: Required hip velocity v_hip [m/s] (an equality), or None.
         step_length: Required distance of the swing foot ahead of the stance foot at impact [m], or None.
@@ -109,6 +116,8 @@ class PHZDProblem:
         self.periodicity = periodicity
         self.names = (template.velocity_output,) + template.outputs
         self._points: OrderedDict[bytes, PHZDPoint | None] = OrderedDict()
+        self._sensitivities: OrderedDict[bytes, PHZDSensitivity] = OrderedDict()
+        self._clearances: OrderedDict[bytes, tuple[np.ndarray, list[np.ndarray]] | None] = OrderedDict()
         self._clearance_guess: list[np.ndarray] | None = None
 
     # -- pieces -----------------------------------------------------------------
@@ -121,20 +130,33 @@ class PHZDProblem:
         Memoized for the last CACHE_SIZE parameter vectors: SLSQP evaluates the equalities and
         the inequalities (and their difference quotients) at the same points.
         """
-        key = x.tobytes()
-        if key in self._points:
-            self._points.move_to_end(key)
-            return self._points[key]
+        return _memoized(self._points, x.tobytes(), lambda: self._new_point(x))
+
+    def _new_point(self, x: np.ndarray) -> PHZDPoint | None:
         try:
             point = self.constraints.point(self.gait(x))
             if not np.all(np.isfinite(np.concatenate([point.c1, point.c2, [point.c3]]))):
                 point = None
         except (HzdError, np.linalg.LinAlgError, ArithmeticError):
             point = None                   # diverging trial parameters: exp overflows, singular systems
-        self._points[key] = point
-        if len(self._points) > CACHE_SIZE:
-            self._points.popitem(last=False)
         return point
+
+    def sensitivity(self, x: np.ndarray, p: PHZDPoint) -> PHZDSensitivity:
+        """d/dx of the quantities of p = point(x) (memoized like the point)."""
+        return _memoized(self._sensitivities, x.tobytes(), lambda: point_sensitivity(self.constraints, self.gait(x), p))
+
+    def clearance(self, x: np.ndarray, p: PHZDPoint) -> tuple[np.ndarray, list[np.ndarray]] | None:
+        """The swing point's heights at ``fractions`` of the step on PZ_alpha and the configurations there, or None
+        where the reconstruction (43) fails; memoized on x and the fractions, warm-started from the last solve."""
+        def solve():
+            try:
+                heights, self._clearance_guess = self.constraints.swing_clearance(
+                    self.gait(x), p, self.fractions, self._clearance_guess)
+                return heights, self._clearance_guess
+            except (HzdError, np.linalg.LinAlgError, ArithmeticError):
+                self._clearance_guess = None
+                return None
+        return _memoized(self._clearances, x.tobytes() + self.fractions.tobytes(), solve)
 
     def cost(self, x: np.ndarray) -> float:
         g = self.gait(x)
@@ -172,17 +194,53 @@ class PHZDProblem:
         n = 5 + self.fractions.size + (self.periodicity.n_inequalities if self.periodicity else 0)
         if p is None:
             return np.full(n, -INFEASIBLE_VALUE)
-        try:
-            heights, self._clearance_guess = self.constraints.swing_clearance(
-                self.gait(x), p, self.fractions, self._clearance_guess)
-            clearance = heights - MIN_CLEARANCE
-        except (HzdError, np.linalg.LinAlgError, ArithmeticError):
-            self._clearance_guess = None
-            clearance = np.full(self.fractions.size, -INFEASIBLE_VALUE)
+        found = self.clearance(x, p)
+        clearance = np.full(self.fractions.size, -INFEASIBLE_VALUE) if found is None else found[0] - MIN_CLEARANCE
         extra = self._periodicity_inequalities(x, p)
         return np.concatenate([[-p.c3 - STRIKE_SPEED, p.tau_end - STRICT_MARGIN, self.max_step_time - p.tau_end,
                                 p.impact.normal_impulse(p.impact_contact) - STRICT_MARGIN,
                                 self._trailing_lift(p) - STRICT_MARGIN], clearance, extra])
+
+    def equality_jacobian(self, x: np.ndarray) -> np.ndarray:
+        """d equalities/dx (rows, n), exact; zero rows where the values are the constant INFEASIBLE_VALUE."""
+        p, n = self.point(x), x.size
+        n_rows = self.equalities(x).size
+        if p is None:
+            rows = np.zeros((n_rows, n))
+            if self.speed is not None:
+                rows[-1, 0] = 1.0
+            return rows
+        s = self.sensitivity(x, p)
+        rows = [s.c1, s.c2] + ([s.c2_full[None, :]] if self.full_hzd else [])
+        if self.periodicity is not None:
+            rows.append(self._periodicity_rows(x, p, s, self.periodicity.residual_jacobian, 1))
+        if self.speed is not None:
+            rows.append(np.eye(1, n, 0))
+        if self.step_length is not None:
+            rows.append(s.step_length[None, :])
+        return np.vstack(rows)
+
+    def inequality_jacobian(self, x: np.ndarray) -> np.ndarray:
+        """d inequalities/dx (rows, n), exact; zero rows where the values are the constant -INFEASIBLE_VALUE."""
+        p, n = self.point(x), x.size
+        if p is None:
+            return np.zeros((self.inequalities(x).size, n))
+        s = self.sensitivity(x, p)
+        found = self.clearance(x, p)
+        clearance = np.zeros((self.fractions.size, n)) if found is None or not self.fractions.size else \
+            clearance_sensitivity(self.constraints, self.gait(x), p, s, self.fractions, found[1])
+        rows = [np.stack([-s.c3, s.tau_end, -s.tau_end, s.normal_impulse, s.trailing_lift]), clearance]
+        if self.periodicity is not None:
+            rows.append(self._periodicity_rows(x, p, s, self.periodicity.inequality_jacobian,
+                                               self.periodicity.n_inequalities))
+        return np.vstack(rows)
+
+    def _periodicity_rows(self, x: np.ndarray, p: PHZDPoint, s: PHZDSensitivity, rows, count: int) -> np.ndarray:
+        """The periodicity's derivative rows (count, n), zero where its values are the constant of a failure."""
+        try:
+            return np.reshape(rows(self.gait(x), p, s), (count, x.size))
+        except (HzdError, np.linalg.LinAlgError, ArithmeticError):
+            return np.zeros((count, x.size))
 
     def _periodicity_inequalities(self, x: np.ndarray, p: PHZDPoint) -> np.ndarray:
         if self.periodicity is None:
@@ -240,8 +298,9 @@ class PHZDProblem:
             callback = self._reporter(index, len(candidates))
             with np.errstate(all="ignore"):       # diverging trial points are rejected by value, not warned about
                 sol = minimize(self.cost, xs, jac=self.cost_gradient, method="SLSQP", callback=callback,
-                               constraints=[{"type": "eq", "fun": self.equalities},
-                                            {"type": "ineq", "fun": self.inequalities}],
+                               constraints=[{"type": "eq", "fun": self.equalities, "jac": self.equality_jacobian},
+                                            {"type": "ineq", "fun": self.inequalities,
+                                             "jac": self.inequality_jacobian}],
                                options={"maxiter": max_iterations, "ftol": 1e-12})
             violation = self.violation(sol.x)
             feasible = violation < tolerance
@@ -290,3 +349,14 @@ class PHZDProblem:
         ok = bool(sol.success) and self.violation(sol.x) < tol
         return OptimizationResult(g, point, float(sum(costs.values())), costs, cors, ok, str(sol.message), starts,
                                   int(sol.nit), seconds, history)
+
+
+def _memoized(cache: OrderedDict, key: bytes, compute):
+    """cache[key], computed by ``compute()`` on a miss; the CACHE_SIZE most recently used keys are kept."""
+    if key in cache:
+        cache.move_to_end(key)
+        return cache[key]
+    value = cache[key] = compute()
+    if len(cache) > CACHE_SIZE:
+        cache.popitem(last=False)
+    return value

@@ -17,7 +17,6 @@ positive (the classical restricted Poincare map, Westervelt et al. 2003).
 
 from __future__ import annotations
 
-from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -136,35 +135,3 @@ class HybridZeroDynamics:
         return RestrictedPoincare(delta, work, zeta_minus, float(zeta_plus + np.min(cumulative)), tuple(configurations),
                                   tuple(velocities))
 
-
-class ClosedFormPeriodicity:
-    """Periodicity, stability and completion of the step as optimization constraints.
-
-    Equality: ((1 - delta^2) zeta- - W) / zeta- = 0; inequalities: 1 - delta^2 > margin
-    (exponential stability of the restricted map) and zeta_min / zeta- > margin (the step
-    completes without the robot falling back).
-    """
-
-    MARGIN = 1e-3
-    n_inequalities = 2
-
-    def __init__(self, zero_dynamics: HybridZeroDynamics) -> None:
-        self.zero_dynamics = zero_dynamics
-        self._cache: OrderedDict[bytes, RestrictedPoincare] = OrderedDict()
-
-    def _map(self, gait: Gait, point: PHZDPoint) -> RestrictedPoincare:
-        """The restricted map, memoized on the gait's parameters (equalities and inequalities share it)."""
-        key = gait.vector().tobytes()
-        if key not in self._cache:
-            self._cache[key] = self.zero_dynamics.restricted_map(gait, point)
-            if len(self._cache) > 64:
-                self._cache.popitem(last=False)
-        return self._cache[key]
-
-    def residual(self, gait: Gait, point: PHZDPoint) -> float:
-        r = self._map(gait, point)
-        return r.periodicity / r.zeta_minus
-
-    def inequalities(self, gait: Gait, point: PHZDPoint) -> np.ndarray:
-        r = self._map(gait, point)
-        return np.array([1.0 - r.eigenvalue - self.MARGIN, r.zeta_min / r.zeta_minus - self.MARGIN])

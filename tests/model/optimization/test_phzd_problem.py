@@ -1,15 +1,27 @@
 """The PHZD optimization of Ames 2011: its optimum satisfies Theorem 1 and is the fixed point of
-the simulated step; the full-HZD variant keeps y1 through the impact."""
+the simulated step; the full-HZD variant keeps y1 through the impact; the constraint Jacobians
+SLSQP gets (the under-actuated problem's, every row) are exact."""
+
+import copy
 
 import numpy as np
 import pytest
 
 from hzd_cli.io.gait_file import closed_loop_of, load_gait
+from hzd_cli.model.optimization.phzd_problem import INFEASIBLE_VALUE, PHZDProblem
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
+from hzd_cli.model.zero_dynamics.closed_form_periodicity import ClosedFormPeriodicity
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from tests.support.paths import REPO
+from tests.support.under_actuated import subject1_under_actuated
 
 SUBJECT = REPO / "data" / "subject1.csv"
+#: Relative difference step: the clearance and periodicity rows come from Newton solutions accurate to ~1e-11,
+#: which at a step of 1e-5 costs the differences ~3e-6 (relative to the row's largest entry), at 3e-5 ~1e-6.
+STEP = 3e-5
+#: Largest accepted error of a Jacobian row relative to its largest entry (measured: 7e-7 on a clearance row,
+#: below 5e-8 on the others).
+TOLERANCE = 2e-6
 
 
 def test_optimum_satisfies_theorem_1(optimized):
@@ -39,3 +51,30 @@ def test_full_hzd_variant_keeps_y1_through_impact(tmp_path):
     result = run_optimize(OptimizeConfig(subject=SUBJECT, starts=1, hzd="full", output=out))
     assert abs(result.result.point.c2_full) < 1e-8
     assert np.max(np.abs(result.result.point.c2)) < 1e-8
+
+
+@pytest.fixture(scope="module")
+def under_actuated():
+    """Subject 1's under-actuated Theorem-1 problem (with (C2') and a step length, so that every row is there)."""
+    p = subject1_under_actuated()
+    return PHZDProblem(p.constraints, p.data, p.template, full_hzd=True,
+                       periodicity=ClosedFormPeriodicity(p.zero_dynamics), step_length=0.6)
+
+
+@pytest.mark.parametrize("speed", [None, 1.1])
+def test_the_constraint_jacobians_slsqp_gets_agree_with_central_differences(under_actuated, speed):
+    """Every equality and inequality row, the periodicity and clearance at the dense fractions among them."""
+    problem = copy.copy(under_actuated)
+    problem.speed = speed
+    x0 = problem.template.vector()
+    x = x0 * (1.0 + 0.01 * np.random.default_rng(2).standard_normal(x0.size))
+    steps = STEP * np.maximum(1.0, np.abs(x))
+    for values, jacobian in [(problem.equalities, problem.equality_jacobian),
+                             (problem.inequalities, problem.inequality_jacobian)]:
+        assert np.all(np.abs(values(x)) != INFEASIBLE_VALUE)
+        differences = np.stack([(values(x + h * e) - values(x - h * e)) / (2 * h)
+                                for h, e in zip(steps, np.eye(x.size))], axis=1)
+        exact = jacobian(x)
+        assert exact.shape == differences.shape
+        scale = np.maximum(np.max(np.abs(differences), axis=1, keepdims=True), 1e-3)
+        assert np.max(np.abs(exact - differences) / scale) < TOLERANCE

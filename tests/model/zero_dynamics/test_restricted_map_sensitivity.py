@@ -5,19 +5,10 @@ under-actuated kneed biped at the fit and near it."""
 import numpy as np
 import pytest
 
-from hzd_cli.io.robot_library import RobotChoice
-from hzd_cli.io.subject_csv import read_subject_csv
-from hzd_cli.model.dynamics.hybrid_system import HybridSystem
-from hzd_cli.model.outputs.definitions import COMBINATIONS
-from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import HybridZeroDynamics, momentum_terms
-from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
+from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import momentum_terms
 from hzd_cli.model.zero_dynamics.phzd_sensitivity import point_sensitivity
 from hzd_cli.model.zero_dynamics.restricted_map_sensitivity import grid_weights, restricted_map_sensitivity
-from hzd_cli.stages.fit import fit_subject
-from hzd_cli.stages.optimize_theorem1 import start_gait
-from tests.support.paths import REPO
-
-SUBJECT = REPO / "data" / "subject1.csv"
+from tests.support.under_actuated import subject1_under_actuated
 #: Largest accepted error relative to the largest entry of each derivative (measured: below 1e-8).
 TOLERANCE = 1e-6
 #: Relative difference step (the map's Newton solutions are accurate to ~1e-11).
@@ -27,11 +18,8 @@ QUANTITIES = ("delta", "work", "zeta_minus", "zeta_min")
 
 @pytest.fixture(scope="module")
 def pieces():
-    names = COMBINATIONS["Y1"]
-    subject = read_subject_csv(SUBJECT)
-    system = HybridSystem(RobotChoice.resolve("kneed_biped", SUBJECT).build(), "under")
-    constraints = PHZDConstraints(system)
-    return constraints, HybridZeroDynamics(system, constraints), start_gait(names, fit_subject(subject, names, "cwf"))
+    p = subject1_under_actuated()
+    return p.constraints, p.zero_dynamics, p.template
 
 
 def integrand(zero_dynamics, q: np.ndarray, w: np.ndarray) -> float:
