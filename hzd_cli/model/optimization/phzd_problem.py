@@ -128,7 +128,7 @@ class PHZDProblem:
         """The PHZD point of x, or None where (23) has no solution.
 
         Memoized for the last CACHE_SIZE parameter vectors: SLSQP evaluates the equalities and
-        the inequalities (and their difference quotients) at the same points.
+        the inequalities (and their Jacobians) at the same points.
         """
         return _memoized(self._points, x.tobytes(), lambda: self._new_point(x))
 
@@ -204,9 +204,8 @@ class PHZDProblem:
     def equality_jacobian(self, x: np.ndarray) -> np.ndarray:
         """d equalities/dx (rows, n), exact; zero rows where the values are the constant INFEASIBLE_VALUE."""
         p, n = self.point(x), x.size
-        n_rows = self.equalities(x).size
         if p is None:
-            rows = np.zeros((n_rows, n))
+            rows = np.zeros((self.equalities(x).size, n))
             if self.speed is not None:
                 rows[-1, 0] = 1.0
             return rows

@@ -104,7 +104,7 @@ class HybridZeroDynamics:
         self._guesses: list[np.ndarray] | None = None
 
     def restricted_map(self, gait: Gait, point: PHZDPoint) -> RestrictedPoincare:
-        """delta, W and zeta along the step of the PHZD point of a gait."""
+        """delta, W and zeta along the step of the PHZD point of a gait (with q and w at the Gauss nodes)."""
         robot = self.robot
         tau_start = point.tau_start
         nodes, weights = np.polynomial.legendre.leggauss(NODES)
