@@ -11,6 +11,7 @@ from hzd_cli.model.optimization.constrained_least_squares import (
     solve_constrained_least_squares,
     tangential_step,
 )
+from tests.support.call_log import logged
 
 
 def test_tangential_step_is_the_qp_minimizer():
@@ -89,16 +90,7 @@ def test_no_jacobian_is_taken_that_no_step_could_use(limit):
     n + 1 simulations in the multi-domain problems), from the near start of the arc above, where
     every step is accepted. A trial step with its second-order correction counts two, so the limit
     may be passed by one."""
-    calls: list[str] = []
-
-    def constraints(x):
-        calls.append("evaluation")
-        return circle(x)
-
-    def jacobians(x):
-        calls.append("jacobian")
-        return circle_jacobians(x)
-
+    calls, constraints, jacobians = logged(circle, circle_jacobians)
     objective = (lambda x: x - 2.0, lambda x: np.eye(2))
     sol = solve_constrained_least_squares(constraints, jacobians, objective, np.array([0.75, np.sqrt(1 - 0.75 ** 2)]),
                                           tolerance=1e-10, ftol=1e-14, max_evaluations=limit, refresh=1)

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from hzd_cli.model.optimization.feasibility import linearized_step, solve_feasibility
+from tests.support.call_log import logged
 
 
 def circle(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -94,16 +95,7 @@ def test_broyden_updates_between_jacobians_reach_the_same_root(refresh):
 def test_no_jacobian_is_taken_that_no_step_could_use(limit):
     """At the evaluation limit the last call is a constraint evaluation, never a Jacobian (a Jacobian
     costs n + 1 simulations in the multi-domain problems): each Jacobian is followed by a trial step."""
-    calls: list[str] = []
-
-    def constraints(x):
-        calls.append("evaluation")
-        return banana(x)
-
-    def jacobians(x):
-        calls.append("jacobian")
-        return banana_jacobians(x)
-
+    calls, constraints, jacobians = logged(banana, banana_jacobians)
     sol = solve_feasibility(constraints, jacobians, np.array([-1.2, 1.0, 3.0]), tolerance=1e-12,
                             max_evaluations=limit)
     assert not sol.success and sol.nfev <= limit and calls[-1] == "evaluation", calls
