@@ -12,14 +12,19 @@ casadi for f again with the gradient, and so on; the answers are cached on the l
 
 Errors: an exception raised by the problem (or a KeyboardInterrupt, Ctrl-C) inside a callback
 is kept, IPOPT is stopped at once (casadi's interrupt path), and :func:`solve` re-raises the
-exception itself, not a casadi RuntimeError.
+exception itself, not a casadi RuntimeError. A SIGINT that arrives while IPOPT's own code runs
+raises at the next bytecode Python runs, which may be casadi's wrapper around a callback rather
+than the callback: so in the main thread the SIGINT handler also keeps the exception it raises,
+and the next callback or the end of :func:`solve` raises it again (one Ctrl-C, one interrupt).
 """
 
 from __future__ import annotations
 
 import contextlib
 import logging
+import signal
 import sys
+import threading
 import time
 from dataclasses import dataclass, field
 from typing import Any, Callable
@@ -118,6 +123,7 @@ class _Evaluator:
         self.problem_seconds = 0.0
         self.callback_seconds = 0.0
         self.error: BaseException | None = None
+        self.interrupt: BaseException | None = None     # raised by the SIGINT handler during the solve
 
     def __call__(self, method: str, x: np.ndarray) -> Any:
         """The value of nlp.<method>(x), from the cache if x equals the last x."""
@@ -150,6 +156,8 @@ class _Evaluator:
         try:
             if self.error is not None:
                 raise KeyboardInterrupt
+            if self.interrupt is not None:
+                raise self.interrupt
             evaluate()
         except BaseException as error:  # noqa: BLE001 - re-raised by solve()
             if self.error is None:
@@ -348,6 +356,30 @@ def _unavailable_option(options: IpoptOptions, detail: str) -> ConfigError:
                             "that use HSL (equilibration-based scaling) need libhsl, not bundled with casadi")
 
 
+@contextlib.contextmanager
+def _kept_interrupts(evaluator: _Evaluator):
+    """In the main thread, wrap the SIGINT handler so that the exception it raises is also kept in
+    ``evaluator.interrupt`` (a handler that ignores SIGINT stays as it is; signals reach only the
+    main thread, so elsewhere nothing changes)."""
+    previous = signal.getsignal(signal.SIGINT)
+    if threading.current_thread() is not threading.main_thread() or not callable(previous):
+        yield
+        return
+
+    def keep(signum: int, frame: Any) -> None:
+        try:
+            previous(signum, frame)
+        except BaseException as error:  # noqa: BLE001 - kept, then raised on
+            evaluator.interrupt = evaluator.interrupt or error
+            raise
+
+    signal.signal(signal.SIGINT, keep)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 def solve(nlp: SparseNLP, options: IpoptOptions | None = None) -> NLPResult:
     """Solve the problem with IPOPT from nlp.x0.
 
@@ -393,7 +425,7 @@ def solve(nlp: SparseNLP, options: IpoptOptions | None = None) -> NLPResult:
     arguments = {"x0": nlp.x0, "lbx": nlp.lbx, "ubx": nlp.ubx}
     if nlp.m:
         arguments.update(lbg=nlp.lbg, ubg=nlp.ubg)
-    with contextlib.redirect_stderr(_CasadiWarningFilter(sys.stderr)) as stderr:
+    with contextlib.redirect_stderr(_CasadiWarningFilter(sys.stderr)) as stderr, _kept_interrupts(evaluator):
         try:
             solution = solver(**arguments)
         finally:
@@ -402,6 +434,8 @@ def solve(nlp: SparseNLP, options: IpoptOptions | None = None) -> NLPResult:
     status = str(stats["return_status"])
     if evaluator.error is not None:
         raise evaluator.error
+    if evaluator.interrupt is not None:
+        raise evaluator.interrupt
     if status in ("NonIpopt_Exception_Thrown", "User_Requested_Stop"):
         # casadi caught a Ctrl-C outside our callbacks (its own interrupt check): the same request.
         raise KeyboardInterrupt

@@ -249,6 +249,29 @@ def test_ctrl_c_during_the_solve_propagates():
     assert time.perf_counter() - started < 5.0
 
 
+def test_an_interrupt_swallowed_inside_a_callback_still_stops_the_solve():
+    """A SIGINT whose KeyboardInterrupt something catches (casadi's wrapper around a callback, or a
+    library that catches BaseException, as trimesh does around its imports) is raised again by the
+    next callback: the solve stops there."""
+    nlp = PendulumSwingUp(60)
+    objective, calls = nlp.objective, [0]
+
+    def swallowing(x):
+        calls[0] += 1
+        if calls[0] == 3:
+            try:
+                os.kill(os.getpid(), signal.SIGINT)
+                time.sleep(0.01)
+            except KeyboardInterrupt:
+                pass
+        return objective(x)
+
+    nlp.objective = swallowing
+    with pytest.raises(KeyboardInterrupt):
+        solve(nlp, QUIET)
+    assert calls[0] == 3
+
+
 def test_progress_lines_go_to_the_logger(caplog):
     with caplog.at_level(logging.INFO, logger="hzd_cli.model.optimization.ipopt_solver"):
         result = solve(HS071(), IpoptOptions(progress_every=3))
