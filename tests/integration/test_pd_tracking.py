@@ -21,8 +21,9 @@ def test_pd_tracking_walks(gait, exported, feedforward, tmp_path):
     integration takes small steps: each simulated step is costly)."""
     args = ["simulate", str(gait), "--controller", "pd", "--trajectory", exported["h5"]["files"]["artifact"],
             "--steps", "2", "-o", str(tmp_path / "pd.h5"), "--json"]
-    # Zhao's pure PD law needs stiffer gains than PD with the nominal torques fed forward
-    extra = [] if feedforward else ["--no-feedforward", "--kp", "3000", "--kd", "150"]
+    # Zhao's pure PD law needs stiffer gains than PD with the nominal torques fed forward; with the
+    # torques fed forward the loop is not stiff, and integrator tolerance 1e-8 gives the same walk
+    extra = ["--rtol", "1e-8", "--atol", "1e-8"] if feedforward else ["--no-feedforward", "--kp", "3000", "--kd", "150"]
     result = CliRunner().invoke(hzd, args + extra)
     assert result.exit_code == 0, result.output
     m = json.loads(result.output)
@@ -39,7 +40,8 @@ def test_pd_tracking_of_the_exported_multi_domain_step_walks(tmp_path: Path):
     assert CliRunner().invoke(hzd, ["export-trajectory", str(SHIPPED_GAIT), "--format", "csv",
                                     "-o", str(traj)]).exit_code == 0
     result = CliRunner().invoke(hzd, ["simulate", str(SHIPPED_GAIT), "--controller", "pd", "--trajectory", str(traj),
-                                      "--steps", "2", "-o", str(tmp_path / "pd.h5"), "--json"])
+                                      "--steps", "2", "--rtol", "1e-8", "--atol", "1e-8", "-o", str(tmp_path / "pd.h5"),
+                                      "--json"])
     assert result.exit_code == 0, result.output
     m = json.loads(result.output)
     assert m["steps"] == 2 and m["contact_violations"] == 0 and m["min_normal_force"] > 4.0
