@@ -12,10 +12,9 @@ casadi for f again with the gradient, and so on; the answers are cached on the l
 
 Errors: an exception raised by the problem (or a KeyboardInterrupt, Ctrl-C) inside a callback
 is kept, IPOPT is stopped at once (casadi's interrupt path), and :func:`solve` re-raises the
-exception itself, not a casadi RuntimeError. A SIGINT that arrives while IPOPT's own code runs
-raises at the next bytecode Python runs, which may be casadi's wrapper around a callback rather
-than the callback: so in the main thread the SIGINT handler also keeps the exception it raises,
-and the next callback or the end of :func:`solve` raises it again (one Ctrl-C, one interrupt).
+exception itself, not a casadi RuntimeError. Code inside a callback may catch the KeyboardInterrupt
+of a SIGINT (a library that catches BaseException): so in the main thread the SIGINT handler also
+keeps the exception it raises, and the next callback or the end of :func:`solve` raises it again.
 """
 
 from __future__ import annotations

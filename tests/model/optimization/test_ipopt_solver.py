@@ -233,7 +233,16 @@ def test_keyboard_interrupt_in_a_callback_propagates(capsys):
     assert capsys.readouterr().err == ""
 
 
-def test_ctrl_c_during_the_solve_propagates():
+@pytest.fixture
+def default_sigint():
+    """Python's own SIGINT handler for the test (it raises KeyboardInterrupt), whatever an earlier
+    test in this process left installed, and the previous one back afterwards."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
+def test_ctrl_c_during_the_solve_propagates(default_sigint):
     """A real SIGINT, arriving whenever it does (in IPOPT or in a callback)."""
     slow = PendulumSwingUp(200, torque=6.0, power=20.0)
     objective = slow.objective
@@ -249,10 +258,9 @@ def test_ctrl_c_during_the_solve_propagates():
     assert time.perf_counter() - started < 5.0
 
 
-def test_an_interrupt_swallowed_inside_a_callback_still_stops_the_solve():
-    """A SIGINT whose KeyboardInterrupt something catches (casadi's wrapper around a callback, or a
-    library that catches BaseException, as trimesh does around its imports) is raised again by the
-    next callback: the solve stops there."""
+def test_an_interrupt_swallowed_inside_a_callback_still_stops_the_solve(default_sigint):
+    """A SIGINT whose KeyboardInterrupt something catches (a library that catches BaseException, as
+    trimesh does around its imports) is raised again by the next callback: the solve stops there."""
     nlp = PendulumSwingUp(60)
     objective, calls = nlp.objective, [0]
 
