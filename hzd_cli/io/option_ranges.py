@@ -85,6 +85,7 @@ RANGES: dict[str, Range] = {
     "max_iterations": at_least(0),
     "restore_evaluations": at_least(1),
     "workers": at_least(1, 1024),
+    "strike_speed": above(0.0),
     # simulate, stability, validate, export-trajectory
     "steps": at_least(1, 10_000),
     "verify_steps": at_least(1, 10_000),

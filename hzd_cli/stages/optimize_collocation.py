@@ -136,7 +136,7 @@ def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> Colloc
         epsilon=config.epsilon, intervals=intervals_of(config.intervals, system), sigma=config.sigma,
         h_max=config.h_max, min_step_length=config.min_step_length if len(system) > 1 else 0.0,
         max_step_time=config.max_step_time or (human if len(system) == 1 else 2.0 * human),
-        max_duration=DURATION_BOUND * human)
+        max_duration=DURATION_BOUND * human, strike_speed=config.strike_speed)
     warm = warm_start(config, system)
     guess = None
     if warm is not None:

@@ -62,5 +62,8 @@ class OptimizeConfig:
     intervals: str | None = setting(None, "Collocation: Hermite-Simpson intervals, one count for every domain or one "
                                     "per domain (e.g. 6,10,8) [default: the robot YAML's optimize.intervals, else 8 per "
                                     "domain].")
+    strike_speed: float | None = setting(None, "Collocation: largest downward speed of the striking point just before "
+                                         "each impact [m/s] (a gentler strike) [default: the robot YAML's "
+                                         "optimize.strike_speed, else no bound].")
     output: Path | None = setting(None, "Artifact to write [default: out/<subject>.<outputs>.optimize.h5].",
                                   short="-o", metavar="FILE")

@@ -61,7 +61,31 @@ def test_a_robot_yaml_sets_its_own_optimize_options_and_flags_win():
     flags = with_robot_options(OptimizeConfig(robot="bolt", method="theorem1", outputs="Y1"), bolt)
     assert (flags.method, flags.outputs, flags.intervals) == ("theorem1", "Y1", "24")
     kneed = with_robot_options(OptimizeConfig(), load_robot_description(robot_yaml_path("kneed_biped")))
-    assert (kneed.method, kneed.outputs, kneed.intervals) == (None, None, None)
+    assert (kneed.method, kneed.outputs, kneed.intervals, kneed.strike_speed) == (None, None, None, None)
+
+
+def test_a_strike_speed_from_the_robot_yaml_reaches_the_transcription_and_the_flag_wins(monkeypatch):
+    """``optimize.strike_speed`` becomes the option where ``--strike-speed`` is not given, and the
+    collocation stage hands it to the transcription's settings (it bounds the strike there)."""
+    bolt = load_robot_description(robot_yaml_path("bolt"))
+    yaml_speed = replace(bolt, optimize={**bolt.optimize, "strike_speed": 0.25})
+    assert with_robot_options(OptimizeConfig(robot="bolt"), yaml_speed).strike_speed == 0.25
+    assert with_robot_options(OptimizeConfig(robot="bolt", strike_speed=0.5), yaml_speed).strike_speed == 0.5
+    import hzd_cli.stages.optimize_collocation as stage
+
+    seen = {}
+
+    def stop(system, reference, settings, options, guess):
+        seen["strike_speed"] = settings.strike_speed
+        raise RuntimeError("stopped before solving")
+
+    monkeypatch.setattr(stage, "search_gait", stop)
+    config = replace(with_robot_options(OptimizeConfig(robot="bolt", subject=SUBJECT), yaml_speed), actuation="under")
+    choice = RobotChoice.resolve("bolt", SUBJECT)
+    system = HybridSystem(choice.build(), "under")
+    with pytest.raises(RuntimeError, match="stopped"):
+        stage.run_collocation(config, choice, system)
+    assert seen["strike_speed"] == 0.25
 
 
 def test_an_unknown_method_in_a_robot_yaml_names_the_file_and_key():

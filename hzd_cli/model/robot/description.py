@@ -8,6 +8,7 @@ key or a value of the wrong type is a :class:`RobotModelError` naming the file a
 
 from __future__ import annotations
 
+import math
 import os
 
 from dataclasses import dataclass, field
@@ -142,7 +143,7 @@ class RobotDescription:
     reference: str = "human"
     start: Path | None = None
     subject: Path | None = None
-    optimize: dict[str, str] = field(default_factory=dict)
+    optimize: dict[str, str | float] = field(default_factory=dict)
 
     @property
     def directory(self) -> Path:
@@ -159,7 +160,9 @@ TOP_KEYS = {"name", "description", "urdf", "base", "sides", "points", "segments"
             "actuators", "relabel", "guard_seed", "hybrid", "lock", "springs", "closures", "outputs", "reference",
             "start", "subject", "optimize"}
 #: Options of ``hzd optimize`` a robot YAML may set for the robot (``optimize:``); flags win.
-OPTIMIZE_KEYS = ("method", "outputs", "intervals")
+OPTIMIZE_KEYS = ("method", "outputs", "intervals", "strike_speed")
+#: Keys of ``optimize:`` that are numbers [m/s] (as ``--strike-speed``), each greater than zero.
+OPTIMIZE_SPEEDS = ("strike_speed",)
 #: What ``hzd optimize`` fits a robot's gait to: human data (Ames (20), Zhao (52)) or a SLIP
 #: walking gait (Zhao (63)).
 REFERENCES = ("human", "slip")
@@ -214,14 +217,29 @@ def parse_robot_description(raw: dict[str, Any], path: Path) -> RobotDescription
                               name="reference")
     start = None if raw.get("start") is None else p.parent / str(raw["start"])
     subject = None if raw.get("subject") is None else Path(os.path.normpath(p.parent / str(raw["subject"])))
-    optimize = {k: str(v) for k, v in r.mapping("optimize", (str, int), optional=True).items()}
-    for key in optimize:
-        if key not in OPTIMIZE_KEYS:
-            raise RobotModelError(f"unknown key 'optimize.{key}'; use some of {', '.join(OPTIMIZE_KEYS)}", file=p,
-                                  name=f"optimize.{key}")
+    optimize = _optimize(r)
     return RobotDescription(p, r.get("name", str), str(raw.get("description", "")), r.get("urdf", dict), base, sides,
                             points, segments, feet, lengths, contacts, actuators, swap, negate, seed, hybrid, lock,
                             springs, closures, joint_outputs, reference, start, subject, optimize)
+
+
+def _optimize(r: _Reader) -> dict[str, str | float]:
+    """``optimize:``: names and counts as the flags' text; a speed a finite number > 0."""
+    out: dict[str, str | float] = {}
+    for key, value in r.mapping("optimize", (str, int, float), optional=True).items():
+        name = f"optimize.{key}"
+        if key not in OPTIMIZE_KEYS:
+            raise RobotModelError(f"unknown key '{name}'; use some of {', '.join(OPTIMIZE_KEYS)}", file=r.path,
+                                  name=name)
+        if key in OPTIMIZE_SPEEDS:
+            if isinstance(value, (bool, str)) or not (math.isfinite(value) and value > 0.0):
+                raise RobotModelError(f"'{name}' must be a speed > 0 [m/s], got {value!r}", file=r.path, name=name)
+            out[key] = float(value)
+        elif isinstance(value, float):
+            raise RobotModelError(f"'{name}' has the wrong type", file=r.path, name=name)
+        else:
+            out[key] = str(value)
+    return out
 
 
 def _joint_output(r: _Reader, key: str, raw: dict[str, Any]) -> dict[str, float]:

@@ -21,12 +21,22 @@ from tests.support.kneed_biped import robot_files
     (lambda d: d.update(sides={"stance": "left", "swing": "left"}), "sides"),
     (lambda d: d.update(optimize={"solver": "snopt"}), "optimize.solver"),
     (lambda d: d.update(optimize={"intervals": [8, 8]}), "optimize.intervals"),
+    (lambda d: d.update(optimize={"strike_speed": 0.0}), "optimize.strike_speed"),
+    (lambda d: d.update(optimize={"strike_speed": -0.3}), "optimize.strike_speed"),
+    (lambda d: d.update(optimize={"strike_speed": "fast"}), "optimize.strike_speed"),
+    (lambda d: d.update(optimize={"strike_speed": float("nan")}), "optimize.strike_speed"),
+    (lambda d: d.update(optimize={"intervals": 2.5}), "optimize.intervals"),
 ])
 def test_bad_yaml_entries(tmp_path, edit, expected):
     path = robot_files(tmp_path, edit)
     with pytest.raises(RobotModelError, match=expected) as info:
         load_robot(path)
     assert str(path) in str(info.value)
+
+
+def test_a_strike_speed_in_optimize_is_read_as_a_number(tmp_path):
+    path = robot_files(tmp_path, lambda d: d.update(optimize={"strike_speed": 0.3, "intervals": 12}))
+    assert load_robot_description(path).optimize == {"strike_speed": 0.3, "intervals": "12"}
 
 
 def test_declared_output_may_not_shadow_a_builtin(tmp_path: Path):

@@ -1,7 +1,8 @@
 """Constraint rows at the ends of the domains: guards, impacts, resets and the PHZD conditions.
 
 * the guard of domain v at its last point (Zhao (17)): the point's height or the contact's
-  normal force is zero, a height guard crossed downward (transversality, RC4/RC7, SC2);
+  normal force is zero, a height guard crossed downward (transversality, RC4/RC7, SC2), and,
+  with ``strike_speed``, not faster than that (a gentler strike);
 * the impact on the edge leaving v (Zhao (18), Ames (4)): M (v+ - v-) = Jc^T Lambda with the
   contacts the impact holds at rest after it, Jc v+ = 0; their normal impulses compressive;
   every contact of v the impact does not hold (the trailing foot) rising after it at
@@ -36,7 +37,8 @@ from hzd_cli.model.robot.motion_kinematics import MotionKinematics
 
 
 def guard_rows(robot, plan: DomainPlan, end: PointData, settings: TranscriptionSettings) -> list[RowGroup]:
-    """h_v = 0 at the domain's last point, and a height guard's point descending there."""
+    """h_v = 0 at the domain's last point, and a height guard's point descending there (at most
+    at ``strike_speed``, if set)."""
     kind, target = plan.domain.spec.guard
     if kind == "normal_force":
         n = plan.normal_rows[target]
@@ -51,7 +53,13 @@ def guard_rows(robot, plan: DomainPlan, end: PointData, settings: TranscriptionS
                           settings.transversality)
     t.derivative([0], end.index["q"], -z.rate_q[None, :])
     t.derivative([0], end.index["v"], -z.J[None, :])
-    return [g, t]
+    if settings.strike_speed is None:
+        return [g, t]
+    s = RowGroup.at_least(f"guard of {plan.name} struck at most at strike_speed (gentle strike) [m/s]", [z.rate],
+                          -settings.strike_speed)
+    s.derivative([0], end.index["q"], z.rate_q[None, :])
+    s.derivative([0], end.index["v"], z.J[None, :])
+    return [g, t, s]
 
 
 def impact_rows(robot, plan: DomainPlan, end: PointData, lay: VariableLayout, z: np.ndarray,

@@ -31,6 +31,9 @@ class TranscriptionSettings:
             the striking contact's (the boundary between held and released).
         min_duration, max_duration: Bounds on each domain's duration [s].
         transversality: Smallest downward speed of a height guard's point at its strike [m/s].
+        strike_speed: Largest downward speed of a height guard's point at its strike [m/s], the
+            guard's rate bounded from the other side (a gentler foot strike: a compliant contact
+            rebounds in proportion to it, docs/validation.md); None: no bound.
         lift_speed: Smallest upward speed [m/s] just after an impact of each contact the impact
             releases (the trailing foot of a single-support gait): the impact model holds only the
             next domain's contacts and is valid only if the others lift off; a margin, since at
@@ -56,6 +59,7 @@ class TranscriptionSettings:
     min_duration: float = 0.005
     max_duration: float = 2.0
     transversality: float = 0.01
+    strike_speed: float | None = None
     lift_speed: float = 0.02
     friction: bool = True
     first_interval: float = 0.25

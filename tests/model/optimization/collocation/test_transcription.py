@@ -40,9 +40,9 @@ def kneed() -> tuple[HybridSystem, HumanReference]:
     return HybridSystem(robot, "under"), HumanReference.of(subject, parse_output_selection("Y1"), "cwf", robot)
 
 
-def kneed_transcription(intervals: int) -> GaitTranscription:
+def kneed_transcription(intervals: int, strike_speed: float | None = None) -> GaitTranscription:
     system, reference = kneed()
-    settings = replace(KNEED, intervals=(intervals,), max_step_time=reference.data.duration)
+    settings = replace(KNEED, intervals=(intervals,), max_step_time=reference.data.duration, strike_speed=strike_speed)
     template = reference.template(system)
     guess = reference.scratch(system, template, settings.fractions_of(system))
     return GaitTranscription(system, template, settings, reference.cost, guess)
@@ -68,6 +68,19 @@ def nudged(tr: GaitTranscription, seed: int = 0) -> np.ndarray:
     return tr.x0 + 1e-3 * np.random.default_rng(seed).standard_normal(tr.n)
 
 
+def assert_row_derivatives(row_of, z: np.ndarray) -> None:
+    """Each dense derivative block of the one-row group ``row_of(z)`` equals central differences."""
+    for _, cols, block, dense in row_of(z).parts:
+        assert dense
+        for k, col in enumerate(cols):
+            h = 1e-6 * max(1.0, abs(z[col]))
+            ahead, behind = z.copy(), z.copy()
+            ahead[col] += h
+            behind[col] -= h
+            difference = (row_of(ahead).values[0] - row_of(behind).values[0]) / (2.0 * h)
+            assert block[0, k] == pytest.approx(difference, abs=1e-6)
+
+
 def test_kneed_biped_derivatives_match_central_differences() -> None:
     tr = kneed_transcription(3)
     worst = check_derivatives(tr, nudged(tr))
@@ -89,15 +102,7 @@ def test_the_trailing_foot_rises_after_the_impact_by_a_row_with_exact_derivative
     z = tr.physical(nudged(tr))
     row = lift_row(z)
     assert row.values.size == 1 and row.lower[0] == KNEED.lift_speed == 0.02
-    for _, cols, block, dense in row.parts:
-        assert dense
-        for k, col in enumerate(cols):
-            h = 1e-6 * max(1.0, abs(z[col]))
-            ahead, behind = z.copy(), z.copy()
-            ahead[col] += h
-            behind[col] -= h
-            difference = (lift_row(ahead).values[0] - lift_row(behind).values[0]) / (2.0 * h)
-            assert block[0, k] == pytest.approx(difference, abs=1e-6)
+    assert_row_derivatives(lift_row, z)
     q, v = tr.layout.values(z, "q[0]")[-1], tr.layout.values(z, "v[0]")[-1]
     _, _, impact = tr.system.reset(0, q, v)
     at_impact = z.copy()
@@ -106,6 +111,29 @@ def test_the_trailing_foot_rises_after_the_impact_by_a_row_with_exact_derivative
     assert lift_row(at_impact).values[0] == pytest.approx(recorded["stance_foot"], abs=1e-12)
     amber = amber2_transcription((2, 2, 2))
     assert not [g for g in amber.groups(amber.z0) if g.name.startswith("released contacts")]
+
+
+def test_strike_speed_bounds_the_striking_foots_descent_by_a_row_with_exact_derivatives() -> None:
+    """With ``strike_speed`` the guard gets a second rate row: the swing foot's vertical velocity at
+    the domain's last point, at least -strike_speed; its value is the rate of the foot's height
+    along v (central differences of positions), and each derivative block equals central
+    differences of that row. Without it (the default) there is no such row."""
+    name = "guard of single_support struck at most at strike_speed (gentle strike) [m/s]"
+    plain, tr = kneed_transcription(3), kneed_transcription(3, strike_speed=0.3)
+
+    def strike_row(z: np.ndarray):
+        (row,) = [g for g in tr.groups(z) if g.name == name]
+        return row
+
+    z = tr.physical(nudged(tr))
+    row = strike_row(z)
+    assert row.values.size == 1 and row.lower[0] == -0.3 and row.upper[0] == np.inf
+    assert_row_derivatives(strike_row, z)
+    q, v = tr.layout.values(z, "q[0]")[-1], tr.layout.values(z, "v[0]")[-1]
+    h = 1e-6
+    heights = [tr.robot.point_position(q + s * h * v, "swing_ankle")[1] for s in (1.0, -1.0)]
+    assert row.values[0] == pytest.approx((heights[0] - heights[1]) / (2.0 * h), abs=1e-8)
+    assert not [g for g in plain.groups(plain.z0) if g.name == name]
 
 
 def test_amber2_derivatives_match_central_differences() -> None:
