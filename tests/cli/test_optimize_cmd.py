@@ -42,6 +42,15 @@ def test_optimize_without_a_subject_names_the_option(tmp_path):
     assert not out.exists()
 
 
+@pytest.mark.parametrize("speed", ["0", "-0.3", "nan"])
+def test_a_strike_speed_not_above_zero_is_refused_before_any_work(tmp_path, speed):
+    out = tmp_path / "x.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "bolt", "--subject", str(SUBJECT), "--strike-speed",
+                                      speed, "-o", str(out)])
+    assert result.exit_code != 0 and "strike-speed" in result.output and "> 0" in result.output
+    assert "Traceback" not in result.output and not out.exists()
+
+
 def test_an_unsolved_collocation_problem_names_its_domain_and_writes_nothing(tmp_path):
     """Direct collocation stopped after 3 IPOPT iterations: the violated rows and their domain in
     one error, exit non-zero, no artifact."""
