@@ -137,6 +137,9 @@ def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> Colloc
         h_max=config.h_max, min_step_length=config.min_step_length if len(system) > 1 else 0.0,
         max_step_time=config.max_step_time or (human if len(system) == 1 else 2.0 * human),
         max_duration=DURATION_BOUND * human, strike_speed=config.strike_speed)
+    if settings.strike_speed is not None and settings.strike_speed <= settings.transversality:
+        raise ConfigError(f"{settings.strike_speed:g} m/s leaves no strike: the guard must be crossed downward at "
+                          f"more than {settings.transversality:g} m/s (transversality)", key="strike_speed")
     warm = warm_start(config, system)
     guess = None
     if warm is not None:

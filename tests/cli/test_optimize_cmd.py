@@ -51,6 +51,15 @@ def test_a_strike_speed_not_above_zero_is_refused_before_any_work(tmp_path, spee
     assert "Traceback" not in result.output and not out.exists()
 
 
+def test_a_strike_speed_below_the_transversality_margin_is_refused_before_solving(tmp_path):
+    """0.005 m/s is > 0 but below the guard's 0.01 m/s downward crossing: no strike could meet both."""
+    out = tmp_path / "x.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "bolt", "--subject", str(SUBJECT), "--strike-speed",
+                                      "0.005", "-o", str(out)])
+    assert result.exit_code != 0 and "strike_speed" in result.output.replace("-", "_")
+    assert "transversality" in result.output and "Traceback" not in result.output and not out.exists()
+
+
 def test_an_unsolved_collocation_problem_names_its_domain_and_writes_nothing(tmp_path):
     """Direct collocation stopped after 3 IPOPT iterations: the violated rows and their domain in
     one error, exit non-zero, no artifact."""

@@ -32,8 +32,8 @@ class TranscriptionSettings:
         min_duration, max_duration: Bounds on each domain's duration [s].
         transversality: Smallest downward speed of a height guard's point at its strike [m/s].
         strike_speed: Largest downward speed of a height guard's point at its strike [m/s], the
-            guard's rate bounded from the other side (a gentler foot strike: a compliant contact
-            rebounds in proportion to it, docs/validation.md); None: no bound.
+            guard's rate bounded from the other side (a gentler foot strike, against a compliant
+            contact's rebound: docs/validation.md); above ``transversality``; None: no bound.
         lift_speed: Smallest upward speed [m/s] just after an impact of each contact the impact
             releases (the trailing foot of a single-support gait): the impact model holds only the
             next domain's contacts and is valid only if the others lift off; a margin, since at
