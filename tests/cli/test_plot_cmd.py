@@ -10,7 +10,9 @@ import numpy as np
 import pytest
 
 from hzd_cli.io.artifact import write_artifact
-from tests.support.figures import plot
+from tests.support.figures import ARTIFACTS_GROUP, plot
+
+pytestmark = pytest.mark.xdist_group(ARTIFACTS_GROUP)
 
 
 def test_json_lists_the_files_written(artifacts, tmp_path):

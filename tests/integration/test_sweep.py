@@ -86,9 +86,14 @@ def load_gait_yaml_ok(text: str) -> bool:
     return {"robot_choice", "outputs", "v_hip", "initial_state"} <= set(data)
 
 
-def test_resume_after_a_kill_recomputes_nothing_finished(tmp_path: Path, at_repo) -> None:
+def test_resume_after_a_kill_recomputes_nothing_finished(tmp_path: Path) -> None:
+    """Three items on two workers, killed once the first is written: the third, started after it,
+    cannot have finished."""
+    config = sweep_yaml(tmp_path / "s.yaml", items=[{"subject": subject(1), "speed": 1.0},
+                                                    {"subject": subject(1), "speed": 1.1},
+                                                    {"subject": subject(3), "speed": 1.0}])
     library = tmp_path / "lib.h5"
-    proc = subprocess.Popen([str(BIN / "hzd"), "sweep", str(FAST), "--workers", "2", "-o", str(library)],
+    proc = subprocess.Popen([str(BIN / "hzd"), "sweep", str(config), "--workers", "2", "-o", str(library)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 90
     while not (library.is_file() and index_rows(library) >= 1):
@@ -99,16 +104,16 @@ def test_resume_after_a_kill_recomputes_nothing_finished(tmp_path: Path, at_repo
     assert proc.returncode == 130, err
     assert "run the same command again" in err
     before = {e.key: e for e in Library.read(library).entries}
-    assert 1 <= len(before) < 4
+    assert 1 <= len(before) < 3
 
-    result = run_sweep(SweepConfig(config=FAST, workers=2, output=library), progress=lambda line: None)
-    assert result.skipped == len(before) and result.ran == 4 - len(before)
+    result = run_sweep(SweepConfig(config=config, workers=2, output=library), progress=lambda line: None)
+    assert result.skipped == len(before) and result.ran == 3 - len(before)
     after = {e.key: e for e in Library.read(library).entries}
-    assert len(after) == 4
+    assert len(after) == 3
     for key, entry in before.items():
         assert after[key] == entry            # same row: same finish time, worker, seconds
-    again = run_sweep(SweepConfig(config=FAST, output=library), progress=lambda line: None)
-    assert again.ran == 0 and again.skipped == 4 and again.where == "nothing to run"
+    again = run_sweep(SweepConfig(config=config, output=library), progress=lambda line: None)
+    assert again.ran == 0 and again.skipped == 3 and again.where == "nothing to run"
 
 
 def raising_at_speed_1_1(task: dict) -> dict:

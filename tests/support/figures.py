@@ -9,6 +9,9 @@ from click.testing import CliRunner
 
 from hzd_cli.cli.main import hzd
 
+#: The xdist group of the test modules that use the session fixture ``artifacts`` (tests/conftest.py),
+#: so that one worker builds it (`make test` runs `--dist loadgroup`).
+ARTIFACTS_GROUP = "session-artifacts"
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 EXPECTED = {
     "fit": {"fit_outputs.png"},

@@ -135,8 +135,9 @@ def human_of(spec: GaitSpec, names: list[str]) -> tuple[np.ndarray, np.ndarray] 
     return human.t, np.column_stack([human.y[n] for n in names])
 
 
-#: Most frames of the GIF (played in real time, at most 50 frames per second).
-GIF_FRAMES = 100
+#: Frame rate of the GIF [1/s] (a common video rate; GIF delays are whole hundredths of a second)
+#: and its most frames, beyond which a long walk plays at a lower rate; always in real time.
+GIF_FPS, GIF_FRAMES = 25.0, 100
 
 
 def simulate_figures(path: Path, folder: Path, config: FiguresConfig) -> list[Path]:
@@ -167,10 +168,10 @@ def simulate_figures(path: Path, folder: Path, config: FiguresConfig) -> list[Pa
 
 
 def animate(walk: Walk, path: Path, links: list[Link], dpi: int) -> Path:
-    """The GIF of all steps of a walk, in real time."""
-    times, frames, steps = walk.frames(GIF_FRAMES)
-    duration = max(float(times[-1] - times[0]), 1e-3)
-    return write_gif(path, times, frames, links, steps=steps, fps=min(50.0, times.size / duration), dpi=dpi,
+    """The GIF of all steps of a walk, in real time: GIF_FPS frames per second, at most GIF_FRAMES."""
+    duration = max(float(walk.segments[-1].t[-1] - walk.segments[0].t[0]), 1e-3)
+    times, frames, steps = walk.frames(int(np.clip(np.ceil(GIF_FPS * duration), 2, GIF_FRAMES)))
+    return write_gif(path, times, frames, links, steps=steps, fps=times.size / duration, dpi=dpi,
                      title=f"{walk.spec.robot.robot}: {len(walk.steps)} steps")
 
 

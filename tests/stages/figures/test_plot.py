@@ -8,7 +8,9 @@ from pathlib import Path
 import pytest
 from PIL import Image
 
-from tests.support.figures import EXPECTED, plot, png_size
+from tests.support.figures import ARTIFACTS_GROUP, EXPECTED, plot, png_size
+
+pytestmark = pytest.mark.xdist_group(ARTIFACTS_GROUP)
 
 
 @pytest.mark.parametrize("kind", sorted(EXPECTED))

@@ -5,10 +5,13 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import pytest
 
 from hzd_cli.stages.figures.simulation import plot_torques_forces
 from hzd_cli.stages.figures.walk import read_walk
-from tests.support.figures import png_size
+from tests.support.figures import ARTIFACTS_GROUP, png_size
+
+pytestmark = pytest.mark.xdist_group(ARTIFACTS_GROUP)
 
 
 def test_multi_domain_steps_are_joined_with_gaps_for_what_a_domain_lacks(artifacts, tmp_path):
