@@ -126,17 +126,17 @@ def raising_at_speed_1_1(task: dict) -> dict:
 def test_failing_items_are_recorded_with_their_reason_and_the_others_complete(tmp_path: Path) -> None:
     config = sweep_yaml(tmp_path / "s.yaml", items=[
         {"subject": subject(1), "speed": 1.0},
-        {"subject": subject(1), "speed": 1.0, "max_step_time": 1e-3},      # tau(vartheta) <= 1 ms: infeasible
+        {"subject": subject(1), "speed": 1.0, "step_length": 2.0},         # a 2 m step: infeasible
         {"subject": subject(1), "speed": 1.0, "outputs": "p_hip,theta_sk"},  # two outputs: an hzd error
         {"subject": subject(1), "speed": 1.1}])                             # raises (see above)
     library = tmp_path / "lib.h5"
     result = run_sweep(SweepConfig(config=config, workers=2, output=library), progress=lambda line: None,
                        item=raising_at_speed_1_1)
-    def entry(speed: float, max_step_time: float | None = None, outputs: str = "Y1"):
-        return next(e for e in result.entries if (e.options["speed"], e.options["max_step_time"],
-                                                  e.options["outputs"]) == (speed, max_step_time, outputs))
+    def entry(speed: float, step_length: float | None = None, outputs: str = "Y1"):
+        return next(e for e in result.entries if (e.options["speed"], e.options["step_length"],
+                                                  e.options["outputs"]) == (speed, step_length, outputs))
 
-    ok, short, two, raising = entry(1.0), entry(1.0, 1e-3), entry(1.0, outputs="p_hip,theta_sk"), entry(1.1)
+    ok, short, two, raising = entry(1.0), entry(1.0, 2.0), entry(1.0, outputs="p_hip,theta_sk"), entry(1.1)
     assert ok.status == "ok" and ok.cost > 0 and not ok.reason
     # infeasible; while the optimizer's trial points overflow math.exp, that surfaces as an error
     assert short.status in ("infeasible", "error") and short.reason
