@@ -71,6 +71,7 @@ from hzd_cli.model.optimization.multi_domain import (
 )
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
+from hzd_cli.model.recent_values import recent_value
 from hzd_cli.model.robot.description import CONTACT_TYPES
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
@@ -272,20 +273,16 @@ class HIOProblem:
 
     def evaluate(self, x: np.ndarray) -> HIOEvaluation | None:
         """The constraint blocks at beta (None where a point cannot be built); memoized."""
-        key = x.tobytes()
-        if key in self._cache:
-            self._cache.move_to_end(key)
-            return self._cache[key]
+        return recent_value(self._cache, x.tobytes(), lambda: self._counted_evaluation(x), 8)
+
+    def _counted_evaluation(self, x: np.ndarray) -> HIOEvaluation | None:
+        """:meth:`_evaluate`, counted, with None where a point cannot be built."""
         self.evaluations += 1
         try:
             with np.errstate(over="raise", invalid="raise", divide="raise"):
-                result = self._evaluate(x)
+                return self._evaluate(x)
         except (HzdError, np.linalg.LinAlgError, ArithmeticError):
-            result = None
-        self._cache[key] = result
-        if len(self._cache) > 8:
-            self._cache.popitem(last=False)
-        return result
+            return None
 
     def _point(self, name: str, i: int, gait: Gait, p0: float, cond: SurfaceConditions,
                guess: np.ndarray | str) -> np.ndarray:

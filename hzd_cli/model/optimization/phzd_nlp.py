@@ -23,6 +23,7 @@ import numpy as np
 from hzd_cli.errors import HzdError
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
+from hzd_cli.model.recent_values import recent_value
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints, PHZDPoint
 from hzd_cli.model.zero_dynamics.phzd_sensitivity import (
@@ -120,11 +121,11 @@ class PHZDNLP:
     # -- evaluation ------------------------------------------------------------
     def evaluation(self, x: np.ndarray) -> _Evaluation:
         """The point of x and its heights (memoized for the last CACHE_SIZE vectors)."""
-        key = np.asarray(x, dtype=float).tobytes()
-        found = self._evaluations.get(key)
-        if found is not None:
-            self._evaluations.move_to_end(key)
-            return found
+        return recent_value(self._evaluations, np.asarray(x, dtype=float).tobytes(), lambda: self._evaluate(x),
+                            CACHE_SIZE)
+
+    def _evaluate(self, x: np.ndarray) -> _Evaluation:
+        """The point of x and its clearance heights, computed (NaN heights where either fails)."""
         gait = self.template.with_vector(x)
         point, heights, configurations = None, np.full(self.fractions.size, np.nan), []
         with np.errstate(all="ignore"):                # diverging trial points are rejected by value
@@ -138,10 +139,7 @@ class PHZDNLP:
                     self._guesses = configurations
             except (HzdError, np.linalg.LinAlgError, ArithmeticError):
                 point, self._guesses = None, None     # no guard configuration, or no reconstruction (43)
-        found = self._evaluations[key] = _Evaluation(gait, point, heights, configurations)
-        if len(self._evaluations) > CACHE_SIZE:
-            self._evaluations.popitem(last=False)
-        return found
+        return _Evaluation(gait, point, heights, configurations)
 
     def point(self, x: np.ndarray) -> PHZDPoint | None:
         """The PHZD point of x, or None where (23) or the reconstruction (43) has no solution."""

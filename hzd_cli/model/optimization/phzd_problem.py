@@ -27,6 +27,7 @@ from scipy.optimize import minimize
 from hzd_cli.errors import HzdError, InfeasibleError
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
+from hzd_cli.model.recent_values import recent_value
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints, PHZDPoint
 from hzd_cli.model.zero_dynamics.phzd_sensitivity import (
@@ -130,7 +131,7 @@ class PHZDProblem:
         Memoized for the last CACHE_SIZE parameter vectors: SLSQP evaluates the equalities and
         the inequalities (and their Jacobians) at the same points.
         """
-        return _memoized(self._points, x.tobytes(), lambda: self._new_point(x))
+        return recent_value(self._points, x.tobytes(), lambda: self._new_point(x), CACHE_SIZE)
 
     def _new_point(self, x: np.ndarray) -> PHZDPoint | None:
         try:
@@ -143,7 +144,8 @@ class PHZDProblem:
 
     def sensitivity(self, x: np.ndarray, p: PHZDPoint) -> PHZDSensitivity:
         """d/dx of the quantities of p = point(x) (memoized like the point)."""
-        return _memoized(self._sensitivities, x.tobytes(), lambda: point_sensitivity(self.constraints, self.gait(x), p))
+        return recent_value(self._sensitivities, x.tobytes(),
+                            lambda: point_sensitivity(self.constraints, self.gait(x), p), CACHE_SIZE)
 
     def clearance(self, x: np.ndarray, p: PHZDPoint) -> tuple[np.ndarray, list[np.ndarray]] | None:
         """The swing point's heights at ``fractions`` of the step on PZ_alpha and the configurations there, or None
@@ -156,7 +158,7 @@ class PHZDProblem:
             except (HzdError, np.linalg.LinAlgError, ArithmeticError):
                 self._clearance_guess = None
                 return None
-        return _memoized(self._clearances, x.tobytes() + self.fractions.tobytes(), solve)
+        return recent_value(self._clearances, x.tobytes() + self.fractions.tobytes(), solve, CACHE_SIZE)
 
     def cost(self, x: np.ndarray) -> float:
         g = self.gait(x)
@@ -348,14 +350,3 @@ class PHZDProblem:
         ok = bool(sol.success) and self.violation(sol.x) < tol
         return OptimizationResult(g, point, float(sum(costs.values())), costs, cors, ok, str(sol.message), starts,
                                   int(sol.nit), seconds, history)
-
-
-def _memoized(cache: OrderedDict, key: bytes, compute):
-    """cache[key], computed by ``compute()`` on a miss; the CACHE_SIZE most recently used keys are kept."""
-    if key in cache:
-        cache.move_to_end(key)
-        return cache[key]
-    value = cache[key] = compute()
-    if len(cache) > CACHE_SIZE:
-        cache.popitem(last=False)
-    return value

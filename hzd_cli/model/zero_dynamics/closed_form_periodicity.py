@@ -19,6 +19,7 @@ from collections import OrderedDict
 import numpy as np
 
 from hzd_cli.model.outputs.gait import Gait
+from hzd_cli.model.recent_values import recent_value
 from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import HybridZeroDynamics, RestrictedPoincare
 from hzd_cli.model.zero_dynamics.phzd import PHZDPoint
 from hzd_cli.model.zero_dynamics.phzd_sensitivity import PHZDSensitivity
@@ -44,22 +45,14 @@ class ClosedFormPeriodicity:
 
     def _map(self, gait: Gait, point: PHZDPoint) -> RestrictedPoincare:
         """The restricted map, memoized on the gait's parameters (equalities and inequalities share it)."""
-        key = gait.vector().tobytes()
-        if key not in self._cache:
-            self._cache[key] = self.zero_dynamics.restricted_map(gait, point)
-            if len(self._cache) > CACHE_SIZE:
-                self._cache.popitem(last=False)
-        return self._cache[key]
+        return recent_value(self._cache, gait.vector().tobytes(),
+                            lambda: self.zero_dynamics.restricted_map(gait, point), CACHE_SIZE)
 
     def _map_derivatives(self, gait: Gait, point: PHZDPoint, sensitivity: PHZDSensitivity) -> RestrictedMapSensitivity:
         """d(delta, W, zeta-, zeta_min)/dx at the gait, memoized like the map."""
-        key = gait.vector().tobytes()
-        if key not in self._derivatives:
-            self._derivatives[key] = restricted_map_sensitivity(self.zero_dynamics, gait, point,
-                                                                self._map(gait, point), sensitivity)
-            if len(self._derivatives) > CACHE_SIZE:
-                self._derivatives.popitem(last=False)
-        return self._derivatives[key]
+        return recent_value(self._derivatives, gait.vector().tobytes(),
+                            lambda: restricted_map_sensitivity(self.zero_dynamics, gait, point,
+                                                               self._map(gait, point), sensitivity), CACHE_SIZE)
 
     def residual(self, gait: Gait, point: PHZDPoint) -> float:
         """The periodicity equality (1 - delta^2) - W / zeta- [1]."""

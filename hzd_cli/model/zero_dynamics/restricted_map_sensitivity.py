@@ -122,18 +122,15 @@ def momentum_sensitivity(robot, contact_point: str, q: np.ndarray, v: np.ndarray
 
 @dataclass(frozen=True)
 class NodeSensitivity:
-    """One Gauss node's integrand torque * a and its x-derivative, with dq_k/dx and dw_k/dx.
+    """One Gauss node's integrand torque * a and its x-derivative.
 
     Attributes:
         integrand: m g (x_com - x_c) a at the node, the integrand of W [kg^2 m^4/s^3].
         d_integrand: its derivative (n,).
-        dq: dq_k/dx (nv, n); dw: dw_k/dx (nv, n) (w = dq/dtau [1/s]).
     """
 
     integrand: float
     d_integrand: np.ndarray
-    dq: np.ndarray
-    dw: np.ndarray
 
 
 def node_sensitivity(zero_dynamics: HybridZeroDynamics, gait: Gait, q: np.ndarray, w: np.ndarray, tau: float,
@@ -162,7 +159,7 @@ def node_sensitivity(zero_dynamics: HybridZeroDynamics, gait: Gait, q: np.ndarra
     dw = np.linalg.solve(G_q, rhs - Gw_q @ dq)
     m = contact_momentum(robot, kin, zero_dynamics.contact_point)
     a, da = m.value, m.dq @ dq + m.dv @ dw
-    return NodeSensitivity(m.torque * a, m.torque_q @ dq * a + m.torque * da, dq, dw)
+    return NodeSensitivity(m.torque * a, m.torque_q @ dq * a + m.torque * da)
 
 
 @lru_cache(maxsize=4)
