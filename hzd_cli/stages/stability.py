@@ -48,7 +48,8 @@ class StabilityStageResult:
         return {"stage": "stability", "gait": str(self.spec.source), "epsilon": self.loop.epsilon,
                 "stable": r.stable, "max_magnitude": float(np.max(r.magnitudes)),
                 "magnitudes": r.magnitudes.tolist(), "eigenvalues_real": r.eigenvalues.real.tolist(),
-                "eigenvalues_imag": r.eigenvalues.imag.tolist(), "newton_iterations": r.newton_iterations,
+                "eigenvalues_imag": r.eigenvalues.imag.tolist(), "map_iterations": r.map_iterations,
+                "newton_iterations": r.newton_iterations,
                 "fixed_point_residual": r.residual, "distance_to_given_point": r.distance,
                 "contraction_of_perturbed_simulation": self.contraction, "seconds": self.seconds,
                 "verify_seconds": self.verify_seconds, "fixed_point": r.fixed_point.tolist(),
@@ -60,7 +61,8 @@ class StabilityStageResult:
         verdict = "STABLE (all |lambda| < 1)" if r.stable else "UNSTABLE (an eigenvalue has |lambda| >= 1)"
         lines = [f"{verdict}; eps = {self.loop.epsilon:g}, FD step {r.step:g}, {self.seconds:.2f} s",
                  f"|lambda|: {mags}",
-                 f"fixed point: {r.newton_iterations} Newton iterations, |P(x*) - x*| = {r.residual:.2e}, "
+                 f"fixed point: {r.map_iterations} iterations of the map, then {r.newton_iterations} Newton "
+                 f"iterations, |P(x*) - x*| = {r.residual:.2e}, "
                  f"distance to the gait's point {r.distance:.2e}"]
         if self.contraction is not None:
             lines.append(f"check: a simulation perturbed along the dominant eigenvector contracts by "

@@ -65,6 +65,8 @@ def test_fast_sweep_writes_every_item_and_the_library_picks_and_interpolates(tmp
                                         output=tmp_path / "q"))
     s = between.selection
     assert s.kind == "interpolated" and s.stable and s.weight == pytest.approx(0.5)
+    # its map contracts ~1e-4-fold per step: plain iterations reach the fixed point, Newton starts there
+    assert s.check.result.map_iterations >= 1 and s.check.result.newton_iterations == 0
     assert [e.v_hip for e in s.entries] == pytest.approx([1.0, 1.1])
     spec = load_gait(s.gait_file)
     assert spec.gait.v_hip == pytest.approx(1.05)

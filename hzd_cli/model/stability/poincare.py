@@ -31,6 +31,11 @@ from hzd_cli.model.robot.kinematics import RobotKinematics
 DEFAULT_STEP = 1e-4
 #: Charts re-centred at Newton's iterate before the fixed point is accepted.
 RECENTRING_ROUNDS = 4
+#: Plain iterations x <- P(x) tried before Newton, kept while each shrinks |P(x) - x| by CONTRACTION or
+#: more: a strongly contracting map reaches its fixed point so at one simulated step per iteration, where
+#: each Newton round costs a difference Jacobian (2 k + 1 steps).
+MAP_ITERATIONS = 8
+CONTRACTION = 0.25
 
 
 def section_point(domain) -> str:
@@ -62,15 +67,16 @@ def central_difference_jacobian(f: Callable[[np.ndarray], np.ndarray], x: np.nda
 
 
 def newton_fixed_point(f: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, jacobian: np.ndarray, *,
-                       tol: float = 1e-9, iterations: int = 8) -> tuple[np.ndarray, int, float]:
-    """Fixed point of f by the chord method: x <- x - (J - I)^-1 (f(x) - x).
+                       tol: float = 1e-9, iterations: int = 8, image: np.ndarray | None = None
+                       ) -> tuple[np.ndarray, int, float]:
+    """Fixed point of f by the chord method: x <- x - (J - I)^-1 (f(x) - x); ``image`` is f(x0) when known.
 
     Returns:
         The fixed point, the number of iterations and the final residual |f(x) - x|_inf.
     """
     step_matrix = jacobian - np.eye(x0.size)
     x = x0.copy()
-    residual = f(x) - x
+    residual = (f(x) if image is None else image) - x
     k = 0
     while np.max(np.abs(residual)) > tol and k < iterations:
         x = x - np.linalg.solve(step_matrix, residual)
@@ -136,15 +142,19 @@ class Chart:
         v = v - np.linalg.lstsq(J, J @ v, rcond=None)[0]
         return np.concatenate([q, v])
 
+    def aligned(self, x: np.ndarray) -> np.ndarray:
+        """The state (2 nv,) shifted along x so that its first stance contact lies on the reference's."""
+        n = self.robot.nq
+        _, _, pos, _ = contact_constraints(RobotKinematics(self.robot, x[:n], x[n:]), self.contacts)
+        shifted = np.array(x, dtype=float)
+        shifted[self.x_index] += self.anchor[0] - pos[self.robot.closure_matrix.shape[0]]
+        return shifted
+
     def coordinates(self, x: np.ndarray) -> np.ndarray:
         """Local coordinates of a state, after shifting it along x onto the reference's contacts."""
         n = self.robot.nq
-        kin = RobotKinematics(self.robot, x[:n], x[n:])
-        _, _, pos, _ = contact_constraints(kin, self.contacts)
-        q = x[:n].copy()
-        q[self.x_index] += self.anchor[0] - pos[self.robot.closure_matrix.shape[0]]
-        dq, dv = q - self.x_ref[:n], x[n:] - self.x_ref[n:]
-        return np.concatenate([self.basis_q.T @ dq, self.basis_v.T @ dv])
+        d = self.aligned(x) - self.x_ref
+        return np.concatenate([self.basis_q.T @ d[:n], self.basis_v.T @ d[n:]])
 
 
 @dataclass
@@ -161,6 +171,7 @@ class StabilityResult:
         chart: The local coordinates of ``jacobian`` (and of its eigenvectors). The null-space
             bases of a chart are only defined up to a rotation, so a chart built again at
             ``fixed_point`` may use other coordinates.
+        map_iterations: Plain iterations x <- P(x) before Newton (:func:`iterated_start`).
     """
 
     fixed_point: np.ndarray
@@ -171,6 +182,7 @@ class StabilityResult:
     distance: float
     step: float
     chart: Chart
+    map_iterations: int = 0
 
     @property
     def magnitudes(self) -> np.ndarray:
@@ -179,6 +191,24 @@ class StabilityResult:
     @property
     def stable(self) -> bool:
         return bool(np.max(self.magnitudes) < 1.0)
+
+
+def iterated_start(return_map: Callable[[np.ndarray], np.ndarray], robot, contacts: tuple[str, ...],
+                   guard_point: str, x: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray, int]:
+    """Newton's start: x after up to MAP_ITERATIONS plain iterations of P, each kept while |P(x) - x|
+    (in the chart at x) shrinks by CONTRACTION or more, shifted along the walk back onto x's contacts;
+    returns it, its image P(it) and the number of iterations kept."""
+    start = Chart.at(robot, contacts, x, guard_point)
+    image = return_map(x)
+    residual, kept = float(np.max(np.abs(start.coordinates(image)))), 0
+    while residual > tol and kept < MAP_ITERATIONS:
+        candidate = start.aligned(image)
+        after = return_map(candidate)
+        shrunk = float(np.max(np.abs(Chart.at(robot, contacts, candidate, guard_point).coordinates(after))))
+        if not shrunk <= CONTRACTION * residual:
+            break
+        x, image, residual, kept = candidate, after, shrunk, kept + 1
+    return x, image, kept
 
 
 def stability(return_map: Callable[[np.ndarray], np.ndarray], robot, contacts: tuple[str, ...], guard_point: str,
@@ -194,7 +224,8 @@ def stability(return_map: Callable[[np.ndarray], np.ndarray], robot, contacts: t
         step: Finite-difference step h.
         tol: Newton tolerance on |P(x) - x| in local coordinates.
     """
-    x, iterations = x_start, 0
+    x, image, plain = iterated_start(return_map, robot, contacts, guard_point, x_start, tol)
+    iterations = 0
     for _ in range(RECENTRING_ROUNDS):
         # the chart is linear: far from its centre coordinates(state(d)) != d, so Newton is
         # re-run in a chart centred at its last iterate until the correction is small
@@ -202,8 +233,9 @@ def stability(return_map: Callable[[np.ndarray], np.ndarray], robot, contacts: t
         local = lambda d, c=chart: c.coordinates(return_map(c.state(d)))  # noqa: E731
         zero = np.zeros(chart.dimension)
         jac = central_difference_jacobian(local, zero, step)
-        delta, k, residual = newton_fixed_point(local, zero, jac, tol=tol)
-        iterations += k
+        known = None if image is None else chart.coordinates(image)
+        delta, k, residual = newton_fixed_point(local, zero, jac, tol=tol, image=known)
+        iterations, image = iterations + k, None
         if not residual < max(tol, 1e-6):
             raise InfeasibleError(f"Newton's method did not find a fixed point of the Poincare map "
                                   f"(residual {residual:.2e} after {iterations} iterations)",
@@ -218,4 +250,5 @@ def stability(return_map: Callable[[np.ndarray], np.ndarray], robot, contacts: t
         residual = float(np.max(np.abs(local(np.zeros(chart.dimension)))))
     eig = np.linalg.eigvals(jac)
     eig = eig[np.argsort(-np.abs(eig))]
-    return StabilityResult(x, jac, eig, iterations, residual, float(np.linalg.norm(x - x_start)), step, chart)
+    return StabilityResult(x, jac, eig, iterations, residual, float(np.linalg.norm(x - x_start)), step, chart,
+                           plain)
