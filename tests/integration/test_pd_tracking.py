@@ -22,8 +22,10 @@ def test_pd_tracking_walks(gait, exported, feedforward, tmp_path):
     args = ["simulate", str(gait), "--controller", "pd", "--trajectory", exported["h5"]["files"]["artifact"],
             "--steps", "2", "-o", str(tmp_path / "pd.h5"), "--json"]
     # Zhao's pure PD law needs stiffer gains than PD with the nominal torques fed forward; with the
-    # torques fed forward the loop is not stiff, and integrator tolerance 1e-8 gives the same walk
-    extra = ["--rtol", "1e-8", "--atol", "1e-8"] if feedforward else ["--no-feedforward", "--kp", "3000", "--kd", "150"]
+    # torques fed forward the loop is not stiff, and integrator tolerance 1e-8 gives the same walk; pure
+    # PD's stiff loop gives it at 1e-9 (tracking RMS as at 1e-10 to 5e-14), not at 1e-8
+    extra = ["--rtol", "1e-8", "--atol", "1e-8"] if feedforward else [
+        "--no-feedforward", "--kp", "3000", "--kd", "150", "--rtol", "1e-9", "--atol", "1e-9"]
     result = CliRunner().invoke(hzd, args + extra)
     assert result.exit_code == 0, result.output
     m = json.loads(result.output)

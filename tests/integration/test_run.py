@@ -152,8 +152,8 @@ ZHAO2016_FILES = ("optimize-phzd.h5", "simulate.h5", "stability.h5", "export-tra
 @pytest.mark.slow
 @pytest.mark.xdist_group(AMBER2_RUN)
 def test_the_zhao2016_amber2_config_runs_every_stage(amber2_run) -> None:
-    """configs/zhao2016_amber2.yaml: AMBER2's three-domain gait on the mean subject (the shared run of
-    tests/integration/conftest.py)."""
+    """configs/zhao2016_amber2.yaml: AMBER2's three-domain gait on the mean subject, every stage chained
+    (the shared run of its fast variant, tests/integration/conftest.py)."""
     folder, summary = amber2_run
     assert summary["ran"] == [*STAGES[2:], "figures/optimize-phzd", "figures/simulate", "figures/stability"]
     for name in ZHAO2016_FILES:

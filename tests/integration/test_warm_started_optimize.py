@@ -18,7 +18,7 @@ from click.testing import CliRunner
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.gait_file import load_gait
 from hzd_cli.model.optimization import slip_inspired as so
-from tests.support.amber2 import AMBER2_RUN, SHIPPED_GAIT
+from tests.support.amber2 import AMBER2_RUN, AMBER2_RUN_STEPS, SHIPPED_GAIT
 from tests.support.hzd_run import stage_summary
 from tests.support.paths import REPO
 
@@ -43,7 +43,7 @@ def test_warm_started_optimize_writes_an_artifact_simulate_reads(amber2_run):
         assert h5.attrs["multi_domain"] and "periodicity" in " ".join(h5["constraints/equalities"].attrs)
         assert h5["human/theta_sk/data"].shape == h5["human/t"].shape
     walked = stage_summary(run, "simulate")
-    assert walked["gait"] == str(out) and walked["steps"] == 10 and walked["contact_violations"] == 0
+    assert walked["gait"] == str(out) and walked["steps"] == AMBER2_RUN_STEPS and walked["contact_violations"] == 0
 
 
 def test_warm_started_optimize_on_atrias_writes_a_gait_simulate_walks(tmp_path):

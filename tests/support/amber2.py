@@ -28,6 +28,8 @@ SHIPPED_JACOBIANS = "amber2-shipped-jacobians"
 #: The xdist group of the tests that read the one `hzd run` of configs/zhao2016_amber2.yaml
 #: (tests/integration/conftest.py).
 AMBER2_RUN = "zhao2016-amber2-run"
+#: Steps that run simulates (configs/zhao2016_amber2.yaml: 10; the run's other changes are in its fixture).
+AMBER2_RUN_STEPS = 3
 
 
 @lru_cache(maxsize=None)
