@@ -1,8 +1,13 @@
-"""The optimize stage's targets: a speed and a step length are met."""
+"""The optimize stage's targets (a speed and a step length are met) and its check of the solution by simulation."""
 
+from dataclasses import replace
+
+import numpy as np
 import pytest
 
+from hzd_cli.errors import InfeasibleError
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
+from hzd_cli.stages.optimize_theorem1 import simulated_check
 from tests.support.paths import REPO
 
 SUBJECT = REPO / "data" / "subject1.csv"
@@ -13,3 +18,16 @@ def test_speed_and_step_length_targets_are_met(tmp_path):
     assert fast.spec.gait.v_hip == pytest.approx(1.2, abs=1e-9)
     long = run_optimize(OptimizeConfig(subject=SUBJECT, starts=1, step_length=0.6, output=tmp_path / "L.h5"))
     assert long.step_length == pytest.approx(0.6, abs=1e-8)
+
+
+def test_the_solution_is_simulated_before_it_is_written(optimized):
+    """Theorem 1's rows do not hold the stance force along the step, so the solution is simulated from its
+    x^- with every check: subject 1's gait returns to x^- to 1e-8; the same x^- with v_hip 2 % higher (off
+    its surface) ends 0.37 away and with v_hip 30 % higher its impact pulls on the ground, each refused."""
+    result, _ = optimized
+    assert result.simulated_difference < 1e-8
+    spec = result.spec
+    for factor, words in ((1.02, "does not return to the optimized x"), (1.3, "pulls on the ground")):
+        gait = spec.gait.with_vector(np.concatenate([[spec.gait.v_hip * factor], spec.gait.vector()[1:]]))
+        with pytest.raises(InfeasibleError, match=words):
+            simulated_check(replace(spec, gait=gait), "single_support")

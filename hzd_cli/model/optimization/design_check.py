@@ -21,6 +21,9 @@ from hzd_cli.model.stability.poincare import StabilityResult, section_point, sta
 
 #: Integration of the checks [rtol, atol].
 CHECK_TOLERANCES = Tolerances(rtol=1e-10, atol=1e-10, max_domain_time=3.0)
+#: Integration of the one-step check of :func:`periodic_step_difference`: its bound STEP_TOLERANCE is
+#: five orders above what 1e-8 leaves.
+STEP_CHECK_TOLERANCES = Tolerances(rtol=1e-8, atol=1e-8, max_domain_time=3.0)
 #: Largest difference between a designed and a simulated domain end (state [rad, m, rad/s, m/s]) for
 #: the design to count as the closed loop's own step.
 STEP_TOLERANCE = 5e-3
@@ -68,6 +71,15 @@ class DesignCheck:
         if not self.stability.stable:
             return f"the gait is unstable: largest Poincare eigenvalue magnitude {self.max_eigenvalue:.4f}"
         return ""
+
+
+def periodic_step_difference(loop: ClosedLoop, x_minus: np.ndarray) -> float:
+    """One step of the closed loop from x^- (2 nv,) with every admissibility check: the largest
+    |x_end - x^-| over every coordinate but the base's x [rad, m, rad/s, m/s]. A gait whose orbit is
+    one step (Ames Theorem 1) returns to x^-; raises SimulationError where the step is not admissible."""
+    end = Simulator(loop, STEP_CHECK_TOLERANCES).run(x_minus, 1, record=False, check=True).step_ends[0]
+    keep = np.arange(2 * loop.n) != loop.robot.coordinate_index("base_x")
+    return float(np.max(np.abs((end - x_minus)[keep])))
 
 
 def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction: bool = True) -> DesignCheck:
