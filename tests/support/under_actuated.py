@@ -1,4 +1,5 @@
-"""Subject 1's under-actuated kneed biped (Ames 2011 Sect. 6) as Theorem 1 poses it: the pieces of its problem."""
+"""Subject 1's kneed biped as Theorem 1 poses it: the pieces of its under-actuated problem (Ames 2011 Sect. 6), and
+its full-HZD problem."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.outputs.definitions import COMBINATIONS
 from hzd_cli.model.outputs.gait import Gait
+from hzd_cli.model.optimization.phzd_problem import PHZDProblem
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
 from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import HybridZeroDynamics
 from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
@@ -37,3 +39,13 @@ def subject1_under_actuated() -> UnderActuated:
     constraints = PHZDConstraints(system)
     return UnderActuated(constraints, HybridZeroDynamics(system, constraints), HumanOutputs.of_subject(subject, names),
                          start_gait(names, fit_subject(subject, names, "cwf")))
+
+
+def subject1_full_hzd() -> PHZDProblem:
+    """``hzd optimize --subject data/subject1.csv --hzd full`` (Y1, fully actuated) as a new problem:
+    Theorem 1 with (C2') from the unconstrained CWF fit (its ``template``)."""
+    names = COMBINATIONS["Y1"]
+    subject = read_subject_csv(SUBJECT)
+    system = HybridSystem(RobotChoice.resolve("kneed_biped", SUBJECT).build(), "full")
+    return PHZDProblem(PHZDConstraints(system), HumanOutputs.of_subject(subject, names),
+                       start_gait(names, fit_subject(subject, names, "cwf")), full_hzd=True)

@@ -76,8 +76,9 @@ class DesignCheck:
 def periodic_step_difference(loop: ClosedLoop, x_minus: np.ndarray) -> float:
     """One step of the closed loop from x^- (2 nv,) with every admissibility check: the largest
     |x_end - x^-| over every coordinate but the base's x [rad, m, rad/s, m/s]. A gait whose orbit is
-    one step (Ames Theorem 1) returns to x^-; raises SimulationError where the step is not admissible."""
-    end = Simulator(loop, STEP_CHECK_TOLERANCES).run(x_minus, 1, record=False, check=True).step_ends[0]
+    one step (Ames Theorem 1) returns to x^-; raises SimulationError where the step is not admissible
+    (checked at the recorded samples, 500 per second: a run without them checks the domains' starts only)."""
+    end = Simulator(loop, STEP_CHECK_TOLERANCES).run(x_minus, 1, record=True, check=True).step_ends[0]
     keep = np.arange(2 * loop.n) != loop.robot.coordinate_index("base_x")
     return float(np.max(np.abs((end - x_minus)[keep])))
 
@@ -86,7 +87,7 @@ def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction:
     """Simulate ``steps`` steps from the design's x^- and compute its Poincare stability."""
     sim = Simulator(loop, CHECK_TOLERANCES, enforce_friction=friction)
     try:
-        first = sim.run(design.x_minus, 1, record=False, check=True)
+        first = sim.run(design.x_minus, 1, record=True, check=True)
     except SimulationError as error:
         return DesignCheck(np.inf, np.inf, 0, error, None, None)
     ends = [seg.x[-1] for seg in first.segments]
@@ -97,7 +98,7 @@ def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction:
     time = max(abs(a - d.duration) for a, d in zip(durations, design.steps))
     failure, walked = None, 1
     try:
-        sim.run(design.x_minus, steps, record=False, check=True)
+        sim.run(design.x_minus, steps, record=True, check=True)
         walked = steps
     except SimulationError as error:
         failure, walked = error, error.step

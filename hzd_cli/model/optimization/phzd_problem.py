@@ -25,6 +25,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from hzd_cli.errors import HzdError, InfeasibleError
+from hzd_cli.model.optimization.feasible_stall import FeasibleStall
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.recent_values import recent_value
@@ -283,7 +284,7 @@ class PHZDProblem:
             self.fractions, self._clearance_guess = DENSE_FRACTIONS, None
             if self.violation(result.gait.vector()) <= tolerance:
                 break
-        result.seconds = time.perf_counter() - t0
+        result.seconds, result.starts = time.perf_counter() - t0, starts
         result.success = result.success and self.violation(result.gait.vector()) <= tolerance
         return result
 
@@ -296,13 +297,14 @@ class PHZDProblem:
         candidates = [x0] + [x0 * (1.0 + spread * rng.standard_normal(x0.size)) for _ in range(starts - 1)]
         best, history = None, []
         for index, xs in enumerate(candidates):
-            callback = self._reporter(index, len(candidates))
+            watch = FeasibleStall(self.cost, self.violation, tolerance, self._reporter(index, len(candidates)))
             with np.errstate(all="ignore"):       # diverging trial points are rejected by value, not warned about
-                sol = minimize(self.cost, xs, jac=self.cost_gradient, method="SLSQP", callback=callback,
+                sol = minimize(self.cost, xs, jac=self.cost_gradient, method="SLSQP", callback=watch,
                                constraints=[{"type": "eq", "fun": self.equalities, "jac": self.equality_jacobian},
                                             {"type": "ineq", "fun": self.inequalities,
                                              "jac": self.inequality_jacobian}],
                                options={"maxiter": max_iterations, "ftol": 1e-12})
+            watch.apply(sol)
             violation = self.violation(sol.x)
             feasible = violation < tolerance
             history.append((float(sol.fun), float(violation), bool(sol.success and feasible)))

@@ -7,13 +7,14 @@ import copy
 import numpy as np
 import pytest
 
+from hzd_cli.errors import InfeasibleError
 from hzd_cli.io.gait_file import closed_loop_of, load_gait
 from hzd_cli.model.optimization.phzd_problem import INFEASIBLE_VALUE, PHZDProblem
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
 from hzd_cli.model.zero_dynamics.closed_form_periodicity import ClosedFormPeriodicity
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 from tests.support.paths import REPO
-from tests.support.under_actuated import subject1_under_actuated
+from tests.support.under_actuated import subject1_full_hzd, subject1_under_actuated
 
 SUBJECT = REPO / "data" / "subject1.csv"
 #: Relative difference step: the clearance and periodicity rows come from Newton solutions accurate to ~1e-11,
@@ -46,11 +47,18 @@ def test_simulated_step_lands_on_the_guard_at_vartheta(optimized):
 
 
 @pytest.mark.slow
-def test_full_hzd_variant_keeps_y1_through_impact(tmp_path):
+def test_full_hzd_variant_keeps_y1_through_impact_and_its_degenerate_gait_is_refused(tmp_path):
+    """(C2') and (C2) hold at the solution of subject 1 (one start), but its stance-knee walking function
+    has a decay rate of about 5670 /s, a transient between the data's samples that the cost cannot see:
+    the closed loop pulls on the ground 2 ms into the step, so the stage's simulation refuses it and
+    writes nothing (docs/limits.md)."""
+    problem = subject1_full_hzd()
+    result = problem.solve(problem.template, starts=1, tolerance=1e-8)
+    assert abs(result.point.c2_full) < 1e-8 and np.max(np.abs(result.point.c2)) < 1e-8
     out = tmp_path / "full.h5"
-    result = run_optimize(OptimizeConfig(subject=SUBJECT, starts=1, hzd="full", output=out))
-    assert abs(result.result.point.c2_full) < 1e-8
-    assert np.max(np.abs(result.result.point.c2)) < 1e-8
+    with pytest.raises(InfeasibleError, match="fails the simulator's check.*pulls on the ground"):
+        run_optimize(OptimizeConfig(subject=SUBJECT, starts=1, hzd="full", output=out))
+    assert not out.exists()
 
 
 @pytest.fixture(scope="module")
