@@ -31,3 +31,12 @@ def test_the_solution_is_simulated_before_it_is_written(optimized):
         gait = spec.gait.with_vector(np.concatenate([[spec.gait.v_hip * factor], spec.gait.vector()[1:]]))
         with pytest.raises(InfeasibleError, match=words):
             simulated_check(replace(spec, gait=gait), "single_support")
+
+
+def test_subject_11s_swing_foot_is_kept_off_the_ground_between_the_clearance_checks(tmp_path):
+    """With clearance checked 5 % of the step apart, subject 11's swing foot touched the ground between two
+    checks, so the simulated step ended at 0.504 s instead of 0.655 s with a pulling impact; 1 % apart the
+    solution (cost 2.0960 against 2.0952) walks: its simulated step returns to x^-."""
+    result = run_optimize(OptimizeConfig(subject=REPO / "data" / "subject11.csv", starts=1, output=tmp_path / "s.h5"))
+    assert result.result.success and result.simulated_difference < 1e-6
+    assert result.result.cost == pytest.approx(2.0960, abs=1e-3)

@@ -31,8 +31,9 @@ from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 
 log = logging.getLogger(__name__)
 
-#: Fractions of the step at which the swing foot must be above the ground (checked; imposed where violated).
-DENSE_FRACTIONS = np.linspace(0.1, 0.95, 18)
+#: Fractions of the step at which the swing foot must be above the ground (checked; imposed where violated),
+#: 1 % apart: at 5 % subject 11's foot touched the ground between two of them (its step then ends early).
+DENSE_FRACTIONS = np.linspace(0.1, 0.95, 86)
 #: Rounds of adding violated clearance fractions before all of DENSE_FRACTIONS are imposed.
 CLEARANCE_ROUNDS = 3
 #: IPOPT settings: the problem is small and dense (n = 16 for four CWF outputs), so the L-BFGS
