@@ -36,6 +36,7 @@ class FeasibleStall:
         self.best: np.ndarray | None = None
         self.best_cost = np.inf
         self.since = 0
+        self.stopped = False
 
     def __call__(self, xk: np.ndarray) -> None:
         if self.report is not None:
@@ -48,16 +49,17 @@ class FeasibleStall:
         if self.best is not None:
             self.since += 1
             if self.since >= STALL:
+                self.stopped = True
                 raise StopIteration
 
     def apply(self, sol) -> None:
         """Put the best feasible iterate into scipy's result ``sol`` where the solver's own answer is worse
-        or infeasible (it then counts as a success: a feasible point no nearby iterate improved on)."""
+        or infeasible; a run this callback stopped counts as a success (a feasible point that STALL
+        iterations did not improve on)."""
         if self.best is None:
             return
         if self.violation(sol.x) > self.tolerance or float(sol.fun) > self.best_cost:
-            stopped = not sol.success
             sol.x, sol.fun = self.best.copy(), self.best_cost
-            if stopped:
-                sol.success = True
-                sol.message = f"stopped: no cheaper feasible point in {STALL} iterations"
+        if self.stopped:
+            sol.success = True
+            sol.message = f"stopped: no cheaper feasible point in {STALL} iterations"

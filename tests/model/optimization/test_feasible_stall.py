@@ -39,3 +39,17 @@ def test_a_converging_slsqp_run_is_left_as_scipy_returns_it():
                    constraints=[{"type": "eq", "fun": lambda x: x[0] + x[1] - 1.0}], options={"ftol": 1e-14})
     watch.apply(sol)
     assert sol.success and sol.x == pytest.approx([0.5, 0.5], abs=1e-8)
+
+
+def test_a_stopped_run_whose_last_iterate_is_as_good_counts_as_a_success():
+    """The stop can come at a feasible iterate no worse than the best: the result keeps it and succeeds."""
+    watch = FeasibleStall(lambda x: float(x[0]), lambda x: 0.0, 1e-8)
+    watch(np.array([1.0]))
+    with pytest.raises(StopIteration):
+        for _ in range(feasible_stall.STALL):
+            watch(np.array([1.0]))
+
+    class Result:
+        x, fun, success, message = np.array([1.0]), 1.0, False, "`callback` raised `StopIteration`."
+    watch.apply(Result)
+    assert Result.success and Result.x.tolist() == [1.0] and "no cheaper feasible point" in Result.message
