@@ -2,7 +2,7 @@
 yield PHZD.
 
 Ames Theorem 1 / Jiang (10) on a single-domain robot: minimize the human-data cost (11)
-subject to (C1)-(C3) and tau(vartheta) <= t^H[K] (fully actuated, no simulation inside),
+subject to (C1)-(C3) and tau(vartheta) <= t^H[K] (fully actuated, no simulation inside the problem),
 or (C2') for full HZD; with the ankle unactuated (Ames Sect. 6) the partial zero
 dynamics are the classical ones, and periodicity of the zero dynamics over the step is
 imposed through the closed-form restricted Poincare map of the zero dynamics (one
@@ -11,8 +11,9 @@ Fully actuated partial-HZD gaits are solved by multi-start IPOPT with exact deri
 (:mod:`hzd_cli.model.optimization.phzd_search`); full HZD (C2') and the under-actuated gaits still
 by SLSQP (:mod:`hzd_cli.model.optimization.phzd_problem`): IPOPT does not converge on (C2') from
 the fit (docs/performance.md), and the direct-collocation back-end replaces the under-actuated path.
-Writes an ``optimize`` artifact with alpha*, the fixed point and the residuals, and prints a
-table like Ames Table 2.
+The solution's step is then simulated from its x^- with every admissibility check
+(:func:`simulated_check`); only a gait that passes gets an ``optimize`` artifact with alpha*, the
+fixed point and the residuals, and a table like Ames Table 2.
 """
 
 from __future__ import annotations

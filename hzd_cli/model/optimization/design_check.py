@@ -79,8 +79,14 @@ def periodic_step_difference(loop: ClosedLoop, x_minus: np.ndarray) -> float:
     one step (Ames Theorem 1) returns to x^-; raises SimulationError where the step is not admissible
     (checked at the recorded samples, 500 per second: a run without them checks the domains' starts only)."""
     end = Simulator(loop, STEP_CHECK_TOLERANCES).run(x_minus, 1, record=True, check=True).step_ends[0]
+    return state_difference(loop, end, x_minus)
+
+
+def state_difference(loop: ClosedLoop, a: np.ndarray, b: np.ndarray) -> float:
+    """Largest |a - b| of two states (2 nv,) over every coordinate but the base's x, which a step
+    translates [rad, m, rad/s, m/s]."""
     keep = np.arange(2 * loop.n) != loop.robot.coordinate_index("base_x")
-    return float(np.max(np.abs((end - x_minus)[keep])))
+    return float(np.max(np.abs((a - b)[keep])))
 
 
 def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction: bool = True) -> DesignCheck:
@@ -92,8 +98,7 @@ def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction:
         return DesignCheck(np.inf, np.inf, 0, error, None, None)
     ends = [seg.x[-1] for seg in first.segments]
     designed = [d.x[-1] for d in design.steps]
-    keep = np.arange(2 * loop.n) != loop.robot.coordinate_index("base_x")   # the step moves the robot forward
-    state = max(float(np.max(np.abs((e - d)[keep]))) for e, d in zip(ends, designed))
+    state = max(state_difference(loop, e, d) for e, d in zip(ends, designed))
     durations = [float(seg.t[-1] - seg.t[0]) for seg in first.segments]
     time = max(abs(a - d.duration) for a, d in zip(durations, design.steps))
     failure, walked = None, 1

@@ -10,8 +10,9 @@ STRIKE_SPEED and stays above the ground along the step (sampled on PZ_alpha with
 reconstruction (43), Zhao RC9's clearance without the quadratic profile; imposed only
 where the solution without it scuffs). Solved by SLSQP
 from the unconstrained fit and seeded perturbations of it (multi-start; the same seed
-gives the same result); the cost gradient is analytic, the constraint Jacobians are
-forward differences on the closed-form constraints (no simulation).
+gives the same result), each run stopped once it no longer improves on its best feasible
+iterate (:mod:`hzd_cli.model.optimization.feasible_stall`); the cost gradient is analytic and
+the constraint Jacobians exact (phzd_sensitivity, restricted_map_sensitivity; no simulation).
 """
 
 from __future__ import annotations
