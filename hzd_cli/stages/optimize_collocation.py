@@ -10,6 +10,7 @@ designed one, and its Poincare map is stable (:mod:`hzd_cli.model.optimization.d
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -28,13 +29,15 @@ from hzd_cli.model.optimization.collocation.initial_guess import from_closed_loo
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.optimization.design_check import DesignCheck, check_design
 from hzd_cli.model.optimization.gait_design import GaitDesign
-from hzd_cli.model.optimization.gait_search import search_gait
+from hzd_cli.model.optimization.gait_search import refine, search_gait
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
 from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.stages.optimize_inputs import require_outputs, warm_start
 from hzd_cli.stages.optimize_multi_domain import correlations_of, declared_outputs, write_human_outputs
 from hzd_cli.stages.output_selection import selected_outputs
+
+log = logging.getLogger(__name__)
 
 #: IPOPT iterations when ``--max-iterations`` is not given.
 ITERATIONS = 500
@@ -43,6 +46,8 @@ ITERATIONS = 500
 DURATION_BOUND = 1.5
 #: Steps the check simulates admissibly before the Poincare map is linearized.
 CHECK_STEPS = 3
+#: Doublings of the mesh tried when the simulated step parts from the designed one (gait_search.refine).
+REFINEMENTS = 2
 
 
 @dataclass
@@ -148,6 +153,12 @@ def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> Colloc
     options = IpoptOptions(max_iter=config.max_iterations or ITERATIONS, limited_memory_max_history=20, tol=1e-6)
     design = search_gait(system, reference, settings, options, guess)
     check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
+    for _ in range(REFINEMENTS):
+        if check.passed or not check.mesh_limited:
+            break
+        log.info("the simulated step differs from the design by %.3g: refining the mesh", check.state_difference)
+        design, settings = refine(system, reference, settings, design)
+        check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
     if not check.passed:
         domain = system.domains[-1].name if check.failure is None else check.failure.domain
         raise InfeasibleError(f"the designed gait (cost {design.cost:.4f}, {design.status}) failed its check: "

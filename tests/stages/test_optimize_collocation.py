@@ -18,19 +18,25 @@ from hzd_cli.model.optimization.collocation.settings import TranscriptionSetting
 from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
 from hzd_cli.model.optimization.design_check import DesignCheck
 from hzd_cli.model.optimization.gait_design import read_design
+from hzd_cli.model.optimization.gait_search import refine
 from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.stages.optimize_collocation import CollocationOptimizeResult, intervals_of
 from tests.support.amber2 import MEAN, NAMES, SHIPPED_GAIT, amber2
 
 
-def test_a_written_design_is_a_gait_that_simulate_walks(tmp_path):
+def shipped_step(intervals: tuple[int, ...]):
+    """AMBER2's system, shipped gait, mean-subject reference, settings, and its simulated step read as a design."""
     system, spec = amber2(), load_gait(SHIPPED_GAIT)
     reference = HumanReference.of(read_subject_csv(MEAN), NAMES, "ecwf", system.robot)
-    settings = TranscriptionSettings(epsilon=10.0, intervals=(4, 4, 4))
+    settings = TranscriptionSettings(epsilon=10.0, intervals=intervals)
     guess = from_closed_loop(ClosedLoop(system, spec.gait, 10.0), spec.initial_state, settings.fractions_of(system))
     tr = GaitTranscription(system, reference.template(system), settings, reference.cost, guess)
-    design = read_design(tr, tr.z0, reference.cost_label)
+    return system, spec, reference, settings, read_design(tr, tr.z0, reference.cost_label)
+
+
+def test_a_written_design_is_a_gait_that_simulate_walks(tmp_path):
+    system, spec, reference, settings, design = shipped_step((4, 4, 4))
     check = DesignCheck(1e-7, 1e-7, 3, None, None, None)
     out = CollocationOptimizeResult(GaitSpec(RobotChoice("amber2"), system.variant, design.gait, 10.0, None,
                                              design.x_minus, MEAN), design, check, reference,
@@ -54,3 +60,14 @@ def test_intervals_are_one_count_or_one_per_domain():
     for bad in ("6,10", "1", "x", "6,10,800"):
         with pytest.raises(ConfigError, match="intervals"):
             intervals_of(bad, system)
+
+
+def test_refinement_moves_a_design_onto_twice_the_mesh_and_meets_every_row():
+    system, spec, reference, settings, coarse = shipped_step((3, 4, 3))
+    assert coarse.max_violation > 1e-4                       # the shipped step misses the coarse mesh's defects
+    refined, finer = refine(system, reference, settings, coarse)
+    assert finer.intervals == (6, 8, 6) and refined.size[0] > coarse.size[0]
+    assert refined.feasible and refined.max_violation < 1e-8
+    assert "refined onto 6,8,6 intervals" in refined.status
+    moved = np.abs(refined.gait.vector() - spec.gait.vector()).max()
+    assert 0 < moved < 0.05 and refined.cost == pytest.approx(coarse.cost, rel=0.05)

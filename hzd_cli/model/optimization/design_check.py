@@ -55,6 +55,11 @@ class DesignCheck:
         return float(np.max(self.stability.magnitudes)) if self.stability is not None else float("nan")
 
     @property
+    def mesh_limited(self) -> bool:
+        """The simulation walked admissibly but away from the design: a mesh's error, which a finer one shrinks."""
+        return self.failure is None and self.state_difference > STEP_TOLERANCE
+
+    @property
     def passed(self) -> bool:
         return (self.failure is None and self.state_difference <= STEP_TOLERANCE and self.stability is not None
                 and self.stability.stable)

@@ -13,7 +13,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
+from hzd_cli.model.optimization.constraint_projection import project
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions, solve
+from hzd_cli.model.optimization.near_feasible import STALL_ITERATIONS, CheapestNearFeasible
 from hzd_cli.model.outputs.gait import Gait
 
 #: Largest constraint violation of an accepted design (the rows are of order one).
@@ -73,12 +75,26 @@ class GaitDesign:
 
 
 def design(transcription: GaitTranscription, options: IpoptOptions, cost_label: str) -> GaitDesign:
-    """Solve the transcription with IPOPT from its start and read the gait off the solution."""
+    """Solve the transcription with IPOPT from its start and read the gait off the solution.
+
+    Where IPOPT does not converge (its iteration limit, or the stop of :mod:`near_feasible` once
+    its cheapest near-feasible point stalls), that point, projected onto the rows, is the design
+    if the projection meets them all; the status says so.
+    """
     start = time.perf_counter()
-    result = solve(transcription, options)
-    z = transcription.physical(result.x)
-    return read_design(transcription, z, cost_label, result.status, result.iterations,
-                       time.perf_counter() - start)
+    watched = CheapestNearFeasible(transcription)
+    result = solve(watched, options, monitor=watched)
+    x, status = result.x, result.status
+    if result.status == "User_Requested_Stop":
+        status = f"stopped: no cheaper near-feasible point in {STALL_ITERATIONS} iterations"
+    if not (result.success and result.max_violation <= options.constr_viol_tol) and watched.best is not None:
+        projection = project(transcription, watched.best)
+        if projection.feasible:
+            x = projection.x
+            status += (f"; its cheapest near-feasible point (cost {watched.best_cost:.4g}, violation "
+                       f"{watched.best_violation:.1e}) projected onto the rows in {projection.steps} Newton steps")
+    z = transcription.physical(x)
+    return read_design(transcription, z, cost_label, status, result.iterations, time.perf_counter() - start)
 
 
 def read_design(tr: GaitTranscription, z: np.ndarray, cost_label: str, status: str = "start", iterations: int = 0,

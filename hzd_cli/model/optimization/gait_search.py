@@ -9,16 +9,19 @@ a start that meets most rows already (a warm one) is solved with IPOPT's warm-st
 from __future__ import annotations
 
 import logging
+import time
 from dataclasses import replace
 
 from hzd_cli.errors import InfeasibleError
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
-from hzd_cli.model.optimization.collocation.initial_guess import Guess
+from hzd_cli.model.optimization.collocation.initial_guess import Guess, from_closed_loop
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
-from hzd_cli.model.optimization.gait_design import GaitDesign, design
+from hzd_cli.model.optimization.constraint_projection import project
+from hzd_cli.model.optimization.gait_design import GaitDesign, design, read_design
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
 from hzd_cli.model.optimization.references.reference import Reference
+from hzd_cli.model.simulation.closed_loop import ClosedLoop
 
 log = logging.getLogger(__name__)
 
@@ -59,6 +62,39 @@ def search_gait(system: HybridSystem, reference: Reference, settings: Transcript
                               hint="start from another gait (--start), change the mesh (--intervals) or "
                                    "loosen a bound")
     return result
+
+
+def refine(system: HybridSystem, reference: Reference, settings: TranscriptionSettings,
+           coarse: GaitDesign) -> tuple[GaitDesign, TranscriptionSettings]:
+    """The design on a mesh of twice the intervals, and that mesh's settings.
+
+    The closed loop of the coarse design's gait, simulated from its state on the last guard and
+    sampled on the finer mesh, meets the finer rows up to the coarse mesh's error in the
+    periodicity and the entries (the defects hold to the integrator's tolerance); Newton's
+    projection onto the rows removes it, moving the gait as little as it can. The cost is not
+    minimized again: the coarse mesh's minimizer moved by its discretization error.
+
+    Raises:
+        InfeasibleError: The projection did not meet every row.
+    """
+    start = time.perf_counter()
+    finer = replace(settings, intervals=tuple(2 * k for k in settings.intervals_of(len(system))))
+    loop = ClosedLoop(system, system.gait_for(coarse.gait), settings.epsilon)
+    guess = from_closed_loop(loop, coarse.x_minus, finer.fractions_of(system))
+    transcription = GaitTranscription(system, reference.template(system), finer, reference.cost, guess)
+    projection = project(transcription, transcription.x0)
+    mesh = ",".join(map(str, finer.intervals))
+    log.info("refined onto %s intervals: %d Newton steps, violation %.1e", mesh, projection.steps,
+             projection.max_violation)
+    result = read_design(transcription, transcription.physical(projection.x), reference.cost_label,
+                         f"{coarse.status}; refined onto {mesh} intervals", coarse.iterations,
+                         coarse.seconds + time.perf_counter() - start)
+    if not projection.feasible:
+        listing = "; ".join(f"{name} (by {value:.3g})" for name, value in result.worst(4))
+        raise InfeasibleError(f"the gait did not survive the refinement onto {mesh} intervals; violated: {listing}",
+                              domain=_domain_of(result, system), residuals=dict(result.worst(len(result.violations))),
+                              hint="give a finer mesh (--intervals)")
+    return result, finer
 
 
 def _domain_of(result: GaitDesign, system: HybridSystem) -> str:

@@ -26,7 +26,7 @@ import sys
 import threading
 import time
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any, Callable, Protocol
 
 import casadi
 import numpy as np
@@ -219,18 +219,30 @@ class _Function(casadi.Callback):
         return self.jacobian_pattern
 
 
+class Monitor(Protocol):
+    """Watches a solve: asked every ``progress_every`` iterations whether to stop it."""
+
+    def stop(self, iteration: int) -> bool:
+        """True to end the solve at this iteration (IPOPT's status is then User_Requested_Stop)."""
+        ...
+
+
 class _Progress(casadi.Callback):
-    """casadi's iteration callback, called every ``every`` IPOPT iterations: one log line each.
+    """casadi's iteration callback, called every ``every`` IPOPT iterations: one log line each
+    (if ``log``), and the monitor's stop request.
 
     casadi keeps IPOPT's per-iteration numbers (inf_pr, mu, ...) only for the iterations it
     calls back on, so that reading them (solver.stats()) costs O(iterations / every) per line.
     """
 
-    def __init__(self, n: int, m: int, every: int, evaluator: _Evaluator) -> None:
+    def __init__(self, n: int, m: int, every: int, evaluator: _Evaluator, log: bool = True,
+                 monitor: Monitor | None = None) -> None:
         casadi.Callback.__init__(self)
         self.sizes = {"x": n, "f": 1, "g": m, "lam_x": n, "lam_g": m, "lam_p": 0}
         self.every = every
         self.evaluator = evaluator
+        self.logs, self.monitor = log, monitor
+        self.stopped = False
         self.solver: casadi.Function | None = None
         self.calls = 0
         self.construct("progress", {})
@@ -254,14 +266,17 @@ class _Progress(casadi.Callback):
         return True
 
     def eval_buffer(self, arg: tuple[memoryview, ...], res: tuple[memoryview, ...]) -> int:
-        """Log this iteration; ask IPOPT to stop (1) after an error."""
+        """Log this iteration; ask IPOPT to stop (1) after an error or at the monitor's request."""
         iteration = self.calls * self.every
         self.calls += 1
         stop = np.frombuffer(res[0], dtype=np.float64)
         stop[0] = 0.0
         try:
-            if self.evaluator.error is None:
+            if self.evaluator.error is None and self.logs:
                 self.log(iteration, float(np.frombuffer(arg[1], dtype=np.float64)[0]))
+            if self.evaluator.error is None and self.monitor is not None and self.monitor.stop(iteration):
+                self.stopped = True
+                stop[0] = 1.0
         except BaseException as error:  # noqa: BLE001 - re-raised by solve()
             self.evaluator.error = self.evaluator.error or error
         if self.evaluator.error is not None:
@@ -379,12 +394,13 @@ def _kept_interrupts(evaluator: _Evaluator):
         signal.signal(signal.SIGINT, previous)
 
 
-def solve(nlp: SparseNLP, options: IpoptOptions | None = None) -> NLPResult:
+def solve(nlp: SparseNLP, options: IpoptOptions | None = None, monitor: Monitor | None = None) -> NLPResult:
     """Solve the problem with IPOPT from nlp.x0.
 
     Args:
         nlp: The problem (sizes, bounds, functions, Jacobian pattern).
         options: IPOPT settings (defaults: :class:`IpoptOptions`).
+        monitor: Asked every ``options.progress_every`` iterations (10 if that is 0) whether to stop.
 
     Returns:
         The result, whatever IPOPT's status: call :meth:`NLPResult.check` to require feasibility.
@@ -405,11 +421,13 @@ def solve(nlp: SparseNLP, options: IpoptOptions | None = None) -> NLPResult:
     problem = {"x": x, "f": callbacks[0](x)}
     if nlp.m:
         problem["g"] = callbacks[1](x)
-    progress = _Progress(nlp.n, nlp.m, options.progress_every, evaluator) if options.progress_every > 0 else None
+    every = options.progress_every or 10
+    progress = (_Progress(nlp.n, nlp.m, every, evaluator, options.progress_every > 0, monitor)
+                if options.progress_every > 0 or monitor is not None else None)
     solver_options: dict[str, Any] = {f"ipopt.{key}": value for key, value in options.ipopt().items()}
     solver_options.update(print_time=False, error_on_fail=False)
     if progress is not None:
-        solver_options.update(iteration_callback=progress, iteration_callback_step=options.progress_every)
+        solver_options.update(iteration_callback=progress, iteration_callback_step=every)
     try:
         solver = casadi.nlpsol("ipopt", "ipopt", problem, solver_options)
     except RuntimeError as error:
@@ -435,7 +453,8 @@ def solve(nlp: SparseNLP, options: IpoptOptions | None = None) -> NLPResult:
         raise evaluator.error
     if evaluator.interrupt is not None:
         raise evaluator.interrupt
-    if status in ("NonIpopt_Exception_Thrown", "User_Requested_Stop"):
+    stopped = progress is not None and progress.stopped and status == "User_Requested_Stop"
+    if status in ("NonIpopt_Exception_Thrown", "User_Requested_Stop") and not stopped:
         # casadi caught a Ctrl-C outside our callbacks (its own interrupt check): the same request.
         raise KeyboardInterrupt
     if status == "Invalid_Option":

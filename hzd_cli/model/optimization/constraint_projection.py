@@ -1,0 +1,96 @@
+"""The nearest point that meets every row of a sparse NLP: Newton's projection onto its constraints.
+
+A solver that stalls near the constraint surface (IPOPT with a limited-memory Hessian on a gait
+problem: docs/collocation.md) leaves a point whose rows hold to 1e-4 but not to 1e-6; and a gait
+resampled on a finer mesh meets its rows only to the coarse mesh's error. Both are one Newton
+projection away from a feasible point. Each step is the minimum-norm correction
+
+    dx = argmin |dx|^2  subject to  J_A dx = -r_A,
+
+over the active rows A: the equalities, and the inequalities and variable bounds crossed at
+this step or an earlier one (held at the bound they crossed, so that the steps do not zig-zag
+across it), solved through the sparse KKT system
+[[I, J_A^T], [J_A, -delta I]] (delta regularizes rows that are dependent at the point). Its
+convergence is quadratic (Gauss-Newton on a zero residual): two or three steps from 1e-3.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from hzd_cli.model.optimization.sparse_nlp import SparseNLP, bound_violations
+
+#: Newton steps before the projection gives up.
+ITERATIONS = 8
+#: Largest violation of a projected point (rows and bounds, in the NLP's own units).
+TOLERANCE = 1e-10
+#: Regularization of the KKT system's constraint block.
+DELTA = 1e-12
+
+
+@dataclass(frozen=True)
+class Projection:
+    """A projected point (n,), its largest violation, the Newton steps taken and |x - x0|."""
+
+    x: np.ndarray
+    max_violation: float
+    steps: int
+    distance: float
+
+    @property
+    def feasible(self) -> bool:
+        return self.max_violation <= TOLERANCE
+
+
+def violation(nlp: SparseNLP, x: np.ndarray, g: np.ndarray) -> float:
+    """Largest violation of a row range or a variable bound at x with rows g."""
+    return float(max(bound_violations(g, nlp.lbg, nlp.ubg).max(initial=0.0),
+                     bound_violations(x, nlp.lbx, nlp.ubx).max(initial=0.0)))
+
+
+def project(nlp: SparseNLP, x0: np.ndarray, iterations: int = ITERATIONS) -> Projection:
+    """Newton's projection of x0 onto the NLP's rows and bounds (module docstring).
+
+    Returns the last point even if it is not feasible (then ``feasible`` is False).
+    """
+    rows, cols = (np.asarray(a, dtype=np.int64) for a in nlp.jacobian_structure())
+    lbg, ubg, lbx, ubx = (np.asarray(a, dtype=float) for a in (nlp.lbg, nlp.ubg, nlp.lbx, nlp.ubx))
+    x = np.array(x0, dtype=float)
+    held_rows, held_bounds = lbg == ubg, np.zeros(nlp.n, dtype=bool)
+    for step in range(iterations):
+        g = np.asarray(nlp.constraints(x), dtype=float)
+        worst = violation(nlp, x, g)
+        if worst <= TOLERANCE:
+            return Projection(x, worst, step, float(np.linalg.norm(x - x0)))
+        held_rows |= (g < lbg) | (g > ubg)
+        held_bounds |= (x < lbx) | (x > ubx)
+        rows_at = np.flatnonzero(held_rows)
+        target = _bound_of(g, lbg, ubg)
+        jacobian = sp.csr_matrix((nlp.jacobian_values(x), (rows, cols)), shape=(nlp.m, nlp.n))[rows_at]
+        residual = (g - target)[rows_at]
+        bounds_at = np.flatnonzero(held_bounds)
+        if bounds_at.size:
+            unit_rows = sp.csr_matrix((np.ones(bounds_at.size), (np.arange(bounds_at.size), bounds_at)),
+                                      shape=(bounds_at.size, nlp.n))
+            jacobian = sp.vstack([jacobian, unit_rows])
+            residual = np.concatenate([residual, (x - _bound_of(x, lbx, ubx))[bounds_at]])
+        x = x + _minimum_norm_step(jacobian.tocsc(), residual)
+    worst = violation(nlp, x, np.asarray(nlp.constraints(x), dtype=float))
+    return Projection(x, worst, iterations, float(np.linalg.norm(x - x0)))
+
+
+def _bound_of(values: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """The bound each entry is held at: the nearer one (an equality's value; a one-sided range's finite one)."""
+    to_lower = np.abs(values - lower) <= np.abs(values - upper)
+    return np.where(to_lower, lower, upper)
+
+
+def _minimum_norm_step(jacobian: sp.csc_matrix, residual: np.ndarray) -> np.ndarray:
+    """dx (n,) of least norm with jacobian dx = -residual, by the regularized KKT system."""
+    m, n = jacobian.shape
+    kkt = sp.bmat([[sp.identity(n), jacobian.T], [jacobian, -DELTA * sp.identity(m)]], format="csc")
+    return spla.spsolve(kkt, np.concatenate([np.zeros(n), -residual]))[:n]
