@@ -11,7 +11,7 @@ designed one, and its Poincare map is stable (:mod:`hzd_cli.model.optimization.d
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -133,9 +133,8 @@ def reference_of(config, system: HybridSystem) -> HumanReference:
     return HumanReference.of(subject, declared_outputs(config, system), "ecwf", system.robot)
 
 
-def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> CollocationOptimizeResult:
-    """Design the gait, check it by simulation and the Poincare map, and write it (nothing if it fails)."""
-    reference = reference_of(config, system)
+def settings_of(config, system: HybridSystem, reference: HumanReference) -> TranscriptionSettings:
+    """The transcription's constants from the options and the human step's duration."""
     human = reference.data.duration
     settings = TranscriptionSettings(
         epsilon=config.epsilon, intervals=intervals_of(config.intervals, system), sigma=config.sigma,
@@ -145,18 +144,23 @@ def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> Colloc
     if settings.strike_speed is not None and settings.strike_speed <= settings.transversality:
         raise ConfigError(f"{settings.strike_speed:g} m/s leaves no strike: the guard must be crossed downward at "
                           f"more than {settings.transversality:g} m/s (transversality)", key="strike_speed")
-    warm = warm_start(config, system)
-    guess = None
-    if warm is not None:
-        loop = ClosedLoop(system, system.gait_for(warm.gait), config.epsilon)
-        guess = from_closed_loop(loop, warm.initial_state, settings.fractions_of(system))
-    options = IpoptOptions(max_iter=config.max_iterations or ITERATIONS, limited_memory_max_history=20, tol=1e-6)
+    return settings
+
+
+def _sampled(system: HybridSystem, gait, x_minus, epsilon: float, settings: TranscriptionSettings):
+    """A gait's closed-loop step from x_minus, sampled on the mesh: a warm start."""
+    return from_closed_loop(ClosedLoop(system, system.gait_for(gait), epsilon), x_minus, settings.fractions_of(system))
+
+
+def _checked(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
+             options: IpoptOptions, guess) -> tuple[GaitDesign, DesignCheck]:
+    """A design that passed its check, the mesh refined while only the mesh fails it; else InfeasibleError."""
     design = search_gait(system, reference, settings, options, guess)
     check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
     for _ in range(REFINEMENTS):
         if check.passed or not check.mesh_limited:
             break
-        log.info("the simulated step differs from the design by %.3g: refining the mesh", check.state_difference)
+        log.info("%s: refining the mesh", check.reason())
         design, settings = refine(system, reference, settings, design)
         check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
     if not check.passed:
@@ -166,6 +170,40 @@ def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> Colloc
                               residuals={"step_difference": check.state_difference,
                                          "max_eigenvalue": check.max_eigenvalue},
                               hint="refine the mesh (--intervals), or start from another gait (--start)")
+    return design, check
+
+
+def _designed(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
+              options: IpoptOptions) -> tuple[GaitDesign, DesignCheck]:
+    """The checked design from the warm start; else from the subject's fit; else, if the robot YAML
+    names another reference subject (``subject:``), from that subject's design from its own fit (its
+    own problem, step-time bounds included), a warm start for this subject's cost (the rows do not depend on the subject, and from some
+    subjects' fits IPOPT finds no point that meets them: docs/collocation.md)."""
+    warm = warm_start(config, system)
+    if warm is not None:
+        guess = _sampled(system, warm.gait, warm.initial_state, config.epsilon, settings)
+        return _checked(config, system, reference, settings, options, guess)
+    try:
+        return _checked(config, system, reference, settings, options, None)
+    except InfeasibleError as error:
+        other = system.robot.description.subject
+        if other is None or Path(other).resolve() == Path(config.subject).resolve():
+            raise
+        log.warning("from the fit of %s: %s; designing the robot's reference subject %s from its fit, then "
+                    "%s from that design", reference.subject.name, error, other, reference.subject.name)
+        base_config = replace(config, subject=other)
+        base_reference = reference_of(base_config, system)
+        base = search_gait(system, base_reference, settings_of(base_config, system, base_reference), options)
+        guess = _sampled(system, base.gait, base.x_minus, config.epsilon, settings)
+        return _checked(config, system, reference, settings, options, guess)
+
+
+def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> CollocationOptimizeResult:
+    """Design the gait, check it by simulation and the Poincare map, and write it (nothing if it fails)."""
+    reference = reference_of(config, system)
+    settings = settings_of(config, system, reference)
+    options = IpoptOptions(max_iter=config.max_iterations or ITERATIONS, limited_memory_max_history=20, tol=1e-6)
+    design, check = _designed(config, system, reference, settings, options)
     spec = GaitSpec(choice, system.variant, design.gait, config.epsilon, None, design.x_minus, Path(config.subject))
     out = CollocationOptimizeResult(spec, design, check, reference, correlations_of(reference.data, design.gait),
                                     list(system.robot.coordinates))
@@ -173,4 +211,3 @@ def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> Colloc
     out.write(path, as_dict(config), {"subject": config.subject})
     out.artifact = path
     return out
-

@@ -17,7 +17,7 @@ def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Pa
     out = tmp_path / "amber2.optimize.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "--robot", "amber2",
                                       "--max-iterations", "1", "--restore-evaluations", "1", "--workers", "1",
-                                      "--from-scratch", "-o", str(out)])
+                                      "--method", "hio", "--from-scratch", "-o", str(out)])
     assert result.exit_code != 0
     assert "domain 'pre_impact'" in result.output and "RC" in result.output
     assert not out.exists()

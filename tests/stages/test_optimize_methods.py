@@ -13,7 +13,7 @@ from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.errors import ConfigError
 from hzd_cli.io.robot_file import load_robot_description
 from hzd_cli.io.robot_library import robot_yaml_path
-from hzd_cli.stages.optimize import OptimizeConfig, with_robot_options
+from hzd_cli.stages.optimize import OptimizeConfig, method_without_start, with_robot_options
 from hzd_cli.stages.optimize_methods import METHODS, method_for
 from tests.support.paths import REPO
 
@@ -107,3 +107,13 @@ def test_a_robot_with_one_cycle_runs_it_under_its_own_name(monkeypatch):
     monkeypatch.setattr(stage, "method_for", lambda name, system: Recorder())
     config, system = stage.run_optimize(OptimizeConfig(robot="bolt", subject=SUBJECT))
     assert config.actuation == system.variant == "under"
+
+
+@pytest.mark.parametrize("robot, cycle, options, chosen", [
+    ("amber2", "multi_domain", {"from_scratch": True}, "collocation"),      # no start: HIO crawls from the fit
+    ("amber2", "multi_domain", {}, None),                                   # the shipped start: the robot's default
+    ("amber2", "multi_domain", {"from_scratch": True, "start": Path("gait.yaml")}, None),
+    ("kneed_biped", "under", {"from_scratch": True}, None),                 # one domain: Theorem 1
+    ("atrias", "multi_domain", {"from_scratch": True}, None)])              # the SLIP reference
+def test_a_multi_domain_human_gait_with_no_start_is_designed_by_collocation(robot, cycle, options, chosen):
+    assert method_without_start(OptimizeConfig(subject=SUBJECT, robot=robot, **options), _system(robot, cycle)) == chosen

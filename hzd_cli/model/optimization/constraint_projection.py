@@ -25,7 +25,7 @@ import scipy.sparse.linalg as spla
 from hzd_cli.model.optimization.sparse_nlp import SparseNLP, bound_violations
 
 #: Newton steps before the projection gives up.
-ITERATIONS = 8
+ITERATIONS = 10
 #: Largest violation of a projected point (rows and bounds, in the NLP's own units).
 TOLERANCE = 1e-10
 #: Regularization of the KKT system's constraint block.
@@ -61,26 +61,30 @@ def project(nlp: SparseNLP, x0: np.ndarray, iterations: int = ITERATIONS) -> Pro
     lbg, ubg, lbx, ubx = (np.asarray(a, dtype=float) for a in (nlp.lbg, nlp.ubg, nlp.lbx, nlp.ubx))
     x = np.array(x0, dtype=float)
     held_rows, held_bounds = lbg == ubg, np.zeros(nlp.n, dtype=bool)
-    for step in range(iterations):
-        g = np.asarray(nlp.constraints(x), dtype=float)
-        worst = violation(nlp, x, g)
-        if worst <= TOLERANCE:
-            return Projection(x, worst, step, float(np.linalg.norm(x - x0)))
+    g, worst = _rows_at(nlp, x)
+    steps = 0
+    while worst > TOLERANCE and steps < iterations:
         held_rows |= (g < lbg) | (g > ubg)
         held_bounds |= (x < lbx) | (x > ubx)
-        rows_at = np.flatnonzero(held_rows)
-        target = _bound_of(g, lbg, ubg)
+        rows_at, bounds_at = np.flatnonzero(held_rows), np.flatnonzero(held_bounds)
         jacobian = sp.csr_matrix((nlp.jacobian_values(x), (rows, cols)), shape=(nlp.m, nlp.n))[rows_at]
-        residual = (g - target)[rows_at]
-        bounds_at = np.flatnonzero(held_bounds)
-        if bounds_at.size:
-            unit_rows = sp.csr_matrix((np.ones(bounds_at.size), (np.arange(bounds_at.size), bounds_at)),
-                                      shape=(bounds_at.size, nlp.n))
-            jacobian = sp.vstack([jacobian, unit_rows])
-            residual = np.concatenate([residual, (x - _bound_of(x, lbx, ubx))[bounds_at]])
-        x = x + _minimum_norm_step(jacobian.tocsc(), residual)
-    worst = violation(nlp, x, np.asarray(nlp.constraints(x), dtype=float))
-    return Projection(x, worst, iterations, float(np.linalg.norm(x - x0)))
+        unit_rows = sp.csr_matrix((np.ones(bounds_at.size), (np.arange(bounds_at.size), bounds_at)),
+                                  shape=(bounds_at.size, nlp.n))
+        residual = np.concatenate([(g - _bound_of(g, lbg, ubg))[rows_at], (x - _bound_of(x, lbx, ubx))[bounds_at]])
+        trial = x + _minimum_norm_step(sp.vstack([jacobian, unit_rows]).tocsc(), residual)
+        g_trial, worst_trial = _rows_at(nlp, trial)
+        if not np.isfinite(worst_trial):          # a singular system or rows without a value: stop here
+            break
+        x, g, worst, steps = trial, g_trial, worst_trial, steps + 1
+    return Projection(x, worst, steps, float(np.linalg.norm(x - x0)))
+
+
+def _rows_at(nlp: SparseNLP, x: np.ndarray) -> tuple[np.ndarray, float]:
+    """The rows at x and the largest violation (inf where x or a row is not finite)."""
+    if not np.all(np.isfinite(x)):
+        return np.full(nlp.m, np.nan), np.inf
+    g = np.asarray(nlp.constraints(x), dtype=float)
+    return g, violation(nlp, x, g) if np.all(np.isfinite(g)) else np.inf
 
 
 def _bound_of(values: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:

@@ -56,8 +56,12 @@ class DesignCheck:
 
     @property
     def mesh_limited(self) -> bool:
-        """The simulation walked admissibly but away from the design: a mesh's error, which a finer one shrinks."""
-        return self.failure is None and self.state_difference > STEP_TOLERANCE
+        """A failure a finer mesh shrinks: the designed step itself (step 0) leaves the admissible set
+        between the points where the design meets every row, or it is walked admissibly but away
+        from the design."""
+        if self.failure is not None:
+            return self.failure.step == 0
+        return self.state_difference > STEP_TOLERANCE
 
     @property
     def passed(self) -> bool:

@@ -15,7 +15,12 @@ import numpy as np
 from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
 from hzd_cli.model.optimization.constraint_projection import project
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions, solve
-from hzd_cli.model.optimization.near_feasible import STALL_ITERATIONS, CheapestNearFeasible
+from hzd_cli.model.optimization.near_feasible import (
+    FIND_ITERATIONS,
+    NEAR,
+    STALL_ITERATIONS,
+    CheapestNearFeasible,
+)
 from hzd_cli.model.outputs.gait import Gait
 
 #: Largest constraint violation of an accepted design (the rows are of order one).
@@ -84,17 +89,22 @@ def design(transcription: GaitTranscription, options: IpoptOptions, cost_label: 
     start = time.perf_counter()
     watched = CheapestNearFeasible(transcription)
     result = solve(watched, options, monitor=watched)
-    x, status = result.x, result.status
+    status = result.status
     if result.status == "User_Requested_Stop":
-        status = f"stopped: no cheaper near-feasible point in {STALL_ITERATIONS} iterations"
-    if not (result.success and result.max_violation <= options.constr_viol_tol) and watched.best is not None:
-        projection = project(transcription, watched.best)
-        if projection.feasible:
-            x = projection.x
-            status += (f"; its cheapest near-feasible point (cost {watched.best_cost:.4g}, violation "
-                       f"{watched.best_violation:.1e}) projected onto the rows in {projection.steps} Newton steps")
-    z = transcription.physical(x)
-    return read_design(transcription, z, cost_label, status, result.iterations, time.perf_counter() - start)
+        status = (f"stopped: no point within {NEAR:g} of every row in {FIND_ITERATIONS} iterations"
+                  if watched.best is None else f"stopped: no cheaper near-feasible point in {STALL_ITERATIONS} iterations")
+    solved = read_design(transcription, transcription.physical(result.x), cost_label, status, result.iterations)
+    if (result.success and solved.feasible) or watched.best is None:
+        solved.seconds = time.perf_counter() - start
+        return solved
+    projection = project(transcription, watched.best)
+    projected = read_design(transcription, transcription.physical(projection.x), cost_label,
+                            f"{status}; its cheapest near-feasible point (cost {watched.best_cost:.4g}, violation "
+                            f"{watched.best_violation:.1e}) projected onto the rows in {projection.steps} Newton steps",
+                            result.iterations)
+    out = projected if projected.feasible else solved
+    out.seconds = time.perf_counter() - start
+    return out
 
 
 def read_design(tr: GaitTranscription, z: np.ndarray, cost_label: str, status: str = "start", iterations: int = 0,

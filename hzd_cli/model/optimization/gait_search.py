@@ -41,7 +41,7 @@ def search_gait(system: HybridSystem, reference: Reference, settings: Transcript
         reference: What the gait is fitted to (its cost, template and start from nothing).
         settings: The problem's constants and mesh.
         options: IPOPT's options.
-        start: A warm start sampled on the mesh, or None to start from the reference.
+        start: A warm start sampled on the mesh, or None to start from the reference's reconstruction.
 
     Raises:
         InfeasibleError: The solve ended with a constraint violated, naming the worst families.
@@ -89,7 +89,7 @@ def refine(system: HybridSystem, reference: Reference, settings: TranscriptionSe
     result = read_design(transcription, transcription.physical(projection.x), reference.cost_label,
                          f"{coarse.status}; refined onto {mesh} intervals", coarse.iterations,
                          coarse.seconds + time.perf_counter() - start)
-    if not projection.feasible:
+    if not result.feasible:
         listing = "; ".join(f"{name} (by {value:.3g})" for name, value in result.worst(4))
         raise InfeasibleError(f"the gait did not survive the refinement onto {mesh} intervals; violated: {listing}",
                               domain=_domain_of(result, system), residuals=dict(result.worst(len(result.violations))),

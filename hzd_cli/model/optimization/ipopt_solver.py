@@ -10,6 +10,10 @@ pattern of the Jacobian function casadi builds. The Hessian is IPOPT's limited-m
 Each problem method is called at most once per point: IPOPT asks for f at a trial point,
 casadi for f again with the gradient, and so on; the answers are cached on the last x, by value.
 
+A monitor (:class:`Monitor`, e.g. :mod:`~hzd_cli.model.optimization.near_feasible`) is asked at the
+iteration callback whether to stop; a stop it asks for ends with IPOPT's User_Requested_Stop, returned
+as a result like any other status (a Ctrl-C that casadi catches itself has the same status, and raises).
+
 Errors: an exception raised by the problem (or a KeyboardInterrupt, Ctrl-C) inside a callback
 is kept, IPOPT is stopped at once (casadi's interrupt path), and :func:`solve` re-raises the
 exception itself, not a casadi RuntimeError. Code inside a callback may catch the KeyboardInterrupt

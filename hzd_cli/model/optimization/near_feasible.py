@@ -6,7 +6,8 @@ iteration limit (AMBER2 from the human fit: docs/collocation.md). Its last itera
 better than many it passed. This wrapper of a :class:`SparseNLP` records every point whose rows
 IPOPT evaluates and keeps the cheapest one within NEAR of every row and bound, for
 :mod:`constraint_projection` to finish; as IPOPT's monitor it asks for a stop when that cost has
-not fallen by a relative STALL_RTOL for STALL_ITERATIONS iterations.
+not fallen by a relative STALL_RTOL for STALL_ITERATIONS iterations, or when none has come in
+FIND_ITERATIONS (the solve is going nowhere).
 """
 
 from __future__ import annotations
@@ -25,6 +26,10 @@ NEAR = 1e-3
 STALL_ITERATIONS = 40
 #: Relative cost decrease that counts as an improvement.
 STALL_RTOL = 1e-3
+#: Iterations after which a solve that has evaluated no near-feasible point is abandoned (AMBER2 from
+#: the human fit comes within NEAR after 90 to more than 200 when it converges; from the fits that
+#: fail, never in 500).
+FIND_ITERATIONS = 300
 
 
 class CheapestNearFeasible:
@@ -59,6 +64,9 @@ class CheapestNearFeasible:
         return g
 
     def stop(self, iteration: int) -> bool:
-        """IPOPT's monitor at an iteration: True once the cheapest near-feasible cost has stalled."""
+        """IPOPT's monitor at an iteration: True once the cheapest near-feasible cost has stalled, or
+        no near-feasible point has come in FIND_ITERATIONS."""
         self._iteration = iteration
-        return self.best is not None and iteration - self.improved_at >= STALL_ITERATIONS
+        if self.best is None:
+            return iteration >= FIND_ITERATIONS
+        return iteration - self.improved_at >= STALL_ITERATIONS

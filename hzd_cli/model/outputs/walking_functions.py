@@ -129,9 +129,16 @@ class Linear(WalkingFunction):
         return np.asarray(t, dtype=float)[:, None]
 
 
+#: Largest argument of math.exp that does not overflow a float64 (log of its largest value, 709.78).
+_EXP_LIMIT = math.log(np.finfo(float).max)
+
+
 def _damped_scalar(t: float, a2: float, a4: float, p: float, q: float) -> tuple[float, float, float]:
-    """exp(-a4 t)(p cos(a2 t) + q sin(a2 t)) and its first two time derivatives at one t."""
-    e, c, s = math.exp(-a4 * t), math.cos(a2 * t), math.sin(a2 * t)
+    """exp(-a4 t)(p cos(a2 t) + q sin(a2 t)) and its first two time derivatives at one t (inf or nan
+    where exp(-a4 t) overflows, as numpy gives: a solver's trial point far out is refused, not an error)."""
+    exponent = -a4 * t
+    e = math.exp(exponent) if exponent < _EXP_LIMIT else math.inf
+    c, s = math.cos(a2 * t), math.sin(a2 * t)
     p1, q1 = a2 * q - a4 * p, -a2 * p - a4 * q
     p2, q2 = a2 * q1 - a4 * p1, -a2 * p1 - a4 * q1
     return e * (p * c + q * s), e * (p1 * c + q1 * s), e * (p2 * c + q2 * s)

@@ -83,6 +83,9 @@ def test_the_cheapest_near_feasible_point_and_the_stall():
     assert watched.improved_at == 20 and watched.n == 2                     # the problem's own attributes
     assert not watched.stop(20 + near_feasible.STALL_ITERATIONS - 10)
     assert watched.stop(20 + near_feasible.STALL_ITERATIONS)
+    lost = CheapestNearFeasible(nlp)
+    lost.constraints(np.array([5.0, 5.0]))
+    assert not lost.stop(near_feasible.FIND_ITERATIONS - 10) and lost.stop(near_feasible.FIND_ITERATIONS)
 
 
 def test_ipopt_stops_at_the_monitor_s_request_without_an_interrupt():
@@ -95,3 +98,11 @@ def test_ipopt_stops_at_the_monitor_s_request_without_an_interrupt():
     watched = CheapestNearFeasible(HS071())
     result = solve(watched, IpoptOptions(progress_every=0), monitor=watched)
     assert result.success and watched.best is not None and watched.best_cost >= result.f - 1e-6
+
+
+def test_a_step_to_where_the_rows_have_no_value_ends_the_projection_at_the_last_point():
+    with np.errstate(invalid="ignore"):
+        log = (lambda x: np.log(x[0]), lambda x: np.array([1.0 / x[0], 0.0]))
+        nlp = Rows([1.0, 0.0], *zip(log), lbg=[-10.0], ubg=[-10.0])
+        p = project(nlp, nlp.x0)                      # Newton's first step goes to x0 = -9
+    assert p.steps == 0 and np.array_equal(p.x, nlp.x0) and p.max_violation == pytest.approx(10.0)
