@@ -12,24 +12,10 @@ bench/bench_design_from_fit.py [--robot amber2] [--subjects data/subject_mean.cs
 from __future__ import annotations
 
 import argparse
-import json
-import subprocess
-import sys
 import tempfile
-import time
 from pathlib import Path
 
-HZD = [str(Path(sys.executable).with_name("hzd"))]   # the console script beside this interpreter
-
-
-def hzd_json(*args: str) -> tuple[dict, float]:
-    """One ``hzd`` command with ``--json``: its summary (or its error line) and its wall time [s]."""
-    start = time.perf_counter()
-    done = subprocess.run([*HZD, *args, "--json"], capture_output=True, text=True)
-    seconds = time.perf_counter() - start
-    if done.returncode != 0:
-        return {"error": (done.stderr or done.stdout).strip().splitlines()[-1]}, seconds
-    return json.loads(done.stdout), seconds
+from bench_gait_design import hzd_json   # the same `hzd ... --json` runner (bench/ is the script's folder)
 
 
 def run(robot: str, subject: str, method: str, folder: Path) -> str:
