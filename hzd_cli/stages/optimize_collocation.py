@@ -46,7 +46,7 @@ ITERATIONS = 500
 DURATION_BOUND = 1.5
 #: Steps the check simulates admissibly before the Poincare map is linearized.
 CHECK_STEPS = 3
-#: Doublings of the mesh tried when the simulated step parts from the designed one (gait_search.refine).
+#: Doublings of the mesh tried while the design fails its check (gait_search.refine).
 REFINEMENTS = 2
 
 
@@ -154,11 +154,13 @@ def _sampled(system: HybridSystem, gait, x_minus, epsilon: float, settings: Tran
 
 def _checked(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
              options: IpoptOptions, guess) -> tuple[GaitDesign, DesignCheck]:
-    """A design that passed its check, the mesh refined while only the mesh fails it; else InfeasibleError."""
+    """A design that passed its check, else InfeasibleError. While it fails, the mesh is refined: the
+    simulated orbit differs from the design by the mesh's error, and a design whose margins (a normal
+    force, the friction reserve, the step's end) that error uses up passes on a finer mesh."""
     design = search_gait(system, reference, settings, options, guess)
     check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
     for _ in range(REFINEMENTS):
-        if check.passed or not check.mesh_limited:
+        if check.passed:
             break
         log.info("%s: refining the mesh", check.reason())
         design, settings = refine(system, reference, settings, design)

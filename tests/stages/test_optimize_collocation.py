@@ -26,11 +26,10 @@ from tests.support.amber2 import MEAN, NAMES, SHIPPED_GAIT, amber2
 
 
 def shipped_step(intervals: tuple[int, ...]):
-    """AMBER2's system, shipped gait, mean-subject reference, settings (the whole friction cone, which
-    the shipped gait was designed on), and its simulated step read as a design."""
+    """AMBER2's system, shipped gait, mean-subject reference, settings, and its simulated step read as a design."""
     system, spec = amber2(), load_gait(SHIPPED_GAIT)
     reference = HumanReference.of(read_subject_csv(MEAN), NAMES, "ecwf", system.robot)
-    settings = TranscriptionSettings(epsilon=10.0, intervals=intervals, friction_fraction=1.0)
+    settings = TranscriptionSettings(epsilon=10.0, intervals=intervals)
     guess = from_closed_loop(ClosedLoop(system, spec.gait, 10.0), spec.initial_state, settings.fractions_of(system))
     tr = GaitTranscription(system, reference.template(system), settings, reference.cost, guess)
     return system, spec, reference, settings, read_design(tr, tr.z0, reference.cost_label)

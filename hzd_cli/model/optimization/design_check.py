@@ -55,15 +55,6 @@ class DesignCheck:
         return float(np.max(self.stability.magnitudes)) if self.stability is not None else float("nan")
 
     @property
-    def mesh_limited(self) -> bool:
-        """A failure a finer mesh shrinks: the designed step itself (step 0) leaves the admissible set
-        between the points where the design meets every row, or it is walked admissibly but away
-        from the design."""
-        if self.failure is not None:
-            return self.failure.step == 0
-        return self.state_difference > STEP_TOLERANCE
-
-    @property
     def passed(self) -> bool:
         return (self.failure is None and self.state_difference <= STEP_TOLERANCE and self.stability is not None
                 and self.stability.stable)

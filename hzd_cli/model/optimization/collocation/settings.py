@@ -40,9 +40,6 @@ class TranscriptionSettings:
             0.001 m/s (the kneed biped's Theorem 1 gait) the states of a neighbouring orbit already
             drive the foot into the ground (docs/validation.md).
         friction: Impose the friction cones (Zhao (15)); Ames 2011's pinned point feet have none.
-        friction_fraction: The fraction of each contact's friction coefficient the design may use: a
-            reserve, since a design on the cone's edge slips on a neighbouring orbit (AMBER2, subject 10:
-            |F_x| = mu F_z = 79.6 N in the third simulated step; docs/collocation.md).
         first_interval: In domains that an impact starts, the first interval's length relative to
             the domain's others (the outputs' transients right after an impact are fastest).
         last_interval: In domains that end in an impact, the last interval's length relative to
@@ -65,7 +62,6 @@ class TranscriptionSettings:
     strike_speed: float | None = None
     lift_speed: float = 0.02
     friction: bool = True
-    friction_fraction: float = 0.9
     first_interval: float = 0.25
     last_interval: float = 0.25
     scale_by_start: bool = False

@@ -55,11 +55,10 @@ def amber2_reference() -> HumanReference:
 
 @lru_cache(maxsize=None)
 def amber2_transcription(intervals: tuple[int, ...]) -> GaitTranscription:
-    """The mean subject's problem (eps = 10, Zhao Appendix A) started from the shipped gait's step, with
-    the whole friction cone (the shipped gait, designed on it, uses more than the design's reserve)."""
+    """The mean subject's problem (eps = 10, Zhao Appendix A) started from the shipped gait's step."""
     spec, reference = load_gait(SHIPPED_GAIT), amber2_reference()
     settings = TranscriptionSettings(epsilon=10.0, intervals=intervals, min_step_length=0.2,
-                                     max_step_time=2 * reference.data.duration, friction_fraction=1.0)
+                                     max_step_time=2 * reference.data.duration)
     guess = from_closed_loop(ClosedLoop(amber2(), spec.gait, 10.0), spec.initial_state, settings.fractions_of(amber2()))
     return GaitTranscription(amber2(), reference.template(amber2()), settings, reference.cost, guess)
 
