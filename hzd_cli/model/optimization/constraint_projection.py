@@ -11,7 +11,9 @@ over the active rows A: the equalities, and the inequalities and variable bounds
 this step or an earlier one (held at the bound they crossed, so that the steps do not zig-zag
 across it), solved through the sparse KKT system
 [[I, J_A^T], [J_A, -delta I]] (delta regularizes rows that are dependent at the point). Its
-convergence is quadratic (Gauss-Newton on a zero residual): two or three steps from 1e-3.
+convergence is quadratic (Gauss-Newton on a zero residual): two or three steps from 1e-3. A step
+that multiplies the largest violation by GROWTH or more is not taken (Newton's step far outside
+the region where the rows are nearly linear), and the projection ends there.
 """
 
 from __future__ import annotations
@@ -28,6 +30,9 @@ from hzd_cli.model.optimization.sparse_nlp import SparseNLP, bound_violations
 ITERATIONS = 10
 #: Largest violation of a projected point (rows and bounds, in the NLP's own units).
 TOLERANCE = 1e-10
+#: Growth of the largest violation in one step at which the projection stops (a held bound or row
+#: newly added may raise it for a step; divergence raises it by orders of magnitude).
+GROWTH = 10.0
 #: Regularization of the KKT system's constraint block.
 DELTA = 1e-12
 
@@ -73,7 +78,7 @@ def project(nlp: SparseNLP, x0: np.ndarray, iterations: int = ITERATIONS) -> Pro
         residual = np.concatenate([(g - _bound_of(g, lbg, ubg))[rows_at], (x - _bound_of(x, lbx, ubx))[bounds_at]])
         trial = x + _minimum_norm_step(sp.vstack([jacobian, unit_rows]).tocsc(), residual)
         g_trial, worst_trial = _rows_at(nlp, trial)
-        if not np.isfinite(worst_trial):          # a singular system or rows without a value: stop here
+        if not worst_trial < GROWTH * worst:      # divergence, a singular system, rows without a value
             break
         x, g, worst, steps = trial, g_trial, worst_trial, steps + 1
     return Projection(x, worst, steps, float(np.linalg.norm(x - x0)))

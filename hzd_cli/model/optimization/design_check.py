@@ -90,7 +90,7 @@ def state_difference(loop: ClosedLoop, a: np.ndarray, b: np.ndarray) -> float:
 
 
 def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction: bool = True) -> DesignCheck:
-    """Simulate ``steps`` steps from the design's x^- and compute its Poincare stability."""
+    """Simulate ``steps`` steps from the design's x^- and, if they pass, compute its Poincare stability."""
     sim = Simulator(loop, CHECK_TOLERANCES, enforce_friction=friction)
     try:
         first = sim.run(design.x_minus, 1, record=True, check=True)
@@ -107,6 +107,8 @@ def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction:
         walked = steps
     except SimulationError as error:
         failure, walked = error, error.step
+    if failure is not None or state > STEP_TOLERANCE:     # refused already: the map's linearization is the costly part
+        return DesignCheck(state, time, walked, failure, None, "not computed: the design failed the simulation")
     result, message = None, None
     try:
         last = loop.system.domains[-1]

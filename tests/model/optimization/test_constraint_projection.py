@@ -62,7 +62,7 @@ def test_only_the_inequalities_it_crosses_are_driven_to_their_bounds():
 
 
 def test_a_crossed_variable_bound_is_held():
-    nlp = Rows([0.9, 0.1], *zip(CIRCLE), lbg=[1.0], ubg=[1.0], ubx=(0.3, INF))
+    nlp = Rows([0.35, 0.9], *zip(CIRCLE), lbg=[1.0], ubg=[1.0], ubx=(0.3, INF))
     p = project(nlp, nlp.x0)
     assert p.feasible and p.x[0] == pytest.approx(0.3, abs=TOLERANCE) and p.x[1] == pytest.approx(np.sqrt(0.91))
 
@@ -106,3 +106,10 @@ def test_a_step_to_where_the_rows_have_no_value_ends_the_projection_at_the_last_
         nlp = Rows([1.0, 0.0], *zip(log), lbg=[-10.0], ubg=[-10.0])
         p = project(nlp, nlp.x0)                      # Newton's first step goes to x0 = -9
     assert p.steps == 0 and np.array_equal(p.x, nlp.x0) and p.max_violation == pytest.approx(10.0)
+
+
+def test_a_diverging_step_is_not_taken():
+    cube = (lambda x: x[0] ** 3, lambda x: np.array([3.0 * x[0] ** 2, 0.0]))
+    nlp = Rows([1e-3, 0.0], *zip(cube), lbg=[8.0], ubg=[8.0])      # Newton from near the flat point overshoots
+    p = project(nlp, nlp.x0)
+    assert p.steps == 0 and np.array_equal(p.x, nlp.x0) and not p.feasible

@@ -172,14 +172,27 @@ class GaitTranscription:
         return self.cost(self.physical(x))[1] * self.layout.scale
 
     def constraints(self, x: np.ndarray) -> np.ndarray:
-        return self.assembly.values(self.groups(self.physical(x))) * self.row_scale
+        groups = self._valued_groups(x)
+        return np.full(self.m, np.nan) if groups is None else self.assembly.values(groups) * self.row_scale
 
     def jacobian_structure(self) -> tuple[np.ndarray, np.ndarray]:
         return self.assembly.rows, self.assembly.cols
 
     def jacobian_values(self, x: np.ndarray) -> np.ndarray:
-        values = self.assembly.jacobian(self.groups(self.physical(x)))
+        groups = self._valued_groups(x)
+        if groups is None:
+            return np.full(self.assembly.rows.size, np.nan)
+        values = self.assembly.jacobian(groups)
         return values * self.layout.scale[self.assembly.cols] * self.row_scale[self.assembly.rows]
+
+    def _valued_groups(self, x: np.ndarray) -> list[RowGroup] | None:
+        """The row groups at solver point x, or None where they have no value: far trial points of the
+        solver can make a segment of zero length or an exponent overflow (ArithmeticError), and the
+        solver is told by NaN rows to step back (ipopt_solver's contract)."""
+        try:
+            return self.groups(self.physical(x))
+        except ArithmeticError:
+            return None
 
     # -- reading a solution -----------------------------------------------------
     def named_violations(self, z: np.ndarray) -> dict[str, float]:

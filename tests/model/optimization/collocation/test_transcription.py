@@ -193,3 +193,21 @@ def test_the_check_passes_the_shipped_gait_read_as_a_design_and_names_what_fails
     assert check.simulated_steps == 3 and 0.0 < check.max_eigenvalue < 1.0
     off = replace(check, state_difference=2 * STEP_TOLERANCE)
     assert not off.passed and "differs from the designed one" in off.reason()
+    moved = replace(design, steps=[replace(design.steps[0], x=design.steps[0].x + 0.01), *design.steps[1:]])
+    refused = check_design(ClosedLoop(amber2(), design.gait, 10.0), moved)     # the map is not linearized
+    assert refused.state_difference >= 0.01 and refused.stability is None
+    assert "differs from the designed one" in refused.reason() and "not computed" in refused.stability_error
+
+
+def test_rows_without_a_value_at_a_far_point_are_nan_for_the_solver_to_step_back(monkeypatch) -> None:
+    """A solver's far trial point can put a segment at zero length (atan2 of a zero jet) or overflow an
+    exponent: the rows and the Jacobian are NaN there, not an exception that ends the solve."""
+    tr = kneed_transcription(4)
+    x = tr.x0 * 1.01
+
+    def no_value(z):
+        raise ZeroDivisionError("complex division by zero")
+
+    monkeypatch.setattr(tr, "_groups", no_value)
+    assert np.isnan(tr.constraints(x)).all() and np.isnan(tr.jacobian_values(x)).all()
+    assert np.isfinite(tr.objective(x))
