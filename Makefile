@@ -7,7 +7,7 @@ STAMP  := $(VENV)/.installed
 LOCK   := requirements.lock
 LOCK_VENV := .venv-lock
 
-.PHONY: install lock test demo bench clean
+.PHONY: install lock test test-long demo bench clean
 
 $(STAMP): pyproject.toml $(LOCK)
 	$(PYTHON) -m venv $(VENV)
@@ -28,9 +28,13 @@ lock:
 	mv $(LOCK).tmp $(LOCK)
 	rm -rf $(LOCK_VENV)
 
+# make test-long: the gait designs from scratch that take a minute or more (tests marked long).
 test: $(STAMP)
 	$(BIN)/lint-imports
-	$(BIN)/python -m pytest -n 2 --dist loadgroup
+	$(BIN)/python -m pytest -n 2 --dist loadgroup -m "not long"
+
+test-long: $(STAMP)
+	$(BIN)/python -m pytest -m long
 
 demo: $(STAMP)
 	$(BIN)/hzd run configs/default.yaml

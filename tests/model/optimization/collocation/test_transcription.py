@@ -194,7 +194,7 @@ def test_the_check_passes_the_shipped_gait_read_as_a_design_and_names_what_fails
     off = replace(check, state_difference=2 * STEP_TOLERANCE)
     assert not off.passed and "differs from the designed one" in off.reason()
     moved = replace(design, steps=[replace(design.steps[0], x=design.steps[0].x + 0.01), *design.steps[1:]])
-    refused = check_design(ClosedLoop(amber2(), design.gait, 10.0), moved)     # the map is not linearized
+    refused = check_design(ClosedLoop(amber2(), design.gait, 10.0), moved, steps=1)   # no map linearized
     assert refused.state_difference >= 0.01 and refused.stability is None
     assert "differs from the designed one" in refused.reason() and "not computed" in refused.stability_error
 
