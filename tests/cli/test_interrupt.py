@@ -19,9 +19,16 @@ GAIT = REPO / "configs" / "ames2011_table2_s1_gait.yaml"
 ENTRY = "import sys; from hzd_cli.cli.main import main; sys.argv[0] = 'hzd'; main()"
 
 
+#: Lines a third-party import prints when the interrupt lands inside it: rtree's library finder
+#: catches the KeyboardInterrupt while loading libspatialindex and prints "unexpected error", after
+#: which hzd's own handler still ends the command (CI, 2026-12-24: the 1.0 s case on a slow machine).
+THIRD_PARTY = ("rtree.finder (",)
+
+
 def stderr_lines(text: str) -> list[str]:
-    """stderr without the lines of -X importtime."""
-    return [line for line in text.splitlines() if not line.startswith("import time:")]
+    """stderr without the lines of -X importtime and of an interrupted third-party import."""
+    return [line for line in text.splitlines()
+            if not line.startswith("import time:") and not line.startswith(THIRD_PARTY)]
 
 
 def start_when_in_main(args: list[str], cwd: Path) -> subprocess.Popen:
