@@ -25,11 +25,10 @@ from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
-from hzd_cli.model.optimization.collocation.initial_guess import from_closed_loop
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.optimization.design_check import DesignCheck, check_design
 from hzd_cli.model.optimization.gait_design import GaitDesign
-from hzd_cli.model.optimization.gait_search import refine, search_gait
+from hzd_cli.model.optimization.gait_search import refine, sampled_step, search_gait
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
 from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
@@ -147,11 +146,6 @@ def settings_of(config, system: HybridSystem, reference: HumanReference) -> Tran
     return settings
 
 
-def _sampled(system: HybridSystem, gait, x_minus, epsilon: float, settings: TranscriptionSettings):
-    """A gait's closed-loop step from x_minus, sampled on the mesh: a warm start."""
-    return from_closed_loop(ClosedLoop(system, system.gait_for(gait), epsilon), x_minus, settings.fractions_of(system))
-
-
 def _checked(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
              options: IpoptOptions, guess) -> tuple[GaitDesign, DesignCheck]:
     """A design that passed its check, else InfeasibleError. While it fails, the mesh is refined: the
@@ -183,7 +177,7 @@ def _designed(config, system: HybridSystem, reference: HumanReference, settings:
     subjects' fits IPOPT finds no point that meets them: docs/collocation.md)."""
     warm = warm_start(config, system)
     if warm is not None:
-        guess = _sampled(system, warm.gait, warm.initial_state, config.epsilon, settings)
+        guess = sampled_step(system, warm.gait, warm.initial_state, settings)
         return _checked(config, system, reference, settings, options, guess)
     try:
         return _checked(config, system, reference, settings, options, None)
@@ -196,7 +190,7 @@ def _designed(config, system: HybridSystem, reference: HumanReference, settings:
         base_config = replace(config, subject=other)
         base_reference = reference_of(base_config, system)
         base = search_gait(system, base_reference, settings_of(base_config, system, base_reference), options)
-        guess = _sampled(system, base.gait, base.x_minus, config.epsilon, settings)
+        guess = sampled_step(system, base.gait, base.x_minus, settings)
         return _checked(config, system, reference, settings, options, guess)
 
 

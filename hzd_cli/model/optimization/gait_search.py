@@ -64,6 +64,12 @@ def search_gait(system: HybridSystem, reference: Reference, settings: Transcript
     return result
 
 
+def sampled_step(system: HybridSystem, gait, x_minus, settings: TranscriptionSettings) -> Guess:
+    """A gait's closed-loop step (gain settings.epsilon) from x_minus, sampled on the settings' mesh: a warm start."""
+    loop = ClosedLoop(system, system.gait_for(gait), settings.epsilon)
+    return from_closed_loop(loop, x_minus, settings.fractions_of(system))
+
+
 def refine(system: HybridSystem, reference: Reference, settings: TranscriptionSettings,
            coarse: GaitDesign) -> tuple[GaitDesign, TranscriptionSettings]:
     """The design on a mesh of twice the intervals, and that mesh's settings.
@@ -79,8 +85,7 @@ def refine(system: HybridSystem, reference: Reference, settings: TranscriptionSe
     """
     start = time.perf_counter()
     finer = replace(settings, intervals=tuple(2 * k for k in settings.intervals_of(len(system))))
-    loop = ClosedLoop(system, system.gait_for(coarse.gait), settings.epsilon)
-    guess = from_closed_loop(loop, coarse.x_minus, finer.fractions_of(system))
+    guess = sampled_step(system, coarse.gait, coarse.x_minus, finer)
     transcription = GaitTranscription(system, reference.template(system), finer, reference.cost, guess)
     projection = project(transcription, transcription.x0)
     mesh = ",".join(map(str, finer.intervals))
