@@ -21,7 +21,7 @@ ENTRY = "import sys; from hzd_cli.cli.main import main; sys.argv[0] = 'hzd'; mai
 
 #: Lines a third-party import prints when the interrupt lands inside it: rtree's library finder
 #: catches the KeyboardInterrupt while loading libspatialindex and prints "unexpected error", after
-#: which hzd's own handler still ends the command (CI, 2026-12-24: the 1.0 s case on a slow machine).
+#: which hzd's own handler still ends the command.
 THIRD_PARTY = ("rtree.finder (",)
 
 

@@ -1,9 +1,8 @@
 """The nearest point that meets every row of a sparse NLP: Newton's projection onto its constraints.
 
-A solver that stalls near the constraint surface (IPOPT with a limited-memory Hessian on a gait
-problem: docs/collocation.md) leaves a point whose rows hold to 1e-4 but not to 1e-6; and a gait
-resampled on a finer mesh meets its rows only to the coarse mesh's error. Both are one Newton
-projection away from a feasible point. Each step is the minimum-norm correction
+Used for a solver's point that stalled near the constraint surface and for a gait resampled on a
+finer mesh (its rows met only to the coarse mesh's error): both are a Newton projection away from
+a feasible point. Each step is the minimum-norm correction
 
     dx = argmin |dx|^2  subject to  J_A dx = -r_A,
 

@@ -1,9 +1,8 @@
 """The cheapest near-feasible point a solver has evaluated, and a stop once it no longer improves.
 
-IPOPT with a limited-memory Hessian on a gait problem reaches the constraint surface and then
-wanders along it at a barrier parameter it cannot lower, trading violation for cost, until its
-iteration limit (AMBER2 from the human fit: docs/collocation.md). Its last iterate is then no
-better than many it passed. This wrapper of a :class:`SparseNLP` records every point whose rows
+IPOPT with a limited-memory Hessian can reach a gait problem's constraint surface and then wander
+along it until its iteration limit, its last iterate no better than many it passed
+(docs/collocation.md). This wrapper of a :class:`SparseNLP` records every point whose rows
 IPOPT evaluates and keeps the cheapest one within NEAR of every row and bound, for
 :mod:`constraint_projection` to finish; as IPOPT's monitor it asks for a stop when that cost has
 not fallen by a relative STALL_RTOL for STALL_ITERATIONS iterations, or when none has come in
@@ -26,9 +25,8 @@ NEAR = 1e-3
 STALL_ITERATIONS = 40
 #: Relative cost decrease that counts as an improvement.
 STALL_RTOL = 1e-3
-#: Iterations after which a solve that has evaluated no near-feasible point is abandoned (AMBER2 from
-#: the human fit comes within NEAR after 90 to more than 200 when it converges; from the fits that
-#: fail, never in 500).
+#: Iterations after which a solve that has evaluated no near-feasible point is abandoned (what AMBER2's
+#: fits need: docs/collocation.md).
 FIND_ITERATIONS = 300
 
 
