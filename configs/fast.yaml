@@ -1,6 +1,6 @@
 # The fast variant of configs/default.yaml, run by the tests (tests/integration/test_run.py): the same chain
 # on subject 1 with one optimization start, 2 simulated steps, the Poincare map at integrator tolerance
-# 1e-8 (docs/performance.md: the same eigenvalues, in less time) and no GIF.
+# 1e-6 (docs/performance.md: the same eigenvalues, in less time) and no GIF.
 #   hzd run configs/fast.yaml           # -> out/run/fast/
 
 prepare-data:
@@ -20,8 +20,8 @@ simulate:
   steps: 2
 
 stability:
-  rtol: 1.0e-8
-  atol: 1.0e-8
+  rtol: 1.0e-6
+  atol: 1.0e-6
 
 export-trajectory:
   rate: 500

@@ -12,7 +12,7 @@ sweep:
     subject: [data/subject1.csv, data/subject3.csv]
     outputs: [Y1]
     speed: [1.0, 1.1]               # required hip velocity v_hip [m/s]
-  stability:                        # a fast library: the Poincare map at integrator tolerance 1e-8
+  stability:                        # a fast library: the Poincare map at integrator tolerance 1e-6
     verify: false                   # (docs/performance.md: the same eigenvalues, in less time)
-    rtol: 1.0e-8
-    atol: 1.0e-8
+    rtol: 1.0e-6
+    atol: 1.0e-6

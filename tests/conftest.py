@@ -74,6 +74,6 @@ def artifacts(tmp_path_factory, gait) -> dict[str, Path]:
     paths = {kind: d / f"{kind}.h5" for kind in EXPECTED} | {"optimize": gait}
     run_fit(FitConfig(subject=SUBJECT, starts=2, output=paths["fit"]))
     run_simulate(SimulateConfig(gait=paths["optimize"], steps=2, output=paths["simulate"]))
-    run_stability(StabilityConfig(gait=paths["optimize"], verify=False, rtol=1e-8, atol=1e-8,
+    run_stability(StabilityConfig(gait=paths["optimize"], verify=False, rtol=1e-6, atol=1e-6,
                                   output=paths["stability"]))
     return paths

@@ -10,7 +10,7 @@ from tests.support.paths import REPO
 
 
 #: The stability options of configs/sweep_fast.yaml (its fast Poincare map).
-FAST_STABILITY = {"verify": False, "rtol": 1e-8, "atol": 1e-8}
+FAST_STABILITY = {"verify": False, "rtol": 1e-6, "atol": 1e-6}
 
 
 def sweep_yaml(path: Path, **section) -> Path:
