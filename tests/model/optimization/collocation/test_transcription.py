@@ -16,7 +16,12 @@ from hzd_cli.model.optimization.collocation.initial_guess import from_closed_loo
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
 from hzd_cli.model.optimization.derivative_check import check_derivatives
-from hzd_cli.model.optimization.design_check import STEP_TOLERANCE, check_design
+from hzd_cli.model.optimization.design_check import (
+    CHECK_TOLERANCES,
+    STEP_TOLERANCE,
+    check_design,
+    state_difference,
+)
 from hzd_cli.model.optimization.gait_design import read_design
 from hzd_cli.model.optimization.gait_search import search_gait
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
@@ -180,22 +185,21 @@ def test_the_kneed_biped_without_ankle_torque_gets_a_gait_from_its_fit() -> None
     assert 0.0 < design.steps[0].duration <= settings.max_duration + 1e-9
 
 
-@pytest.mark.slow
-def test_the_check_passes_the_shipped_gait_read_as_a_design_and_names_what_fails() -> None:
-    """The shipped AMBER2 gait's simulated step, read as a design: the simulator walks it, its step
-    is the designed one, the Poincare map is stable; a design off by more than the tolerance fails
-    with the reason named."""
+def test_the_shipped_gait_read_as_a_design_is_its_simulated_step_and_a_moved_one_is_refused() -> None:
+    """The shipped AMBER2 gait's simulated step, read as a design: each domain's simulated end is the
+    designed one; a design off by more than the tolerance is refused with the reason named, and its
+    Poincare map is not computed. (A check that passes, its map included, is CI's: `make
+    reproduce-fast` designs AMBER2 from the fit and checks that design, zhao2016.py's design_checks;
+    `make test-long` checks the own robot's.)"""
     tr = amber2_transcription((8, 8, 8))
     design = read_design(tr, tr.z0, "cost")
-    check = check_design(ClosedLoop(amber2(), design.gait, 10.0), design)
-    assert check.passed, check.reason()
-    assert check.state_difference < 1e-6 and check.time_difference < 1e-6
-    assert check.simulated_steps == 3 and 0.0 < check.max_eigenvalue < 1.0
-    off = replace(check, state_difference=2 * STEP_TOLERANCE)
-    assert not off.passed and "differs from the designed one" in off.reason()
+    loop = ClosedLoop(amber2(), design.gait, 10.0)
+    simulated = Simulator(loop, CHECK_TOLERANCES).run(design.x_minus, 1).segments
+    assert [len(simulated), len(design.steps)] == [3, 3]
+    assert max(state_difference(loop, seg.x[-1], d.x[-1]) for seg, d in zip(simulated, design.steps)) < 1e-6
     moved = replace(design, steps=[replace(design.steps[0], x=design.steps[0].x + 0.01), *design.steps[1:]])
-    refused = check_design(ClosedLoop(amber2(), design.gait, 10.0), moved, steps=1)   # no map linearized
-    assert refused.state_difference >= 0.01 and refused.stability is None
+    refused = check_design(loop, moved, steps=1)
+    assert refused.state_difference >= 0.01 > STEP_TOLERANCE and not refused.passed and refused.stability is None
     assert "differs from the designed one" in refused.reason() and "not computed" in refused.stability_error
 
 
