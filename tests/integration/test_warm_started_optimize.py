@@ -30,12 +30,13 @@ SHIPPED = REPO / "robots" / "atrias" / "gait_slip.yaml"
 
 @pytest.mark.xdist_group(AMBER2_RUN)
 def test_warm_started_optimize_writes_an_artifact_simulate_reads(amber2_run):
-    """AMBER2 from the shipped gait with no cost phase: every row to 1e-6 at once, the shipped fixed
+    """AMBER2 from the shipped gait with no cost phase: every row to 1e-6 at once (no Jacobian), the shipped fixed
     point kept, an artifact with the periodicity rows and the human data, which simulate walks."""
     folder, run = amber2_run
     out = folder / "optimize-phzd.h5"
     summary = stage_summary(run, "optimize-phzd")
-    assert summary["success"] and summary["max_equality"] < 1e-6 and summary["worst_inequality"] >= -1e-8
+    assert summary["success"] and summary["max_equality"] < 1e-6 and summary["worst_inequality"] >= -1e-6
+    assert summary["iterations"] == 0                       # no difference Jacobian: the start meets every row
     spec = load_gait(out)
     assert spec.actuation == "multi_domain" and spec.initial_state.shape == (18,)
     assert np.max(np.abs(spec.initial_state - load_gait(SHIPPED_GAIT).initial_state)) < 1e-6

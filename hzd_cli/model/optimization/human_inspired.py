@@ -550,18 +550,21 @@ class HIOProblem:
                                   domain=self.domain_names[-1], hint="check the robot's guard_seed and the fit")
         self.equalities(x0)
         common = dict(workers=workers, step=FD_STEP, bounds=self.bounds(x0), refresh=REFRESH)
+        # the restorations aim inside the tolerance only for a cost phase to start from; without one,
+        # a start that meets the tolerance is the answer (a warm start from a gait returns at once)
+        aim = tolerance * 1e-2 if max_iterations > 0 else tolerance
         phases: dict[str, OptimizeResult] = {}
         if zhao_first:
             phases["Zhao's construction"] = restore_feasibility(
                 self, x0, label=f"{label}, Zhao's construction", max_evaluations=restore_evaluations,
-                tolerance=tolerance * 1e-2, **common)
+                tolerance=aim, **common)
         x1 = phases["Zhao's construction"].x if zhao_first else x0
         self.exact = True
         candidates = []
         if self.evaluate(x1) is not None:
             restored = phases["closed loop"] = restore_feasibility(
                 self, x1, label=f"{label}, closed loop", max_evaluations=restore_evaluations,
-                tolerance=tolerance * 1e-2, **common)
+                tolerance=aim, **common)
             candidates = [restored.x]
             if max_iterations > 0:
                 phases["cost"] = restore_feasibility(
