@@ -4,14 +4,13 @@ the SLIP walking gait that is ATRIAS's reference (Sect. II-B, Fig. 5) and ATRIAS
 SLIP-inspired gait (Appendix B, Ex. 14, Fig. 11c-d), with the paper's numbers beside ours.
 Writes ``report.md``, the artifacts and the figures into one folder.
 
-AMBER2 starts from the shipped solution ``robots/amber2/gait_subject_mean.yaml`` (its robot
-YAML's ``start:``, what ``hzd optimize`` does by default). The full run then fits the mean
-subject by the cost phase (57) (its default 300 evaluations; times in docs/performance.md); the fast
-variant (CI's make reproduce-fast) skips it, so that its restoration returns at once, and simulates three
-steps instead of ten. (From the ECWF fit itself, ``--from-scratch``, the solver has not
-converged since the friction rows were added: docs/limits.md.) ATRIAS starts from
-its shipped solution in both (its robot YAML's ``start:``); its perturbed walk (Fig. 11c) has
-:data:`ATRIAS_PERTURBED_STEPS` steps in both.
+AMBER2's gait is designed from the mean subject's human fit by direct collocation (``hzd optimize
+--robot amber2 --from-scratch``, docs/collocation.md), in both variants; the fast one (CI's make
+reproduce-fast) simulates three steps instead of ten. Its correlations with the human data stand
+beside those of the shipped HIO gait ``robots/amber2/gait_subject_mean.yaml`` (Zhao's problem (52)
+from earlier solutions, with its cost phase): Zhao's Fig. 11a-b give curves, not numbers. ATRIAS
+starts from its shipped solution in both (its robot YAML's ``start:``); its perturbed walk (Fig.
+11c) has :data:`ATRIAS_PERTURBED_STEPS` steps in both.
 """
 
 from __future__ import annotations
@@ -25,7 +24,11 @@ import yaml
 
 from hzd_cli.errors import HzdError
 from hzd_cli.io.artifact import write_text_atomic
+from hzd_cli.io.gait_file import load_gait
+from hzd_cli.model.optimization.design_check import STEP_TOLERANCE
+from hzd_cli.model.optimization.gait_design import DESIGN_TOLERANCE
 from hzd_cli.io.shipped_files import DATA_DIR, ROBOTS_DIR
+from hzd_cli.model.outputs.human_outputs import HumanOutputs
 from hzd_cli.pipelines.reproduce.checks import Check, quotes, stable
 from hzd_cli.pipelines.reproduce.experiment import Experiment, run_stages, write_figures
 from hzd_cli.pipelines.reproduce.markdown import figure_list, table
@@ -35,15 +38,14 @@ from hzd_cli.pipelines.reproduce.paper_numbers import (
 )
 from hzd_cli.stages.figures.plot import FiguresConfig, run_figures
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
-from hzd_cli.stages.optimize_multi_domain import MULTI_DOMAIN_TOL
+from hzd_cli.stages.optimize_multi_domain import MULTI_DOMAIN_TOL, correlations_of
 from hzd_cli.stages.simulate import SimulateConfig, run_simulate
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 from hzd_cli.stages.stability import StabilityConfig, run_stability
 
 MEAN_SUBJECT = DATA_DIR / "subject_mean.csv"
-AMBER2_START = ROBOTS_DIR / "amber2" / "gait_subject_mean.yaml"
-#: Controller gain of AMBER2's gait [1/s] (its post-impact correction of y1 must keep the heel pressed).
-AMBER2_EPSILON = 10.0
+#: The shipped HIO gait of the mean subject, whose correlations the report shows beside the design's.
+AMBER2_HIO_GAIT = ROBOTS_DIR / "amber2" / "gait_subject_mean.yaml"
 #: Controller gain of ATRIAS's gait [1/s]: the shipped gait's eps (its orbit lies on PZ and does not
 #: depend on eps; its Poincare eigenvalues do: stable at 50, not at Zhao's 100, docs/multi_domain.md).
 ATRIAS_EPSILON = 50.0
@@ -76,10 +78,14 @@ def gait_experiment(name: str, out_dir: Path, optimize: OptimizeConfig, steps: i
 
 
 def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
-    """AMBER2's HIO gait on the mean subject from the shipped solution, with the cost phase unless fast."""
-    config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", epsilon=AMBER2_EPSILON, start=AMBER2_START,
-                            max_iterations=0 if fast else None)
+    """AMBER2's gait on the mean subject, designed from its human fit by direct collocation."""
+    config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", method="collocation", from_scratch=True)
     return gait_experiment("amber2.subject_mean", out_dir, config, 3 if fast else 10)
+
+
+def hio_correlations(data: HumanOutputs) -> dict[str, float]:
+    """Correlations of the shipped HIO gait's outputs with the human outputs ``data`` (the design's)."""
+    return correlations_of(data, load_gait(AMBER2_HIO_GAIT).gait)
 
 
 def atrias_experiment(out_dir: Path, fast: bool) -> tuple[Experiment, object | None, object | None]:
@@ -114,6 +120,7 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
     """Run the experiments; return the Markdown report, a summary of the key numbers and the checks."""
     out_dir.mkdir(parents=True, exist_ok=True)
     amber = amber2_experiment(out_dir / "amber2", fast)
+    hio = hio_correlations(amber.optimize.reference.data) if amber.optimize else {}
     figures = write_figures(amber, out_dir / "figures" / "amber2") if amber.optimize else []
     slip = run_slip(SlipConfig(output=out_dir / "atrias" / "slip.h5"))
     atrias, perturbed, at_zhao = atrias_experiment(out_dir / "atrias", fast)
@@ -123,13 +130,14 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
     if perturbed is not None:
         atrias_figures += run_figures(FiguresConfig(artifact=perturbed.artifact,
                                                     output=out_dir / "figures" / "atrias" / "perturbed")).files
-    sections = ["# Zhao et al. 2016 reproduced with hzd", _preamble(fast), amber2_section(amber, fast),
+    sections = ["# Zhao et al. 2016 reproduced with hzd", _preamble(fast), amber2_section(amber, hio),
                 "## AMBER2 figures (Fig. 10, 11a-b)\n\n" + figure_list(figures, out_dir), slip_section(slip),
                 atrias_section(atrias, errors, max_at_zhao),
                 "## ATRIAS figures (Fig. 11c-d)\n\n" + figure_list(atrias_figures, out_dir)]
-    summary = {"amber2_success": bool(amber.optimize and amber.optimize.result.success),
+    summary = {"amber2_success": amber.optimize is not None,
                "amber2_max_eigenvalue": amber.max_eigenvalue, "amber2_error": amber.error,
                "amber2_correlations": amber.optimize.correlations if amber.optimize else {},
+               "amber2_hio_correlations": hio,
                "slip_max_eigenvalue": float(max(abs(slip.gait.eigenvalues))),
                "atrias_success": bool(atrias.optimize and atrias.optimize.result.success),
                "atrias_max_eigenvalue": atrias.max_eigenvalue, "atrias_error": atrias.error,
@@ -137,10 +145,13 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
                "atrias_max_eigenvalue_eps100": max_at_zhao, "atrias_perturbed_step_errors": errors,
                "atrias_steps": atrias.simulate.metrics()["steps"] if atrias.simulate else 0}
     nan = float("nan")
-    checks = [*constraint_checks("AMBER2", amber), stable("Ex. 13: AMBER2's gait stable; its max abs eigenvalue",
-                                                          amber.max_eigenvalue),
+    knee = summary["amber2_correlations"].get("theta_sk", nan) - hio.get("theta_sk", nan)
+    checks = [*design_checks(amber), stable("Ex. 13: AMBER2's gait stable; its max abs eigenvalue",
+                                            amber.max_eigenvalue),
               above("Fig. 11a: AMBER2's hip velocity follows the human's; correlation of p_hip_lin",
                     summary["amber2_correlations"].get("p_hip_lin", nan), 0.99),
+              above("Fig. 11b: AMBER2's stance knee follows the human's more closely than the shipped HIO gait's; "
+                    "the difference of their correlations", knee, 0.0),
               *constraint_checks("ATRIAS", atrias),
               stable(f"ATRIAS's shipped gait stable at eps = {ATRIAS_EPSILON:g}; its max abs eigenvalue",
                      atrias.max_eigenvalue),
@@ -175,7 +186,7 @@ def outcome_checks(out_dir: Path, summary: dict, text: str, steps: int) -> list[
 
     figures = out_dir / "figures"
     quoted = ["3.422e-09", "0.7135", "eps = 100, Zhao's gain"]          # Ex. 13, Ex. 14 as the table prints them
-    return [Check("AMBER2: the optimizer reports success (1 = yes)", flag(summary["amber2_success"]), low=1.0),
+    return [Check("AMBER2: a design passed its check (1 = yes)", flag(summary["amber2_success"]), low=1.0),
             Check("AMBER2: every stage ran (1 = yes)", flag(summary["amber2_error"] is None), low=1.0),
             above("AMBER2: its max abs eigenvalue is positive (a computed map)", summary["amber2_max_eigenvalue"], 0.0),
             Check("ATRIAS: the optimizer reports success (1 = yes)", flag(summary["atrias_success"]), low=1.0),
@@ -207,10 +218,17 @@ def constraint_checks(robot: str, exp: Experiment) -> list[Check]:
                   result.worst_inequality if result else float("nan"), low=-MULTI_DOMAIN_TOL)]
 
 
+def design_checks(exp: Experiment) -> list[Check]:
+    """A collocation design meets its rows and its simulated step is the designed one."""
+    out = exp.optimize
+    return [Check("AMBER2: largest violation of the design's rows (the design's tolerance)",
+                  out.design.max_violation if out else float("nan"), high=DESIGN_TOLERANCE),
+            Check("AMBER2: largest difference of the simulated step from the designed one (the check's tolerance)",
+                  out.check.state_difference if out else float("nan"), high=STEP_TOLERANCE)]
+
+
 def _preamble(fast: bool) -> str:
-    variant = ("the fast variant (AMBER2 warm-started from the shipped solution, three simulated steps)" if fast else
-               "the full run (AMBER2 fitted to the human data from the shipped solution by the cost phase (57), "
-               "ten simulated steps)")
+    variant = "the fast variant (three simulated steps of each gait)" if fast else "the full run (ten simulated steps)"
     return (f"This is {variant}, on `data/subject_mean.csv` (the nine Fukuchi et al. 2018 trials pooled, 36 steps) "
             "and hzd's human-proportioned AMBER2 model (`robots/amber2`, the hardware's parameters are unpublished). "
             "The data have no trunk markers: the torso's reference is an upright trunk, and its correlation is not "
@@ -229,16 +247,30 @@ def gait_checks(exp: Experiment, cost: str, start: str, eigenvalue: str, paper_e
             [eigenvalue, exp.max_eigenvalue, paper_eigenvalue]]
 
 
-def amber2_section(exp: Experiment, fast: bool) -> str:
+def amber2_section(exp: Experiment, hio: dict[str, float]) -> str:
+    """The AMBER2 table of a collocation design and its correlations beside the shipped HIO gait's."""
     if exp.optimize is None:
         return f"## AMBER2: human-inspired optimization (Appendix A)\n\nFailed: {exp.error}"
-    rows = [[n, c] for n, c in exp.optimize.correlations.items()]
-    start = "from the shipped solution, " + ("no cost phase" if fast else "then the cost phase")
-    checks = gait_checks(exp, "cost (57)", start, "max Poincare eigenvalue magnitude", ZHAO_AMBER2_MAX_EIGENVALUE)
+    d, c = exp.optimize.design, exp.optimize.check
+    n, m, nnz = d.size
+    sim = exp.simulate.metrics() if exp.simulate else {}
+    rows = [["largest violation of the design's rows", d.max_violation, f"below {DESIGN_TOLERANCE:g}"],
+            ["simulated minus designed step (state)", c.state_difference, f"below {STEP_TOLERANCE:g}"],
+            ["cost (57)", d.cost, "-"],
+            ["NLP: variables, constraints, Jacobian nonzeros", f"{n}, {m}, {nnz}", "-"],
+            [f"IPOPT ({d.status})", f"{d.iterations} iterations", "-"],
+            ["time of the optimization with its check [s]", f"{exp.seconds.get('optimize', float('nan')):.1f}", "-"],
+            ["simulated steps, all admissible", sim.get("steps"), "-"],
+            ["max Poincare eigenvalue magnitude", exp.max_eigenvalue, ZHAO_AMBER2_MAX_EIGENVALUE]]
+    design = exp.optimize.correlations
+    correlations = [[k, v, hio.get(k, float("nan"))] for k, v in design.items()]
     return ("## AMBER2: human-inspired optimization (Appendix A)\n\n"
-            + table(["quantity", "ours", "paper"], checks)
-            + "\n\nCorrelation of each robot output with the human output over the step (Fig. 11a-b):\n\n"
-            + table(["output", "correlation"], rows)
+            f"Designed from the human fit by direct collocation (Hermite-Simpson, IPOPT; docs/collocation.md), "
+            f"eps = {exp.optimize.spec.epsilon:g}.\n\n"
+            + table(["quantity", "ours", "paper"], rows)
+            + "\n\nCorrelation of each robot output with the human output over the step (Zhao's Fig. 11a-b show "
+              "the curves), beside the shipped HIO gait's (`robots/amber2/gait_subject_mean.yaml`):\n\n"
+            + table(["output", "collocation from the fit", "shipped HIO gait"], correlations)
             + (f"\n\nStopped: {exp.error}" if exp.error else ""))
 
 
