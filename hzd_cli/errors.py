@@ -128,8 +128,18 @@ class InfeasibleError(HzdError):
                  residuals: dict[str, float] | None = None, hint: str = "") -> None:
         self.domain = domain
         self.residuals = residuals or {}
+        self._detail = message
         where = f"domain '{domain}': " if domain else ""
         super().__init__(where + message, hint)
+
+    def __reduce__(self):
+        """Pickled by its arguments (keyword-only, which Exception's pickling does not pass): it
+        crosses from a forked search to this process as raised."""
+        return (_infeasible_error, (self._detail, self.domain, self.residuals, self.hint))
+
+
+def _infeasible_error(message: str, domain: str | None, residuals: dict[str, float], hint: str) -> InfeasibleError:
+    return InfeasibleError(message, domain=domain, residuals=residuals, hint=hint)
 
 
 class SimulationError(HzdError):

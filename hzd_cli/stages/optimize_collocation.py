@@ -25,6 +25,7 @@ from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization.background_search import BackgroundSearch
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.optimization.design_check import DesignCheck, check_design
 from hzd_cli.model.optimization.gait_design import GaitDesign
@@ -173,25 +174,28 @@ def _designed(config, system: HybridSystem, reference: HumanReference, settings:
               options: IpoptOptions) -> tuple[GaitDesign, DesignCheck]:
     """The checked design from the warm start; else from the subject's fit; else, if the robot YAML
     names another reference subject (``subject:``), from that subject's design from its own fit (its
-    own problem, step-time bounds included), a warm start for this subject's cost (the rows do not depend on the subject, and from some
-    subjects' fits IPOPT finds no point that meets them: docs/collocation.md)."""
+    own problem, step-time bounds included), a warm start for this subject's cost (the rows do not
+    depend on the subject, and from some subjects' fits IPOPT finds no point that meets them:
+    docs/collocation.md). With ``workers`` > 1 the reference subject's design runs in a second
+    process while this one tries the subject's fit, so that a failed fit costs no wall time."""
     warm = warm_start(config, system)
     if warm is not None:
         guess = sampled_step(system, warm.gait, warm.initial_state, settings)
         return _checked(config, system, reference, settings, options, guess)
-    try:
+    other = system.robot.description.subject
+    if other is None or Path(other).resolve() == Path(config.subject).resolve():
         return _checked(config, system, reference, settings, options, None)
-    except InfeasibleError as error:
-        other = system.robot.description.subject
-        if other is None or Path(other).resolve() == Path(config.subject).resolve():
-            raise
-        log.warning("from the fit of %s: %s; designing the robot's reference subject %s from its fit, then "
-                    "%s from that design", reference.subject.name, error, other, reference.subject.name)
-        base_config = replace(config, subject=other)
-        base_reference = reference_of(base_config, system)
-        base = search_gait(system, base_reference, settings_of(base_config, system, base_reference), options)
-        guess = sampled_step(system, base.gait, base.x_minus, settings)
-        return _checked(config, system, reference, settings, options, guess)
+    base_config = replace(config, subject=other)
+    base_reference = reference_of(base_config, system)
+    base_settings = settings_of(base_config, system, base_reference)
+    with BackgroundSearch(system, base_reference, base_settings, options, parallel=config.workers > 1) as base:
+        try:
+            return _checked(config, system, reference, settings, options, None)
+        except InfeasibleError as error:
+            log.warning("from the fit of %s: %s; designing the robot's reference subject %s from its fit, then "
+                        "%s from that design", reference.subject.name, error, other, reference.subject.name)
+            guess = sampled_step(system, base.result().gait, base.result().x_minus, settings)
+    return _checked(config, system, reference, settings, options, guess)
 
 
 def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> CollocationOptimizeResult:

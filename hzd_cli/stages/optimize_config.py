@@ -53,7 +53,8 @@ class OptimizeConfig:
                                          "reference, 0 for a SLIP one, whose Jacobians take ~30 s].")
     restore_evaluations: int = setting(800, "Multi-domain: evaluation limit of each restoration of the constraints "
                                        "(before and after the cost phase).")
-    workers: int = setting(2, "Multi-domain: processes for the difference Jacobians.")
+    workers: int = setting(2, "Multi-domain: processes for HIO's difference Jacobians; collocation with 2 or more "
+                           "designs the robot's reference subject beside the subject's own fit, in case it fails.")
     start: Path | None = setting(None, "Multi-domain: a gait of the same cycle to start from (an optimize artifact "
                                  "or gait YAML, e.g. a previous solution) [default: the robot's shipped start gait "
                                  "(robot YAML 'start:'), else the human fit].", metavar="GAIT")

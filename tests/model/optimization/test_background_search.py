@@ -1,0 +1,60 @@
+"""BackgroundSearch: a gait search in a forked process gives this process's design, and its error."""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from hzd_cli.errors import InfeasibleError
+from hzd_cli.io.robot_library import RobotChoice
+from hzd_cli.io.subject_csv import read_subject_csv
+from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization import background_search
+from hzd_cli.model.optimization.background_search import BackgroundSearch
+from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
+from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
+from hzd_cli.model.optimization.references.human import HumanReference
+from hzd_cli.model.outputs.definitions import parse_output_selection
+from tests.support.paths import REPO
+
+SUBJECT = REPO / "data" / "subject1.csv"
+
+
+def kneed_problem() -> tuple[HybridSystem, HumanReference, TranscriptionSettings]:
+    """The under-actuated kneed biped of subject 1 on 4 intervals (Ames 2011's rows: no friction cone
+    or torque bound), a problem IPOPT solves from the fit in about a second."""
+    robot = RobotChoice.resolve("kneed_biped", SUBJECT, None, "ames").build()
+    reference = HumanReference.of(read_subject_csv(SUBJECT), parse_output_selection("Y1"), "cwf", robot)
+    settings = TranscriptionSettings(epsilon=20.0, friction=False, torque_scale=None, force_margin=0.0,
+                                     max_duration=0.8, intervals=(4,), max_step_time=reference.data.duration)
+    return HybridSystem(robot, "under"), reference, settings
+
+
+def test_the_forked_search_is_the_search_in_this_process_and_its_error_comes_back_as_raised() -> None:
+    system, reference, settings = kneed_problem()
+    options = IpoptOptions(tol=1e-6, limited_memory_max_history=20, progress_every=0)
+    with BackgroundSearch(system, reference, settings, options, parallel=False) as here:
+        mine = here.result()
+    with BackgroundSearch(system, reference, settings, options, parallel=True) as forked:
+        assert len(multiprocessing.active_children()) == 1
+        theirs = forked.result()
+    assert not multiprocessing.active_children()
+    assert mine.feasible and theirs.cost == mine.cost and theirs.iterations == mine.iterations
+    np.testing.assert_array_equal(theirs.solution, mine.solution)
+
+    with BackgroundSearch(system, reference, settings, replace(options, max_iter=1), parallel=True) as failing:
+        with pytest.raises(InfeasibleError, match="was not solved") as raised:
+            failing.result()
+    assert raised.value.domain == "single_support" and raised.value.residuals
+
+
+def test_a_search_process_that_dies_is_one_error_with_its_exit_code(monkeypatch) -> None:
+    """A forked search that ends without an answer (killed, out of memory) is an error, not a wait."""
+    monkeypatch.setattr(background_search, "search_gait", lambda *args: os._exit(3))
+    with BackgroundSearch(None, None, None, IpoptOptions(), parallel=True) as dying:
+        with pytest.raises(InfeasibleError, match="exit code 3"):
+            dying.result()
