@@ -148,11 +148,11 @@ def settings_of(config, system: HybridSystem, reference: HumanReference) -> Tran
 
 
 def _checked(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
-             options: IpoptOptions, guess) -> tuple[GaitDesign, DesignCheck]:
+             options: IpoptOptions, guess, same_cost: bool = True) -> tuple[GaitDesign, DesignCheck]:
     """A design that passed its check, else InfeasibleError. While it fails, the mesh is refined: the
     simulated orbit differs from the design by the mesh's error, and a design whose margins (a normal
     force, the friction reserve, the step's end) that error uses up passes on a finer mesh."""
-    design = search_gait(system, reference, settings, options, guess)
+    design = search_gait(system, reference, settings, options, guess, same_cost)
     check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
     for _ in range(REFINEMENTS):
         if check.passed:
@@ -195,7 +195,7 @@ def _designed(config, system: HybridSystem, reference: HumanReference, settings:
             log.warning("from the fit of %s: %s; designing the robot's reference subject %s from its fit, then "
                         "%s from that design", reference.subject.name, error, other, reference.subject.name)
             guess = sampled_step(system, base.result().gait, base.result().x_minus, settings)
-    return _checked(config, system, reference, settings, options, guess)
+    return _checked(config, system, reference, settings, options, guess, same_cost=False)
 
 
 def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> CollocationOptimizeResult:

@@ -30,10 +30,13 @@ log = logging.getLogger(__name__)
 #: warm-start advice, Wachter and Biegler 2006 Sect. 3.6).
 WARM_START = {"mu_init": 1e-6, "bound_push": 1e-8, "bound_frac": 1e-8, "slack_bound_push": 1e-8,
               "slack_bound_frac": 1e-8}
+#: The same for a start that meets the rows but minimizes another cost (another subject's design):
+#: a barrier parameter of 1e-3 leaves the iterates room to leave the start's active bounds.
+OTHER_COST_START = {**WARM_START, "mu_init": 1e-3}
 
 
 def search_gait(system: HybridSystem, reference: Reference, settings: TranscriptionSettings, options: IpoptOptions,
-                start: Guess | None = None) -> GaitDesign:
+                start: Guess | None = None, same_cost: bool = True) -> GaitDesign:
     """The gait closest to the reference that meets every constraint (module docstring).
 
     Args:
@@ -42,6 +45,8 @@ def search_gait(system: HybridSystem, reference: Reference, settings: Transcript
         settings: The problem's constants and mesh.
         options: IPOPT's options.
         start: A warm start sampled on the mesh, or None to start from the reference's reconstruction.
+        same_cost: Whether the start minimizes this reference's cost (WARM_START) or another's
+            (OTHER_COST_START).
 
     Raises:
         InfeasibleError: The solve ended with a constraint violated, naming the worst families.
@@ -52,7 +57,8 @@ def search_gait(system: HybridSystem, reference: Reference, settings: Transcript
     log.info("%s intervals, %d variables, %d constraints, %d Jacobian nonzeros",
              ",".join(map(str, settings.intervals_of(len(system)))), transcription.n, transcription.m,
              transcription.assembly.rows.size)
-    warm = replace(options, extra={**WARM_START, **options.extra}) if start is not None else options
+    barrier = WARM_START if same_cost else OTHER_COST_START
+    warm = replace(options, extra={**barrier, **options.extra}) if start is not None else options
     result = design(transcription, warm, reference.cost_label)
     if not result.feasible:
         listing = "; ".join(f"{name} (by {value:.3g})" for name, value in result.worst(4))

@@ -1,4 +1,5 @@
-"""BackgroundSearch: a gait search in a forked process gives this process's design, and its error."""
+"""The reference subject's design as a start: BackgroundSearch forks its search and returns its design
+or its error; search_gait starts IPOPT from it with the barrier of a start from another cost."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ from hzd_cli.errors import InfeasibleError
 from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
-from hzd_cli.model.optimization import background_search
+from hzd_cli.model.optimization import background_search, gait_search
 from hzd_cli.model.optimization.background_search import BackgroundSearch
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
@@ -58,3 +59,21 @@ def test_a_search_process_that_dies_is_one_error_with_its_exit_code(monkeypatch)
     with BackgroundSearch(None, None, None, IpoptOptions(), parallel=True) as dying:
         with pytest.raises(InfeasibleError, match="exit code 3"):
             dying.result()
+
+
+def test_a_start_from_another_cost_starts_ipopts_barrier_at_1e_3(monkeypatch) -> None:
+    """The reference subject's design meets the rows but minimizes another cost: IPOPT starts from it
+    with a barrier of 1e-3 (OTHER_COST_START), a start of this cost's problem with 1e-6 (WARM_START)."""
+    system, reference, settings = kneed_problem()
+    start = reference.scratch(system, reference.template(system), settings.fractions_of(system))
+    barriers = []
+
+    def solved(transcription, options, label):
+        barriers.append(options.extra["mu_init"])
+        raise InfeasibleError("recorded")
+
+    monkeypatch.setattr(gait_search, "design", solved)
+    for same_cost in (True, False):
+        with pytest.raises(InfeasibleError, match="recorded"):
+            gait_search.search_gait(system, reference, settings, IpoptOptions(), start, same_cost)
+    assert barriers == [gait_search.WARM_START["mu_init"], gait_search.OTHER_COST_START["mu_init"]] == [1e-6, 1e-3]
