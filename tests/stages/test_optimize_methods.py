@@ -75,7 +75,7 @@ def test_a_strike_speed_from_the_robot_yaml_reaches_the_transcription_and_the_fl
 
     seen = {}
 
-    def stop(system, reference, settings, options, guess):
+    def stop(system, reference, settings, options, guess, same_cost=True):
         seen["strike_speed"] = settings.strike_speed
         raise RuntimeError("stopped before solving")
 
