@@ -25,9 +25,9 @@ import yaml
 from hzd_cli.errors import HzdError
 from hzd_cli.io.artifact import write_text_atomic
 from hzd_cli.io.gait_file import load_gait
+from hzd_cli.io.shipped_files import DATA_DIR, ROBOTS_DIR
 from hzd_cli.model.optimization.design_check import STEP_TOLERANCE
 from hzd_cli.model.optimization.gait_design import DESIGN_TOLERANCE
-from hzd_cli.io.shipped_files import DATA_DIR, ROBOTS_DIR
 from hzd_cli.model.outputs.human_outputs import HumanOutputs
 from hzd_cli.pipelines.reproduce.checks import Check, quotes, stable
 from hzd_cli.pipelines.reproduce.experiment import Experiment, run_stages, write_figures
