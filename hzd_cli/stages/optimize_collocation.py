@@ -194,7 +194,8 @@ def _designed(config, system: HybridSystem, reference: HumanReference, settings:
         except InfeasibleError as error:
             log.warning("from the fit of %s: %s; designing the robot's reference subject %s from its fit, then "
                         "%s from that design", reference.subject.name, error, other, reference.subject.name)
-            guess = sampled_step(system, base.result().gait, base.result().x_minus, settings)
+            base_design = base.result()
+            guess = sampled_step(system, base_design.gait, base_design.x_minus, settings)
     return _checked(config, system, reference, settings, options, guess, same_cost=False)
 
 

@@ -40,10 +40,12 @@ def test_the_forked_search_is_the_search_in_this_process_and_its_error_comes_bac
     options = IpoptOptions(tol=1e-6, limited_memory_max_history=20, progress_every=0)
     with BackgroundSearch(system, reference, settings, options, parallel=False) as here:
         mine = here.result()
+    before = set(multiprocessing.active_children())         # other tests' processes, if any, are not ours
     with BackgroundSearch(system, reference, settings, options, parallel=True) as forked:
-        assert len(multiprocessing.active_children()) == 1
+        started = set(multiprocessing.active_children()) - before
+        assert len(started) == 1
         theirs = forked.result()
-    assert not multiprocessing.active_children()
+    assert not any(process.is_alive() for process in started)
     assert mine.feasible and theirs.cost == mine.cost and theirs.iterations == mine.iterations
     np.testing.assert_array_equal(theirs.solution, mine.solution)
 
