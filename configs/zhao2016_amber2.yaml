@@ -2,7 +2,7 @@
 # the mean subject (all nine Fukuchi et al. 2018 trials pooled): the HIO problem warm-started from
 # the shipped solution, 10 steps, stability, the exported trajectory and the figures (outputs against
 # the human data, Fig. 11a-b). To design the gait from the human fit instead (direct collocation,
-# about 95 s, as `make reproduce-zhao2016` does; docs/collocation.md), drop `start` and
+# as `make reproduce-zhao2016` does; docs/collocation.md), drop `start` and
 # `max_iterations` and set `from_scratch: true`.
 #   hzd run configs/zhao2016_amber2.yaml
 
