@@ -3,7 +3,7 @@
 The human reference (Zhao (57), Ames (11)) of the subject, the cycle's outputs (``--outputs``
 on a single domain, the robot YAML's per domain otherwise) with CWFs on a single domain and
 ECWFs (Zhao (26)) on several; one Hermite-Simpson transcription of the step, solved by IPOPT
-from the fit (or from ``--start``/the robot's shipped gait, simulated and sampled on the mesh).
+from the fit (or from ``--start``, simulated and sampled on the mesh).
 The design is kept only if the product's simulator walks it, its simulated step is the
 designed one, and its Poincare map is stable (:mod:`hzd_cli.model.optimization.design_check`).
 """
@@ -172,13 +172,16 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
 
 def _designed(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
               options: IpoptOptions) -> tuple[GaitDesign, DesignCheck]:
-    """The checked design from the warm start; else from the subject's fit; else, if the robot YAML
+    """The checked design from ``--start``; else from the subject's fit; else, if the robot YAML
     names another reference subject (``subject:``), from that subject's design from its own fit (its
     own problem, step-time bounds included), a warm start for this subject's cost (the rows do not
     depend on the subject, and from some subjects' fits IPOPT finds no point that meets them:
     docs/collocation.md). With ``workers`` > 1 the reference subject's design runs in a second
-    process while this one tries the subject's fit, so that a failed fit costs no wall time."""
-    warm = warm_start(config, system)
+    process while this one tries the subject's fit, so that a failed fit costs no wall time. The robot
+    YAML's ``start:`` is not a start here: it is the gait the simulation-based methods (HIO, SLIP)
+    begin from, and need not be near a solution of this transcription (AMBER2's HIO gait is not:
+    docs/limits.md)."""
+    warm = warm_start(config, system, shipped=False)
     if warm is not None:
         guess = sampled_step(system, warm.gait, warm.initial_state, settings)
         return _checked(config, system, reference, settings, options, guess)

@@ -21,10 +21,10 @@ from hzd_cli.model.robot.kinematics import RobotKinematics
 log = logging.getLogger(__name__)
 
 
-def warm_start(config, system: HybridSystem) -> GaitSpec | None:
-    """The gait to start from: ``--start``, else the robot's shipped one (robot YAML ``start:``)
-    unless ``--from-scratch``, else None; it must hold its state on the last guard."""
-    path = config.start or (None if config.from_scratch else system.robot.description.start)
+def warm_start(config, system: HybridSystem, shipped: bool = True) -> GaitSpec | None:
+    """The gait to start from: ``--start``, else (if ``shipped``) the robot's shipped one (robot YAML
+    ``start:``) unless ``--from-scratch``, else None; it must hold its state on the last guard."""
+    path = config.start or (None if config.from_scratch or not shipped else system.robot.description.start)
     if path is None:
         return None
     warm = load_gait(path)

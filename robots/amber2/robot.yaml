@@ -7,8 +7,10 @@ description: >-
   actuated joints (hips, knees, ankles); a human-proportioned model (Winter 2009 fractions,
   H = 1.70 m, M = 70 kg) standing in for AMBER2, whose hardware parameters are unpublished.
 urdf: {file: amber2.urdf}
-start: gait_subject_mean.yaml  # hzd optimize starts from this solution unless --start or --from-scratch (docs/optimize.md)
+start: gait_subject_mean.yaml  # the shipped gait (Zhao's HIO); --method hio starts from it unless --start or --from-scratch
 subject: ../../data/subject_mean.csv  # the human reference hzd optimize uses without --subject
+optimize:                    # hzd optimize's defaults for AMBER2; flags win
+  method: collocation        # designs from the human fit (cost (57) 6.29 against the HIO gait's 12.35: docs/multi_domain.md)
 base: [x, z, pitch]          # the torso: hip position and torso pitch (counter-clockwise, leaning back)
 sides: {stance: left, swing: right}
 points:

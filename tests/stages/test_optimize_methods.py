@@ -117,3 +117,28 @@ def test_a_robot_with_one_cycle_runs_it_under_its_own_name(monkeypatch):
     ("atrias", "multi_domain", {"from_scratch": True}, None)])              # the SLIP reference
 def test_a_multi_domain_human_gait_with_no_start_is_designed_by_collocation(robot, cycle, options, chosen):
     assert method_without_start(OptimizeConfig(subject=SUBJECT, robot=robot, **options), _system(robot, cycle)) == chosen
+
+
+def test_amber2_is_designed_by_collocation_from_the_fit_not_from_its_shipped_hio_gait(monkeypatch):
+    """AMBER2's YAML asks for collocation (``optimize: method``). Its shipped gait (Zhao's HIO, the
+    YAML's ``start:``) is not the transcription's start; a gait named by ``--start`` is, and
+    ``--method hio`` still starts from the shipped gait."""
+    import hzd_cli.stages.optimize_collocation as stage
+    from hzd_cli.stages.optimize import run_optimize
+    from hzd_cli.stages.optimize_inputs import warm_start
+    from tests.support.amber2 import SHIPPED_GAIT, amber2
+
+    starts = []
+
+    def stop(system, reference, settings, options, guess, same_cost=True):
+        starts.append(guess)
+        raise RuntimeError("stopped before solving")
+
+    monkeypatch.setattr(stage, "search_gait", stop)
+    description = amber2().robot.description
+    assert with_robot_options(OptimizeConfig(robot="amber2"), description).method == "collocation"
+    for start in (None, SHIPPED_GAIT):
+        with pytest.raises(RuntimeError, match="stopped"):
+            run_optimize(OptimizeConfig(robot="amber2", workers=1, start=start))
+    assert starts[0] is None and starts[1] is not None
+    assert warm_start(OptimizeConfig(robot="amber2", method="hio"), amber2()) is not None
