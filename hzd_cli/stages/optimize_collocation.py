@@ -34,7 +34,12 @@ from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
 from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.stages.optimize_inputs import require_outputs, warm_start
-from hzd_cli.stages.optimize_multi_domain import correlations_of, declared_outputs, write_human_outputs
+from hzd_cli.stages.optimize_multi_domain import (
+    correlation_lines,
+    correlations_of,
+    declared_outputs,
+    write_human_outputs,
+)
 from hzd_cli.stages.output_selection import selected_outputs
 
 log = logging.getLogger(__name__)
@@ -82,9 +87,8 @@ class CollocationOptimizeResult:
                  f"NLP: {n} variables, {m} constraints, {nnz} Jacobian nonzeros; largest violation {d.max_violation:.2e}",
                  "domains: " + ", ".join(f"{s.name} {s.duration:.4f} s" for s in d.steps),
                  f"check: simulated minus designed step {c.state_difference:.2e} (state), {c.time_difference:.2e} s; "
-                 f"{c.simulated_steps} steps admissible; largest |lambda| {c.max_eigenvalue:.4f}",
-                 f"{'output':<12}{'correlation':>12}"]
-        lines += [f"{k:<12}{v:12.4f}" for k, v in self.correlations.items()]
+                 f"{c.simulated_steps} steps admissible; largest |lambda| {c.max_eigenvalue:.4f}"]
+        lines += correlation_lines(self.correlations)
         return "\n".join(lines + ([f"artifact: {self.artifact}"] if self.artifact else []))
 
     def write(self, path: Path, config: dict[str, Any], inputs: dict[str, Path]) -> None:

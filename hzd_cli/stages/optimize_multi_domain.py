@@ -71,8 +71,7 @@ class MultiDomainOptimizeResult:
         lines = [f"{self.subject_name}: multi-domain '{self.spec.actuation}' on '{self.spec.robot.robot}', cost "
                  f"{r.cost:.4f}, {'converged' if r.success else 'NOT converged: ' + r.message}; {r.iterations} "
                  f"Jacobians, {r.evaluations} evaluations, {r.seconds:.1f} s"]
-        lines.append(f"{'output':<12}{'correlation':>12}")
-        lines += [f"{n:<12}{c:12.4f}" for n, c in self.correlations.items()]
+        lines += correlation_lines(self.correlations)
         lines.append("equalities (largest |residual|):")
         lines += [f"  {k:<58}{v:10.2e}" for k, v in r.equalities.items()]
         lines.append("inequalities (smallest margin, >= 0 holds):")
@@ -133,6 +132,13 @@ def correlations_of(data: HumanOutputs, gait: Gait) -> dict[str, float]:
     """Correlation of each desired output with the human data (NaN for a constant reference)."""
     functions, params = gait_terms(gait)
     return {n: data.correlation(n, functions[n], params[n]) for n in functions}
+
+
+def correlation_lines(correlations: dict[str, float]) -> list[str]:
+    """The reports' table of correlations; an output whose human reference is constant has none."""
+    return [f"{'output':<12}{'correlation':>12}"] + [
+        f"{n:<12}{c:12.4f}" if np.isfinite(c) else f"{n:<12}{'-':>12}  (the human reference is constant)"
+        for n, c in correlations.items()]
 
 
 def run_multi_domain(config, choice: RobotChoice, system: HybridSystem) -> MultiDomainOptimizeResult:

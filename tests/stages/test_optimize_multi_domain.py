@@ -43,3 +43,13 @@ def test_a_robot_without_subject_takes_its_yaml_reference_subject():
     from hzd_cli.io.robot_library import ROBOTS_DIR
     atrias = load_robot_description(ROBOTS_DIR / "atrias" / "robot.yaml")
     assert with_reference_subject(OptimizeConfig(robot="atrias"), atrias).subject is None
+
+
+def test_an_output_whose_human_reference_is_constant_has_no_correlation_in_the_report():
+    """AMBER2's torso reference is the human's constant upright (a correlation of NaN): the report says
+    so instead of printing nan."""
+    from hzd_cli.stages.optimize_multi_domain import correlation_lines
+
+    lines = correlation_lines({"theta_sk": 0.84191, "theta_tor": float("nan")})
+    assert lines[1].split() == ["theta_sk", "0.8419"]
+    assert "nan" not in "".join(lines) and lines[2].startswith("theta_tor") and "constant" in lines[2]
