@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import json
 import sys
 import typing
 from collections.abc import Callable
@@ -22,6 +21,7 @@ import click
 from hzd_cli.errors import HzdError
 from hzd_cli.io.config import is_required, load_yaml, resolve, section_of
 from hzd_cli.io.path_checks import check_paths
+from hzd_cli.io.json_text import json_text
 
 
 class StageResult(Protocol):
@@ -124,7 +124,7 @@ def stage_command(group: click.Group, name: str, cls: type, section: str, help: 
                 check_paths(config, section, [("--config", config_file)] if config_file is not None else [])
                 result = fn(config, **extra)
                 if as_json:
-                    click.echo(json.dumps(result.summary(), sort_keys=True))
+                    click.echo(json_text(result.summary(), sort_keys=True))
                 else:
                     click.echo(result.report())
                 return result

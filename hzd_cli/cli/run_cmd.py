@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import json
 from pathlib import Path
 
 import click
@@ -11,6 +10,7 @@ import click
 from hzd_cli.cli.command import run_guarded
 from hzd_cli.cli.group import hzd
 from hzd_cli.pipelines.run.config import RunConfig
+from hzd_cli.io.json_text import json_text
 
 HELP = """Run the pipeline of a YAML configuration, stage after stage.
 
@@ -63,6 +63,6 @@ def run_command(config: Path, output: Path | None, force: bool, as_json: bool) -
         from hzd_cli.pipelines.run.command import run_pipeline  # only when the command runs (start-up: docs/performance.md)
 
         result = run_pipeline(RunConfig(config=config, output=output, force=force))
-        click.echo(json.dumps(result.summary(), sort_keys=True) if as_json else result.report())
+        click.echo(json_text(result.summary(), sort_keys=True) if as_json else result.report())
 
     run_guarded(work)

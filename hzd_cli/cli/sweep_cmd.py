@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import json
 from pathlib import Path
 
 import click
@@ -11,6 +10,7 @@ import click
 from hzd_cli.cli.command import run_guarded
 from hzd_cli.cli.group import hzd
 from hzd_cli.pipelines.sweep.config import SweepConfig
+from hzd_cli.io.json_text import json_text
 
 HELP = """Build a library of gaits: optimize + stability for every item of a sweep.
 
@@ -57,6 +57,6 @@ def sweep_command(config: Path, scheduler: str | None, workers: int | None, outp
         from hzd_cli.pipelines.sweep.command import run_sweep  # only when the command runs (start-up: docs/performance.md)
 
         result = run_sweep(SweepConfig(config=config, scheduler=scheduler, workers=workers, output=output))
-        click.echo(json.dumps(result.summary(), sort_keys=True) if as_json else result.report())
+        click.echo(json_text(result.summary(), sort_keys=True) if as_json else result.report())
 
     run_guarded(work)

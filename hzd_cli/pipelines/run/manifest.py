@@ -18,6 +18,7 @@ from typing import Any
 import yaml
 
 from hzd_cli.io.artifact import sha256_of, write_text_atomic
+from hzd_cli.io.json_text import json_text, plain
 from hzd_cli.pipelines.keys import code_version, work_key
 from hzd_cli.pipelines.run.plan import Job
 from hzd_cli.pipelines.stage_options import plain_config
@@ -76,14 +77,10 @@ class Manifest:
         self.save()
 
     def save(self) -> None:
-        write_text_atomic(self.path, json.dumps({"format": MANIFEST_FORMAT, "stages": self.entries}, indent=1,
-                                                sort_keys=True, default=_json_default))
+        write_text_atomic(self.path, json_text({"format": MANIFEST_FORMAT, "stages": self.entries}, indent=1,
+                                               sort_keys=True))
 
 
 def plain_summary(summary: dict[str, Any]) -> dict[str, Any]:
-    """A stage's summary as plain JSON values (arrays as lists, anything else as text)."""
-    return json.loads(json.dumps(summary, default=_json_default))
-
-
-def _json_default(value: Any) -> Any:
-    return value.tolist() if hasattr(value, "tolist") else str(value)
+    """A stage's summary as plain JSON values (arrays as lists, NaN as None, anything else as text)."""
+    return plain(summary)
