@@ -20,8 +20,8 @@ import click
 
 from hzd_cli.errors import HzdError
 from hzd_cli.io.config import is_required, load_yaml, resolve, section_of
-from hzd_cli.io.path_checks import check_paths
 from hzd_cli.io.json_text import json_text
+from hzd_cli.io.path_checks import check_paths
 
 
 class StageResult(Protocol):

@@ -9,8 +9,8 @@ import click
 
 from hzd_cli.cli.command import run_guarded
 from hzd_cli.cli.group import hzd
-from hzd_cli.pipelines.run.config import RunConfig
 from hzd_cli.io.json_text import json_text
+from hzd_cli.pipelines.run.config import RunConfig
 
 HELP = """Run the pipeline of a YAML configuration, stage after stage.
 

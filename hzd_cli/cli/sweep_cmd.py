@@ -9,8 +9,8 @@ import click
 
 from hzd_cli.cli.command import run_guarded
 from hzd_cli.cli.group import hzd
-from hzd_cli.pipelines.sweep.config import SweepConfig
 from hzd_cli.io.json_text import json_text
+from hzd_cli.pipelines.sweep.config import SweepConfig
 
 HELP = """Build a library of gaits: optimize + stability for every item of a sweep.
 

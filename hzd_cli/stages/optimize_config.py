@@ -30,7 +30,8 @@ class OptimizeConfig:
                                  "(Zhao (63)) or collocation (any cycle, direct collocation by IPOPT) [default: the "
                                  "robot YAML's optimize.method (collocation for AMBER2 and Bolt), else theorem1 for "
                                  "a single domain, hio for a multi-domain cycle with a start gait, collocation "
-                                 "without one, slip for a SLIP reference].", choices=("theorem1", "hio", "slip", "collocation"))
+                                 "without one, slip for a SLIP reference].",
+                                 choices=("theorem1", "hio", "slip", "collocation"))
     hzd: str = setting("partial", "Constraint (C2) for partial HZD or (C2') for full HZD (Ames Theorem 1 and "
                        "its remark).", choices=("partial", "full"))
     fit: Path | None = setting(None, "A 'fit' artifact to start from (default: fit the subject on the fly).",
@@ -57,8 +58,9 @@ class OptimizeConfig:
     workers: int = setting(2, "Multi-domain: processes for HIO's difference Jacobians; collocation with 2 or more "
                            "designs the robot's reference subject beside the subject's own fit, in case it fails.")
     start: Path | None = setting(None, "Multi-domain: a gait of the same cycle to start from (an optimize artifact "
-                                 "or gait YAML, e.g. a previous solution) [default: hio and slip start from the robot's "
-                                 "shipped gait (robot YAML 'start:'), collocation from the human fit].", metavar="GAIT")
+                                 "or gait YAML, e.g. a previous solution) [default: hio and slip start from the "
+                                 "robot's shipped gait (robot YAML 'start:'), collocation from the human fit].",
+                                 metavar="GAIT")
     from_scratch: bool = setting(False, "Multi-domain: ignore the robot's shipped start gait (robot YAML "
                                  "'start:') and begin from the human fit or the kinematic SLIP-like start.")
     intervals: str | None = setting(None, "Collocation: Hermite-Simpson intervals, one count for every domain or one "
