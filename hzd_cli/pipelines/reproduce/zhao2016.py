@@ -5,7 +5,7 @@ SLIP-inspired gait (Appendix B, Ex. 14, Fig. 11c-d), with the paper's numbers be
 Writes ``report.md``, the artifacts and the figures into one folder.
 
 AMBER2's gait is designed from the mean subject's human fit by direct collocation (``hzd optimize
---robot amber2 --from-scratch``, docs/collocation.md), in both variants; the fast one (CI's make
+--robot amber2``, docs/collocation.md), in both variants; the fast one (CI's make
 reproduce-fast) simulates three steps instead of ten. Its correlations with the human data stand
 beside those of the shipped HIO gait ``robots/amber2/gait_subject_mean.yaml`` (Zhao's problem (52)
 from earlier solutions, with its cost phase): Zhao's Fig. 11a-b give curves, not numbers. ATRIAS
@@ -79,7 +79,7 @@ def gait_experiment(name: str, out_dir: Path, optimize: OptimizeConfig, steps: i
 
 def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
     """AMBER2's gait on the mean subject, designed from its human fit by direct collocation."""
-    config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", method="collocation", from_scratch=True)
+    config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", method="collocation")
     return gait_experiment("amber2.subject_mean", out_dir, config, 3 if fast else 10)
 
 
