@@ -1,6 +1,7 @@
 """Summaries as strict JSON: NaN and infinities are null, arrays are lists (what jq and other parsers read)."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 from click.testing import CliRunner
@@ -14,7 +15,7 @@ def _strict(text: str):
 
 def test_undefined_numbers_are_null_and_arrays_lists():
     summary = {"correlations": {"theta_sk": 0.84, "theta_tor": float("nan")}, "eig": np.array([0.5, np.inf]),
-               "steps": (1, 2), "path": __import__("pathlib").Path("out/x.h5"), "ok": True, "none": None,
+               "steps": (1, 2), "path": Path("out/x.h5"), "ok": True, "none": None,
                "n": np.int64(3), "x": np.float64(-np.inf)}
     data = _strict(json_text(summary, sort_keys=True))
     assert data == {"correlations": {"theta_sk": 0.84, "theta_tor": None}, "eig": [0.5, None], "steps": [1, 2],
