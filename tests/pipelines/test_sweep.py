@@ -3,6 +3,9 @@ configuration as the base, config errors naming the key, an infeasible item as a
 
 from __future__ import annotations
 
+import os
+import signal
+import time
 from pathlib import Path
 
 import pytest
@@ -10,6 +13,7 @@ import yaml
 
 from hzd_cli.errors import ConfigError, InfeasibleError
 from hzd_cli.pipelines.sweep import worker
+from hzd_cli.pipelines.sweep.driver import terminate_as_interrupt
 from hzd_cli.pipelines.sweep.plan import SweepConfig, plan_sweep
 from hzd_cli.pipelines.sweep.worker import run_item
 from tests.support.paths import REPO
@@ -71,3 +75,16 @@ def test_an_infeasible_optimization_is_an_outcome_not_an_exception(monkeypatch, 
     result = run_item(plan.items[0].task())
     assert result["status"] == "infeasible" and "no start satisfied" in result["reason"]
     assert result["seconds"] >= 0 and result["key"] == plan.items[0].key
+
+
+def test_sigterm_sets_the_stop_event_and_raises_nothing_where_it_lands() -> None:
+    """An exception raised by the handler could land in a weakref callback, where Python drops it."""
+    before = signal.getsignal(signal.SIGTERM)
+    with terminate_as_interrupt() as stop:
+        assert not stop.is_set()
+        os.kill(os.getpid(), signal.SIGTERM)
+        deadline = time.time() + 5
+        while not stop.is_set() and time.time() < deadline:
+            time.sleep(0.01)
+        assert stop.is_set()
+    assert signal.getsignal(signal.SIGTERM) is before

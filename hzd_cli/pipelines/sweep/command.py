@@ -85,12 +85,12 @@ def run_sweep(config: SweepConfig, progress: Callable[[str], None] | None = None
     tally = SweepProgress(len(plan.items), len(plan.items) - len(todo), {i.key: i.label for i in plan.items})
     say(f"{len(plan.items)} items: {tally.skipped} done already in {plan.output}, {len(todo)} to run")
     where = "nothing to run"
-    with terminate_as_interrupt():
+    with terminate_as_interrupt() as stop:
         try:
             if todo:
                 with dask_client(config.scheduler, config.workers) as (client, where):
                     say(f"running on {where}")
-                    drive(client, todo, writer, tally, say, item)
+                    drive(client, todo, writer, tally, say, item, stop)
         except (KeyboardInterrupt, Interrupted):
             finished = len(writer.done())
             raise SweepInterrupted(f"sweep interrupted; {plan.output} holds the {finished} items done so far",

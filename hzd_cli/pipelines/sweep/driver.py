@@ -7,6 +7,8 @@ with status ``error``, which a resumed sweep runs again. Results are written bat
 batch as they complete (:class:`~hzd_cli.pipelines.library.library_file.LibraryWriter`,
 copy-on-write), with one progress line per result (:class:`SweepProgress`), so that an
 interrupted sweep (Ctrl-C, SIGTERM: :func:`terminate_as_interrupt`) keeps all it did.
+SIGTERM only sets a flag that the driver polls: an exception raised by a signal handler can land
+in a weakref callback or a ``__del__``, where Python drops it and the sweep would run on.
 """
 
 from __future__ import annotations
@@ -28,6 +30,8 @@ from hzd_cli.pipelines.sweep.plan import SweepItem
 
 #: Re-runs of an item whose task raised an exception (not an hzd error) before it is recorded as an error.
 RETRIES = 2
+#: Period at which the driver looks for finished items and for a SIGTERM [s].
+POLL_S = 0.1
 
 
 class SweepInterrupted(HzdError):
@@ -76,15 +80,30 @@ def _duration(seconds: float) -> str:
 
 
 def drive(client: Any, todo: list[SweepItem], writer: LibraryWriter, tally: SweepProgress,
-          say: Callable[[str], None], item: Callable[[dict[str, Any]], dict[str, Any]]) -> None:
-    """Submit every item; write the results batch by batch as they complete."""
+          say: Callable[[str], None], item: Callable[[dict[str, Any]], dict[str, Any]],
+          stop: threading.Event | None = None) -> None:
+    """Submit every item; write the results batch by batch as they complete.
+
+    Raises:
+        KeyboardInterrupt: ``stop`` was set (SIGTERM); the results written so far stay.
+    """
     from dask.distributed import as_completed
 
+    stop = stop or threading.Event()
     futures = {client.submit(item, i.task(), retries=RETRIES, pure=False): i for i in todo}
-    for batch in as_completed(futures).batches():
+    pending = as_completed(futures)
+    while not pending.is_empty():
+        if stop.is_set():
+            raise KeyboardInterrupt
+        batch = pending.next_batch(block=False)
+        if not batch:
+            time.sleep(POLL_S)
+            continue
         results = [_outcome(f, futures.pop(f)) for f in batch]
         for entry in writer.add(results):
             say(tally.add(entry))
+    if stop.is_set():
+        raise KeyboardInterrupt
 
 
 def _outcome(future: Any, item: SweepItem) -> dict[str, Any]:
@@ -104,18 +123,21 @@ def _lost(item: SweepItem, error: BaseException) -> dict[str, Any]:
 
 
 @contextlib.contextmanager
-def terminate_as_interrupt() -> Iterator[None]:
-    """SIGTERM raises KeyboardInterrupt (as Ctrl-C does), so that the cluster is stopped cleanly."""
+def terminate_as_interrupt() -> Iterator[threading.Event]:
+    """Yield the event that SIGTERM sets; :func:`drive` polls it and stops as Ctrl-C does.
+
+    Off the main thread no handler can be installed, and the event is never set.
+    """
+    stop = threading.Event()
     if threading.current_thread() is not threading.main_thread():
-        yield
+        yield stop
         return
 
-    def interrupt(signum: int, frame: Any) -> None:
-        raise KeyboardInterrupt
+    def request_stop(signum: int, frame: Any) -> None:
+        stop.set()
 
-    previous = signal.signal(signal.SIGTERM, interrupt)
+    previous = signal.signal(signal.SIGTERM, request_stop)
     try:
-        yield
+        yield stop
     finally:
         signal.signal(signal.SIGTERM, previous)
-
