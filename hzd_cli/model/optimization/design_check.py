@@ -24,6 +24,9 @@ CHECK_TOLERANCES = Tolerances(rtol=1e-10, atol=1e-10, max_domain_time=3.0)
 #: Integration of the one-step check of :func:`periodic_step_difference`: its bound STEP_TOLERANCE is
 #: five orders above what 1e-8 leaves.
 STEP_CHECK_TOLERANCES = Tolerances(rtol=1e-8, atol=1e-8, max_domain_time=3.0)
+#: Integration of the Poincare map's steps: its eigenvalues agree to four digits with those at 1e-10 in
+#: half the time (docs/collocation.md), and stability, not their last digit, is what the check decides.
+MAP_TOLERANCES = Tolerances(rtol=1e-8, atol=1e-8, max_domain_time=3.0)
 #: Largest difference between a designed and a simulated domain end (state [rad, m, rad/s, m/s]) for
 #: the design to count as the closed loop's own step.
 STEP_TOLERANCE = 5e-3
@@ -111,8 +114,8 @@ def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction:
         return DesignCheck(state, time, walked, failure, None, "not computed: the design failed the simulation")
     result, message = None, None
     try:
-        last = loop.system.domains[-1]
-        result = stability(lambda x: sim.run(x, 1, record=False, check=False).step_ends[0], loop.robot,
+        last, step = loop.system.domains[-1], Simulator(loop, MAP_TOLERANCES, enforce_friction=friction)
+        result = stability(lambda x: step.run(x, 1, record=False, check=False).step_ends[0], loop.robot,
                            last.contacts, section_point(last), design.x_minus)
     except HzdError as error:
         message = str(error)
