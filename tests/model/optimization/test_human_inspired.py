@@ -113,13 +113,17 @@ def test_the_designed_step_has_the_poincare_map_of_the_simulated_one(shipped_jac
     assert np.allclose(designed[:3], magnitudes[:3], rtol=1e-3, atol=1e-4), (designed[:4], magnitudes[:4])
 
 
-@pytest.mark.slow
+@pytest.mark.long
 def test_the_cost_phase_fits_another_subject_on_the_constraints():
     """From the shipped gait (the mean subject's) a few steps of the cost phase on subject 1's data
     (the composite-step SQP, 12 evaluations, then the constraints again): cost (57) falls by more
     than 0.5 % (by 1.06 % with these 12, 1.9 % with 20: the first steps learn the constraints'
     curvature) and every constraint holds to the solver tolerance (1e-5 here: the restorations then
-    aim at 1e-7, which the shipped gait meets, so the first phase needs no Jacobian)."""
+    aim at 1e-7, which the shipped gait meets, so the first phase needs no Jacobian).
+
+    In ``make test-long``: it takes both cores for 35-45 s (difference Jacobians on two workers), a
+    tenth of the suite, for a method that is no robot's default; the SQP itself is checked on small
+    problems in test_constrained_least_squares.py."""
     problem, x0 = new_shipped_problem(SUBJECT)
     result = problem.solve(x0, max_iterations=12, workers=2, zhao_first=False, tolerance=1e-5)
     assert result.success, result.message
