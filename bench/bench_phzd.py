@@ -45,17 +45,22 @@ OLD_REF = "284e7b157d20cfbdfc9aa2ac5746165d61b26280"
 OLD_PATH = "hzd_cli/model/optimization/phzd_problem.py"
 
 
-def old_problem_class(ref: str):
-    """PHZDProblem as it was at ``ref``, imported from a temporary file."""
-    source = subprocess.run(["git", "-C", str(REPO), "show", f"{ref}:{OLD_PATH}"], check=True,
+def module_at(ref: str, path: str, name: str):
+    """The module at ``path`` as it was at ``ref``, imported from a temporary file as ``name``."""
+    source = subprocess.run(["git", "-C", str(REPO), "show", f"{ref}:{path}"], check=True,
                             capture_output=True, text=True).stdout
-    path = Path(tempfile.mkdtemp()) / "old_phzd_problem.py"
-    path.write_text(source)
-    spec = importlib.util.spec_from_file_location("old_phzd_problem", path)
+    file = Path(tempfile.mkdtemp()) / f"{name}.py"
+    file.write_text(source)
+    spec = importlib.util.spec_from_file_location(name, file)
     module = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = module                # dataclasses look their module up there
     spec.loader.exec_module(module)
-    return module.PHZDProblem
+    return module
+
+
+def old_problem_class(ref: str):
+    """PHZDProblem as it was at ``ref``, imported from a temporary file."""
+    return module_at(ref, OLD_PATH, "old_phzd_problem").PHZDProblem
 
 
 def pieces(subject_path: Path):
@@ -74,11 +79,41 @@ def run_old(cls, system, data, template, starts: int, seed: int) -> tuple[float,
     return time.perf_counter() - start, result.cost, result.success
 
 
-def run_new(system, data, template, starts: int, seed: int) -> tuple[float, float, bool]:
-    search = PHZDSearch(PHZDConstraints(system), data, template, PHZDTargets(False, data.duration))
+def run_new(system, data, template, starts: int, seed: int, cls=PHZDSearch) -> tuple[float, float, bool]:
+    search = cls(PHZDConstraints(system), data, template, PHZDTargets(False, data.duration))
     start = time.perf_counter()
     result = search.solve(template, starts=starts, seed=seed, tolerance=FEASIBILITY_TOL)
     return time.perf_counter() - start, result.cost, result.success
+
+
+def subject_paths(stems: str | None) -> list[Path]:
+    """data/<stem>.csv for comma-separated stems, or every data/subject*.csv in subject order."""
+    if stems:
+        return [REPO / "data" / f"{s}.csv" for s in stems.split(",")]
+    return sorted((REPO / "data").glob("subject*.csv"), key=lambda p: (len(p.stem), p.stem))
+
+
+def compare(paths: list[Path], starts: int, seed: int, old, new, repeat: int = 1) -> None:
+    """Warm up both ways on subject 1, then print per subject: seconds per start (the least of
+    ``repeat`` runs, old and new in turn: the machine's speed drifts), costs, ratio."""
+    warm = pieces(REPO / "data" / "subject1.csv")
+    print(f"warm-up (subject1, 1 start, excluded below): old {old(*warm, 1, 0)[0]:.2f} s, "
+          f"new {new(*warm, 1, 0)[0]:.2f} s")
+    print(f"{starts} starts, seed {seed}; times are wall seconds per start, the least of {repeat} runs")
+    print(f"{'subject':<14}{'old s/start':>12}{'old cost':>11}{'new s/start':>12}{'new cost':>11}"
+          f"{'new-old':>10}{'old/new':>9}  ok")
+    worst = {"old": 0.0, "new": 0.0}
+    for path in paths:
+        system, data, template = pieces(path)
+        runs = [(old(system, data, template, starts, seed), new(system, data, template, starts, seed))
+                for _ in range(repeat)]
+        (_, c_old, ok_old), (_, c_new, ok_new) = runs[0]
+        t_old, t_new = min(r[0][0] for r in runs), min(r[1][0] for r in runs)
+        worst = {"old": max(worst["old"], t_old / starts), "new": max(worst["new"], t_new / starts)}
+        print(f"{path.stem:<14}{t_old / starts:12.3f}{c_old:11.6f}{t_new / starts:12.3f}{c_new:11.6f}"
+              f"{c_new - c_old:+10.2e}{t_old / t_new:9.2f}  {'y' if ok_old else 'n'}{'y' if ok_new else 'n'}",
+              flush=True)
+    print(f"slowest: old {worst['old']:.3f} s per start, new {worst['new']:.3f} s per start")
 
 
 def main() -> None:
@@ -87,27 +122,11 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--subjects", default=None, help="comma-separated stems (default: every data/subject*.csv)")
     parser.add_argument("--old-ref", default=OLD_REF)
+    parser.add_argument("--repeat", type=int, default=1, help="runs of each way per subject (the least is shown)")
     args = parser.parse_args()
     logging.disable(logging.WARNING)
-    paths = ([REPO / "data" / f"{s}.csv" for s in args.subjects.split(",")] if args.subjects
-             else sorted((REPO / "data").glob("subject*.csv"), key=lambda p: (len(p.stem), p.stem)))
     old_cls = old_problem_class(args.old_ref)
-    warm = pieces(REPO / "data" / "subject1.csv")
-    old_warm, new_warm = run_old(old_cls, *warm, 1, 0)[0], run_new(*warm, 1, 0)[0]
-    print(f"warm-up (subject1, 1 start, excluded below): old {old_warm:.2f} s, new {new_warm:.2f} s")
-    print(f"{args.starts} starts, seed {args.seed}; times are wall seconds per start")
-    print(f"{'subject':<14}{'old s/start':>12}{'old cost':>11}{'new s/start':>12}{'new cost':>11}"
-          f"{'new-old':>10}{'old/new':>9}  ok")
-    worst = 0.0
-    for path in paths:
-        system, data, template = pieces(path)
-        t_old, c_old, ok_old = run_old(old_cls, system, data, template, args.starts, args.seed)
-        t_new, c_new, ok_new = run_new(system, data, template, args.starts, args.seed)
-        worst = max(worst, t_new / args.starts)
-        print(f"{path.stem:<14}{t_old / args.starts:12.3f}{c_old:11.6f}{t_new / args.starts:12.3f}{c_new:11.6f}"
-              f"{c_new - c_old:+10.2e}{t_old / t_new:9.1f}  {'y' if ok_old else 'n'}{'y' if ok_new else 'n'}",
-              flush=True)
-    print(f"slowest new: {worst:.3f} s per start")
+    compare(subject_paths(args.subjects), args.starts, args.seed, lambda *a: run_old(old_cls, *a), run_new, args.repeat)
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 """The multi-start IPOPT search for Ames Theorem 1 on a fully actuated gait.
 
 Each start solves :class:`~hzd_cli.model.optimization.phzd_nlp.PHZDNLP` without clearance
-rows: most gaits clear the ground anyway. The best start is then checked at
+rows: most gaits clear the ground anyway. The starts are ranked by the rows they were solved
+with (the cheapest that meets them, else the least violated), and only the best is then checked at
 DENSE_FRACTIONS of the step; where its swing foot is below MIN_CLEARANCE, exactly those
 fractions become rows and the problem is re-solved from it, and again with the fractions
 violated then, until the dense check passes (constraint generation: a solution of the
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import logging
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -36,6 +38,10 @@ log = logging.getLogger(__name__)
 DENSE_FRACTIONS = np.linspace(0.1, 0.95, 86)
 #: Rounds of adding violated clearance fractions before all of DENSE_FRACTIONS are imposed.
 CLEARANCE_ROUNDS = 3
+#: IPOPT from a start that meets every row but the clearance rows just added: a small barrier
+#: parameter and bounds pushed in little (Wachter and Biegler 2006 Sect. 3.6).
+WARM_START = {"mu_init": 1e-6, "bound_push": 1e-8, "bound_frac": 1e-8, "slack_bound_push": 1e-8,
+              "slack_bound_frac": 1e-8}
 #: IPOPT settings: the problem is small and dense (n = 16 for four CWF outputs), so the L-BFGS
 #: Hessian keeps a history as long as n; equalities must hold to the stage's 1e-8.
 OPTIONS = IpoptOptions(tol=1e-9, constr_viol_tol=1e-10, acceptable_tol=1e-7, max_iter=200,
@@ -76,6 +82,7 @@ class PHZDSearch:
         self.constraints, self.data, self.template, self.targets, self.options = (
             constraints, data, template, targets, options)
         self._checker = self.problem(DENSE_FRACTIONS, template.vector())
+        self._ranker = self.problem(np.empty(0), template.vector())
         self.scale = cost_scale(data, template)
 
     def problem(self, fractions: np.ndarray, x0: np.ndarray) -> PHZDNLP:
@@ -98,7 +105,7 @@ class PHZDSearch:
         solutions, history = [], []
         for index, xs in enumerate(candidates):
             sol = self._run(np.empty(0), xs)
-            violation = self.violation(sol.x)
+            violation = self._ranker.violation(sol.x)      # its own rows: the dense clearance is the best's
             history.append((float(sol.f), float(violation), bool(sol.success and violation < tolerance)))
             solutions.append(sol)
             log.info(f"optimize: start {index + 1}/{len(candidates)}: cost {sol.f:.6f}, violation {violation:.2e}, "
@@ -114,10 +121,12 @@ class PHZDSearch:
                                   hint="check the robot's guard_seed and the output combination")
         return self._result(sol, len(candidates), history, time.perf_counter() - t0, tolerance)
 
-    def _run(self, fractions: np.ndarray, x0: np.ndarray) -> NLPResult:
-        """IPOPT on the problem in the scaled variables; the result's x unscaled."""
+    def _run(self, fractions: np.ndarray, x0: np.ndarray, warm: bool = False) -> NLPResult:
+        """IPOPT on the problem in the scaled variables; the result's x unscaled. ``warm``: x0 solves
+        the problem but for a few clearance rows, so IPOPT starts with a small barrier (WARM_START)."""
         scaled = ScaledVariables(self.problem(fractions, x0), self.scale)
-        sol = solve(scaled, self.options)
+        options = replace(self.options, extra={**WARM_START, **self.options.extra}) if warm else self.options
+        sol = solve(scaled, options)
         sol.x = scaled.x_of(sol.x)
         return sol
 
@@ -138,7 +147,7 @@ class PHZDSearch:
             imposed = DENSE_FRACTIONS if round_ == CLEARANCE_ROUNDS else np.union1d(imposed, scuffing)
             log.info(f"optimize: the swing foot scuffs at {', '.join(f'{f:.0%}' for f in scuffing)} of the step; "
                      f"re-solving with clearance at {imposed.size} fractions")
-            sol = self._run(imposed, sol.x)
+            sol = self._run(imposed, sol.x, warm=True)
         return sol
 
     def _result(self, sol: NLPResult, starts: int, history, seconds: float, tolerance: float) -> OptimizationResult:
