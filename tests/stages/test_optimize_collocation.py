@@ -3,6 +3,8 @@ transcribed step and the check's figures (the shipped AMBER2 gait's step read as
 
 from __future__ import annotations
 
+import json
+
 import h5py
 import numpy as np
 import pytest
@@ -16,13 +18,14 @@ from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.optimization.collocation.initial_guess import from_closed_loop
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
 from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
-from hzd_cli.model.optimization.design_check import DesignCheck
+from hzd_cli.model.optimization.design_check import STEP_TOLERANCE, DesignCheck
 from hzd_cli.model.optimization.gait_design import read_design
 from hzd_cli.model.optimization.gait_search import refine
 from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.stages.optimize_collocation import CollocationOptimizeResult, intervals_of
 from tests.support.amber2 import MEAN, NAMES, SHIPPED_GAIT, amber2
+from tests.support.paths import REPO
 
 
 def shipped_step(intervals: tuple[int, ...]):
@@ -71,3 +74,20 @@ def test_refinement_moves_a_design_onto_twice_the_mesh_and_meets_every_row():
     assert "refined onto 6,8,6 intervals" in refined.status
     moved = np.abs(refined.gait.vector() - spec.gait.vector()).max()
     assert 0 < moved < 0.05 and refined.cost == pytest.approx(coarse.cost, rel=0.05)
+
+
+@pytest.mark.long
+def test_the_under_actuated_kneed_biped_is_designed_from_its_fit_checked_and_written(tmp_path):
+    """The same back-end serves a single domain without ankle torque: from subject 1's fit, the design
+    passes the simulator's check (refined where the mesh is too coarse for it) and simulate walks it
+    (about 25 s: in make test-long)."""
+    gait = tmp_path / "under.optimize.h5"
+    subject = str(REPO / "data" / "subject1.csv")
+    designed = CliRunner().invoke(hzd, ["optimize", "--subject", subject, "--actuation", "under", "--method",
+                                        "collocation", "--json", "-o", str(gait)])
+    assert designed.exit_code == 0, designed.output
+    summary = json.loads(designed.output)
+    assert summary["method"] == "collocation" and summary["max_eigenvalue"] < 1.0
+    assert summary["step_difference"] <= STEP_TOLERANCE
+    walked = CliRunner().invoke(hzd, ["simulate", str(gait), "--steps", "5", "--json", "-o", str(tmp_path / "s.h5")])
+    assert walked.exit_code == 0, walked.output
