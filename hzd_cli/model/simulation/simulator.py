@@ -43,6 +43,10 @@ FRICTION_TOLERANCE = 1e-6
 #: above the rounding of a velocity computed from a state on the guard, well below the lift speed a
 #: design asks (phzd_problem's trailing-foot row: 1e-3 m/s).
 LIFT_OFF_TOLERANCE = 1e-6
+#: Evaluations of the closed loop's dynamics one domain's integration may take: 25 times what a
+#: shipped gait's domain needs at rtol 1e-10 (at most about 2000), so that a design whose loop is
+#: too stiff to integrate is refused in about a minute instead of running for hours.
+MAX_EVALUATIONS = 50_000
 
 
 @dataclass(frozen=True)
@@ -213,8 +217,19 @@ class Simulator:
     def _integrate(self, rhs, t0: float, t1: float, x0: np.ndarray, events: list, dense: bool, step: int,
                    domain: str):
         """solve_ivp (DOP853) of the flow from (t0, x0) to t1 or a terminal event; an integration
-        failure is a SimulationError."""
-        sol = solve_ivp(rhs, (t0, t1), x0, method="DOP853", rtol=self.tol.rtol, atol=self.tol.atol, events=events,
+        failure, or one that needs more than MAX_EVALUATIONS of the dynamics, is a SimulationError."""
+        evaluations = [0]
+
+        def counted(t: float, x: np.ndarray) -> np.ndarray:
+            evaluations[0] += 1
+            if evaluations[0] > MAX_EVALUATIONS:
+                raise SimulationError(f"integration stopped after {MAX_EVALUATIONS} evaluations of the dynamics "
+                                      f"(a shipped gait's domain needs at most about 2000 at rtol 1e-10): the closed "
+                                      f"loop is too stiff or too fast here", step=step, time=float(t), domain=domain,
+                                      reason="integration", hint="check the gait's walking functions and eps")
+            return rhs(t, x)
+
+        sol = solve_ivp(counted, (t0, t1), x0, method="DOP853", rtol=self.tol.rtol, atol=self.tol.atol, events=events,
                         dense_output=dense)
         if sol.status == -1:
             raise SimulationError(f"integration failed ({sol.message})", step=step, time=float(sol.t[-1]),

@@ -12,6 +12,7 @@ import pytest
 from hzd_cli.errors import SimulationError
 from hzd_cli.io.gait_file import closed_loop_of, load_gait, start_state
 from hzd_cli.model.robot.kinematics import RobotKinematics
+from hzd_cli.model.simulation import simulator
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
 from tests.support.amber2 import SHIPPED_GAIT
@@ -139,6 +140,21 @@ def test_a_guard_not_reached_within_the_longest_domain_time_stops_the_run(table2
     assert (e.step, e.domain, e.reason) == (0, "single_support", "guard_not_reached")
     assert e.time == pytest.approx(0.05, abs=1e-12)
     assert "the guard (height of swing_ankle) was not reached within 0.05 s" in str(e) and e.hint
+
+
+def test_an_integration_past_the_evaluation_budget_stops_the_run_naming_it(table2, monkeypatch):
+    """A flow that needs more evaluations of the dynamics than MAX_EVALUATIONS (here cut to 100, fewer
+    than Table 2's step needs) ends as a SimulationError of reason 'integration', at once: a design too
+    stiff to integrate (a walking function with a transient of microseconds) is refused, not run for
+    hours. With the budget as shipped the same step passes."""
+    spec, loop = table2
+    Simulator(loop).run(start_state(spec, loop), 1)
+    monkeypatch.setattr(simulator, "MAX_EVALUATIONS", 100)
+    with pytest.raises(SimulationError) as error:
+        Simulator(loop).run(start_state(spec, loop), 1)
+    e = error.value
+    assert (e.step, e.domain, e.reason) == (0, "single_support", "integration")
+    assert "integration stopped after 100 evaluations of the dynamics" in str(e) and 0.0 < e.time < 0.53
 
 
 #: Ames 2011 Sect. 4's gait without hybrid zero dynamics: its impact leaves the trailing foot moving down.
