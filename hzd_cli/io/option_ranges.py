@@ -86,6 +86,7 @@ RANGES: dict[str, Range] = {
     "restore_evaluations": at_least(1),
     "workers": at_least(1, 1024),
     "strike_speed": above(0.0),
+    "max_eigenvalue": Range(0.0, 1.0, low_open=True, high_open=True),
     # simulate, stability, validate, export-trajectory
     "steps": at_least(1, 10_000),
     "verify_steps": at_least(1, 10_000),

@@ -23,6 +23,9 @@ from hzd_cli.stages.optimize_methods import METHODS, OptimizeOutcome, method_for
 
 __all__ = ["OptimizeConfig", "run_optimize"]
 
+#: Options that only the collocation method reads: given to another method, they would be ignored.
+COLLOCATION_ONLY = ("intervals", "strike_speed", "max_eigenvalue")
+
 
 def run_optimize(config: OptimizeConfig) -> OptimizeOutcome:
     """The ``optimize-phzd`` stage (module docstring)."""
@@ -30,12 +33,16 @@ def run_optimize(config: OptimizeConfig) -> OptimizeOutcome:
     robot = choice.build()
     cycles = list(robot.description.hybrid)
     system = HybridSystem(robot, cycles[0] if config.actuation not in cycles and len(cycles) == 1 else config.actuation)
+    given = [k for k in COLLOCATION_ONLY if getattr(config, k) is not None]
     config = with_robot_options(replace(config, actuation=system.variant), robot.description)
     try:
         method = method_for(config.method or method_without_start(config, system), system)
     except ValueError as error:
         raise ConfigError(str(error), key="method",
                           hint="methods: " + "; ".join(f"{m.name}: {m.description}" for m in METHODS.values())) from None
+    if given and method.name != "collocation":
+        raise ConfigError(f"applies to the collocation method only, and robot '{robot.name}' is optimized by "
+                          f"'{method.name}' here", key=given[0], hint="add --method collocation")
     if robot.description.reference == "human":
         config = with_reference_subject(config, robot.description)
         if config.subject is None:

@@ -33,6 +33,7 @@ from hzd_cli.model.optimization.gait_search import refine, sampled_step, search_
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
 from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
+from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import why_not_closed_form
 from hzd_cli.stages.optimize_inputs import require_outputs, warm_start
 from hzd_cli.stages.optimize_multi_domain import (
     correlation_lines,
@@ -144,10 +145,14 @@ def settings_of(config, system: HybridSystem, reference: HumanReference) -> Tran
         epsilon=config.epsilon, intervals=intervals_of(config.intervals, system), sigma=config.sigma,
         h_max=config.h_max, min_step_length=config.min_step_length if len(system) > 1 else 0.0,
         max_step_time=config.max_step_time or (human if len(system) == 1 else 2.0 * human),
-        max_duration=DURATION_BOUND * human, strike_speed=config.strike_speed)
+        max_duration=DURATION_BOUND * human, strike_speed=config.strike_speed, max_eigenvalue=config.max_eigenvalue)
     if settings.strike_speed is not None and settings.strike_speed <= settings.transversality:
         raise ConfigError(f"{settings.strike_speed:g} m/s leaves no strike: the guard must be crossed downward at "
                           f"more than {settings.transversality:g} m/s (transversality)", key="strike_speed")
+    reason = why_not_closed_form(system)
+    if settings.max_eigenvalue is not None and reason is not None:
+        raise ConfigError(f"max_eigenvalue bounds the closed-form restricted Poincare map, and robot "
+                          f"'{system.robot.name}' ({system.variant}) has none: {reason}", key="max_eigenvalue")
     return settings
 
 

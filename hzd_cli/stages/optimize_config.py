@@ -69,5 +69,9 @@ class OptimizeConfig:
     strike_speed: float | None = setting(None, "Collocation: largest downward speed of the striking point just before "
                                          "each impact [m/s] (a gentler strike) [default: the robot YAML's "
                                          "optimize.strike_speed, else no bound].")
+    max_eigenvalue: float | None = setting(None, "Collocation, one domain with a point foot and one unactuated "
+                                           "degree of freedom (Bolt, the under-actuated kneed biped): largest "
+                                           "eigenvalue delta^2 of the restricted Poincare map, in (0, 1) (a more "
+                                           "stable gait) [default: no bound].")
     output: Path | None = setting(None, "Artifact to write [default: out/<subject>.<outputs>.optimize.h5].",
                                   short="-o", metavar="FILE")

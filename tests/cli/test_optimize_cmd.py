@@ -93,3 +93,18 @@ def test_too_few_outputs_for_the_actuators_is_named_before_any_work(tmp_path):
     assert result.exit_code != 0
     assert "3 controlled outputs" in result.output and "4 actuators" in result.output
     assert "Traceback" not in result.output and not out.exists()
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--actuation", "under", "--max-eigenvalue", "0.5"], ["max_eigenvalue", "collocation method only", "theorem1"]),
+    (["--actuation", "full", "--method", "collocation", "--max-eigenvalue", "0.5"],
+     ["max_eigenvalue", "unactuated degree of freedom"]),
+    (["--actuation", "under", "--method", "collocation", "--max-eigenvalue", "1"], ["max-eigenvalue", "< 1"]),
+])
+def test_a_max_eigenvalue_that_cannot_apply_is_one_error_and_no_artifact(tmp_path, args, words):
+    """Another method would ignore it, a fully actuated gait has no closed-form restricted map, and an
+    eigenvalue of 1 is not stable."""
+    out = tmp_path / "x.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), *args, "-o", str(out)])
+    assert result.exit_code != 0 and all(w in result.output for w in words), result.output
+    assert "Traceback" not in result.output and not out.exists()

@@ -87,16 +87,26 @@ class RestrictedPoincare:
         return self.delta**2
 
 
+def why_not_closed_form(system: HybridSystem) -> str | None:
+    """Why the restricted map of this cycle has no closed form (None if it has: one domain, one point
+    contact, one unactuated degree of freedom)."""
+    domain = system.domains[0]
+    if len(system) != 1 or len(domain.contacts) != 1 or \
+            system.robot.description.contacts[domain.contacts[0]].type != "point":
+        return "the closed-form zero dynamics need one domain with one point contact"
+    if system.robot.nv - domain.n_constraints - len(domain.actuators) != 1:
+        return "the closed-form zero dynamics need exactly one unactuated degree of freedom"
+    return None
+
+
 class HybridZeroDynamics:
     """Restricted Poincare map of a single-domain under-actuated gait with a point contact."""
 
     def __init__(self, system: HybridSystem, constraints: PHZDConstraints | None = None) -> None:
+        reason = why_not_closed_form(system)
+        if reason is not None:
+            raise ValueError(reason)
         domain = system.domains[0]
-        if len(system) != 1 or len(domain.contacts) != 1 or \
-                system.robot.description.contacts[domain.contacts[0]].type != "point":
-            raise ValueError("the closed-form zero dynamics need one domain with one point contact")
-        if system.robot.nv - domain.n_constraints - len(domain.actuators) != 1:
-            raise ValueError("the closed-form zero dynamics need exactly one unactuated degree of freedom")
         self.system = system
         self.robot = system.robot
         self.constraints = constraints or PHZDConstraints(system)

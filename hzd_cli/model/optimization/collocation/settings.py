@@ -34,6 +34,10 @@ class TranscriptionSettings:
         strike_speed: Largest downward speed of a height guard's point at its strike [m/s], the
             guard's rate bounded from the other side (a gentler foot strike, against a compliant
             contact's rebound: docs/validation.md); above ``transversality``; None: no bound.
+        max_eigenvalue: Largest eigenvalue delta^2 of the restricted Poincare map of a gait with one
+            domain, one point contact and one degree of under-actuation (Ames 2011 Sect. 6; Westervelt
+            et al. 2003: zeta- -> delta^2 zeta- + W, delta = L+ / L- the angular momenta about the
+            stance contact after and before the impact), in (0, 1); None: no bound.
         lift_speed: Smallest upward speed [m/s] just after an impact of each contact the impact
             releases (the trailing foot of a single-support gait): the impact model holds only the
             next domain's contacts and is valid only if the others lift off; a margin, since at
@@ -60,6 +64,7 @@ class TranscriptionSettings:
     max_duration: float = 2.0
     transversality: float = 0.01
     strike_speed: float | None = None
+    max_eigenvalue: float | None = None
     lift_speed: float = 0.02
     friction: bool = True
     first_interval: float = 0.25

@@ -29,6 +29,7 @@ from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.outputs.definitions import parse_output_selection
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.model.simulation.simulator import Simulator
+from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import angular_momentum_about
 from tests.support.amber2 import MEAN, NAMES, SHIPPED_GAIT, amber2
 from tests.support.paths import REPO
 
@@ -139,6 +140,37 @@ def test_strike_speed_bounds_the_striking_foots_descent_by_a_row_with_exact_deri
     heights = [tr.robot.point_position(q + s * h * v, "swing_ankle")[1] for s in (1.0, -1.0)]
     assert row.values[0] == pytest.approx((heights[0] - heights[1]) / (2.0 * h), abs=1e-8)
     assert not [g for g in plain.groups(plain.z0) if g.name == name]
+
+
+def test_max_eigenvalue_bounds_delta_squared_by_a_row_with_exact_derivatives() -> None:
+    """With ``max_eigenvalue`` r the step gets one row, r L-^2 - L+^2 with L the angular momenta about
+    the stance contact at the step's last and first points (pinocchio.computeCentroidalMomentum here,
+    the row's own values come from the centroidal dynamics derivatives); its derivative blocks equal
+    central differences, and the whole NLP's derivatives hold with it. Without it there is no row."""
+    name = "restricted Poincare eigenvalue delta^2 at most 0.6 (Ames 2011 Sect. 6) [kg^2 m^4/s^2]"
+    system, reference = kneed()
+    settings = replace(KNEED, intervals=(3,), max_step_time=reference.data.duration, max_eigenvalue=0.6)
+    template = reference.template(system)
+    tr = GaitTranscription(system, template, settings, reference.cost,
+                           reference.scratch(system, template, settings.fractions_of(system)))
+
+    def eigenvalue_row(z: np.ndarray):
+        (row,) = [g for g in tr.groups(z) if g.name == name]
+        return row
+
+    z = tr.physical(nudged(tr))
+    row = eigenvalue_row(z)
+    assert row.values.size == 1 and row.lower[0] == 0.0 and row.upper[0] == np.inf
+    robot = tr.robot
+    point = robot.description.contacts[system.domains[0].contacts[0]].point
+    momenta = []
+    for q, v in ((tr.layout.values(z, "q[0]")[-1], tr.layout.values(z, "v[0]")[-1]),
+                 (tr.layout.values(z, "q[0]")[0], tr.layout.values(z, "v[0]")[0])):
+        momenta.append(angular_momentum_about(robot, q, v, robot.point_position(q, point)))
+    assert row.values[0] == pytest.approx(0.6 * momenta[0] ** 2 - momenta[1] ** 2, rel=1e-9, abs=1e-12)
+    assert_row_derivatives(eigenvalue_row, z)
+    assert check_derivatives(tr, nudged(tr)).error < 1e-5
+    assert not [g for g in kneed_transcription(3).groups(kneed_transcription(3).z0) if g.name == name]
 
 
 def test_amber2_derivatives_match_central_differences() -> None:
