@@ -91,3 +91,18 @@ def test_the_under_actuated_kneed_biped_is_designed_from_its_fit_checked_and_wri
     assert summary["step_difference"] <= STEP_TOLERANCE
     walked = CliRunner().invoke(hzd, ["simulate", str(gait), "--steps", "5", "--json", "-o", str(tmp_path / "s.h5")])
     assert walked.exit_code == 0, walked.output
+
+
+@pytest.mark.long
+def test_bolt_designed_with_a_bound_on_delta_squared_is_as_stable_as_asked(tmp_path):
+    """From Bolt's shipped gait (largest |lambda| 0.712) with --max-eigenvalue 0.6: the simulated
+    Poincare map's largest eigenvalue, which the check computes by finite differences of simulated
+    steps, is at most the bound the row put on delta^2 (about 50 s: in make test-long)."""
+    gait = tmp_path / "bolt.optimize.h5"
+    designed = CliRunner().invoke(hzd, ["optimize", "--robot", "bolt", "--subject", str(REPO / "data" / "subject1.csv"),
+                                        "--start", str(REPO / "robots" / "bolt" / "gait_subject1.yaml"),
+                                        "--max-eigenvalue", "0.6", "--json", "-o", str(gait)])
+    assert designed.exit_code == 0, designed.output
+    summary = json.loads(designed.output)
+    assert summary["method"] == "collocation" and summary["step_difference"] <= STEP_TOLERANCE
+    assert 0.5 < summary["max_eigenvalue"] <= 0.6 + 2e-3
