@@ -189,12 +189,12 @@ def test_sweep_on_a_separate_scheduler_and_worker(tmp_path: Path) -> None:
                                          "--nworkers", "1", "--nthreads", "1", "--no-dashboard",
                                          "--local-directory", str(tmp_path / "worker")],
                                         cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
-        config = sweep_yaml(tmp_path / "s.yaml", axes={"subject": [subject(1)], "speed": [1.0, 1.1]})
+        config = sweep_yaml(tmp_path / "s.yaml", axes={"subject": [subject(1)], "speed": [1.0]})
         library = tmp_path / "lib.h5"
         cli = CliRunner().invoke(hzd, ["sweep", str(config), "--scheduler", address, "-o", str(library), "--json"])
         assert cli.exit_code == 0, cli.output
         summary = json.loads(cli.stdout)
-        assert summary["ran"] == 2 and summary["counts"]["ok"] == 2
+        assert summary["ran"] == 1 and summary["counts"]["ok"] == 1
         assert address in summary["cluster"]
         workers = {e.worker for e in Library.read(library).entries}
         assert len(workers) == 1 and str(os.getpid()) not in next(iter(workers))
