@@ -19,18 +19,13 @@ from hzd_cli.model.optimization.collocation.settings import TranscriptionSetting
 from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
 from hzd_cli.model.optimization.constraint_projection import project
 from hzd_cli.model.optimization.gait_design import GaitDesign, design, read_design
-from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
+from hzd_cli.model.optimization.ipopt_solver import WARM_START, IpoptOptions
 from hzd_cli.model.optimization.references.reference import Reference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 
 log = logging.getLogger(__name__)
 
-#: IPOPT from a nearly feasible start: a small barrier parameter and bounds pushed in little, so
-#: that the first iterations do not move the start away from the constraints it meets (IPOPT's
-#: warm-start advice, Wachter and Biegler 2006 Sect. 3.6).
-WARM_START = {"mu_init": 1e-6, "bound_push": 1e-8, "bound_frac": 1e-8, "slack_bound_push": 1e-8,
-              "slack_bound_frac": 1e-8}
-#: The same for a start that meets the rows but minimizes another cost (another subject's design):
+#: IPOPT's WARM_START for a start that meets the rows but minimizes another cost (another subject's design):
 #: a barrier parameter of 1e-3 leaves the iterates room to leave the start's active bounds.
 OTHER_COST_START = {**WARM_START, "mu_init": 1e-3}
 

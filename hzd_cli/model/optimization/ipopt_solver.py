@@ -51,6 +51,12 @@ BUNDLED_LINEAR_SOLVERS = ("mumps", "spral")
 #: IPOPT statuses that mean convergence.
 CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 
+#: IPOPT options (``IpoptOptions.extra``) for a nearly feasible start: a small barrier parameter and
+#: bounds pushed in little, so that the first iterations do not move the start away from the
+#: constraints it meets (IPOPT's warm-start advice, Wachter and Biegler 2006 Sect. 3.6).
+WARM_START = {"mu_init": 1e-6, "bound_push": 1e-8, "bound_frac": 1e-8, "slack_bound_push": 1e-8,
+              "slack_bound_frac": 1e-8}
+
 METHODS = ("objective", "gradient", "constraints", "jacobian_values")
 
 

@@ -22,7 +22,7 @@ from dataclasses import replace
 import numpy as np
 
 from hzd_cli.errors import InfeasibleError
-from hzd_cli.model.optimization.ipopt_solver import IpoptOptions, solve
+from hzd_cli.model.optimization.ipopt_solver import WARM_START, IpoptOptions, solve
 from hzd_cli.model.optimization.phzd_nlp import MIN_CLEARANCE, PHZDNLP, PHZDTargets
 from hzd_cli.model.optimization.phzd_problem import OptimizationResult
 from hzd_cli.model.optimization.sparse_nlp import NLPResult
@@ -38,10 +38,6 @@ log = logging.getLogger(__name__)
 DENSE_FRACTIONS = np.linspace(0.1, 0.95, 86)
 #: Rounds of adding violated clearance fractions before all of DENSE_FRACTIONS are imposed.
 CLEARANCE_ROUNDS = 3
-#: IPOPT from a start that meets every row but the clearance rows just added: a small barrier
-#: parameter and bounds pushed in little (Wachter and Biegler 2006 Sect. 3.6).
-WARM_START = {"mu_init": 1e-6, "bound_push": 1e-8, "bound_frac": 1e-8, "slack_bound_push": 1e-8,
-              "slack_bound_frac": 1e-8}
 #: IPOPT settings: the problem is small and dense (n = 16 for four CWF outputs), so the L-BFGS
 #: Hessian keeps a history as long as n; equalities must hold to the stage's 1e-8.
 OPTIONS = IpoptOptions(tol=1e-9, constr_viol_tol=1e-10, acceptable_tol=1e-7, max_iter=200,
