@@ -24,8 +24,8 @@ CHECK_TOLERANCES = Tolerances(rtol=1e-10, atol=1e-10, max_domain_time=3.0)
 #: Integration of the one-step check of :func:`periodic_step_difference`: its bound STEP_TOLERANCE is
 #: five orders above what 1e-8 leaves.
 STEP_CHECK_TOLERANCES = Tolerances(rtol=1e-8, atol=1e-8, max_domain_time=3.0)
-#: Integration of the Poincare map's steps: its eigenvalues agree to four digits with those at 1e-10 in
-#: half the time (docs/collocation.md), and stability, not their last digit, is what the check decides.
+#: Integration of the Poincare map's steps: the check decides stability, not the eigenvalues' last
+#: digits, and 1e-8 keeps them to four (docs/collocation.md) at a lower price than 1e-10.
 MAP_TOLERANCES = Tolerances(rtol=1e-8, atol=1e-8, max_domain_time=3.0)
 #: Largest difference between a designed and a simulated domain end (state [rad, m, rad/s, m/s]) for
 #: the design to count as the closed loop's own step.

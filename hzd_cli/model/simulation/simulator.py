@@ -43,9 +43,9 @@ FRICTION_TOLERANCE = 1e-6
 #: above the rounding of a velocity computed from a state on the guard, well below the lift speed a
 #: design asks (phzd_problem's trailing-foot row: 1e-3 m/s).
 LIFT_OFF_TOLERANCE = 1e-6
-#: Evaluations of the closed loop's dynamics one domain's integration may take: 25 times what a
-#: shipped gait's domain needs at rtol 1e-10 (at most about 2000), so that a design whose loop is
-#: too stiff to integrate is refused in about a minute instead of running for hours.
+#: Evaluations of the closed loop's dynamics one domain's integration may take: far above what a
+#: shipped gait's domain needs (docs/performance.md), so that a design whose loop is too stiff to
+#: integrate is refused in about a minute instead of running for hours.
 MAX_EVALUATIONS = 50_000
 
 
@@ -223,10 +223,10 @@ class Simulator:
         def counted(t: float, x: np.ndarray) -> np.ndarray:
             evaluations[0] += 1
             if evaluations[0] > MAX_EVALUATIONS:
-                raise SimulationError(f"integration stopped after {MAX_EVALUATIONS} evaluations of the dynamics "
-                                      f"(a shipped gait's domain needs at most about 2000 at rtol 1e-10): the closed "
-                                      f"loop is too stiff or too fast here", step=step, time=float(t), domain=domain,
-                                      reason="integration", hint="check the gait's walking functions and eps")
+                raise SimulationError(f"integration stopped after {MAX_EVALUATIONS} evaluations of the dynamics: "
+                                      f"the closed loop is too stiff or too fast here", step=step, time=float(t),
+                                      domain=domain, reason="integration",
+                                      hint="check the gait's walking functions and eps")
             return rhs(t, x)
 
         sol = solve_ivp(counted, (t0, t1), x0, method="DOP853", rtol=self.tol.rtol, atol=self.tol.atol, events=events,
