@@ -144,14 +144,22 @@ def _damped_scalar(t: float, a2: float, a4: float, p: float, q: float) -> tuple[
     return e * (p * c + q * s), e * (p1 * c + q1 * s), e * (p2 * c + q2 * s)
 
 
-def _damped(t: np.ndarray, a2: float, a4: float, p: float, q: float, order: int) -> np.ndarray:
+def _damped(t: np.ndarray, a2: float, a4: float, p: float, q: float, order: int,
+            basis: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None) -> np.ndarray:
     """The order-th time derivative of exp(-a4 t)(p cos(a2 t) + q sin(a2 t)).
 
     Differentiation maps (p, q) -> (a2 q - a4 p, -a2 p - a4 q), so it stays of the same form.
+    ``basis``: :func:`_damped_basis` at (t, a2, a4), when the caller has it.
     """
     for _ in range(order):
         p, q = a2 * q - a4 * p, -a2 * p - a4 * q
-    return np.exp(-a4 * t) * (p * np.cos(a2 * t) + q * np.sin(a2 * t))
+    e, c, s = basis if basis is not None else _damped_basis(t, a2, a4)
+    return e * (p * c + q * s)
+
+
+def _damped_basis(t: np.ndarray, a2: float, a4: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """exp(-a4 t), cos(a2 t), sin(a2 t): what every derivative of the damped term is made of."""
+    return np.exp(-a4 * t), np.cos(a2 * t), np.sin(a2 * t)
 
 
 def _damped_coefficients(a2: float, a4: float, p: float, q: float, order: int) -> tuple[float, float]:
@@ -161,7 +169,8 @@ def _damped_coefficients(a2: float, a4: float, p: float, q: float, order: int) -
     return p, q
 
 
-def _damped_parameter_jacobian(t: np.ndarray, a: np.ndarray, order: int) -> list[np.ndarray]:
+def _damped_parameter_jacobian(t: np.ndarray, a: np.ndarray, order: int,
+                               basis: tuple[np.ndarray, np.ndarray, np.ndarray]) -> list[np.ndarray]:
     """d/d(a1, a2, a3, a4) of D_n, the order-th time derivative of exp(-a4 t)(a1 cos(a2 t) + a3 sin(a2 t)).
 
     Differentiation multiplies (p, q) by T = -a4 I + a2 K with K (p, q) = (q, -p); I and K
@@ -169,15 +178,16 @@ def _damped_parameter_jacobian(t: np.ndarray, a: np.ndarray, order: int) -> list
     s = sin(a2 t), (p_n, q_n) = T^n (a1, a3):
     dD_n/da1 = D_n(1, 0), dD_n/da3 = D_n(0, 1),
     dD_n/da2 = n D_(n-1)(a3, -a1) + t exp(-a4 t)(q_n c - p_n s), dD_n/da4 = -t D_n - n D_(n-1)(a1, a3).
+    ``basis``: :func:`_damped_basis` at (t, a2, a4).
     """
-    a1, a2, a3, a4 = a[0], a[1], a[2], a[3]
+    a1, a2, a3, a4, b = a[0], a[1], a[2], a[3], basis
     p_n, q_n = _damped_coefficients(a2, a4, a1, a3, order)
-    d_a2 = t * _damped(t, a2, a4, q_n, -p_n, 0)
-    d_a4 = -t * _damped(t, a2, a4, a1, a3, order)
+    d_a2 = t * _damped(t, a2, a4, q_n, -p_n, 0, b)
+    d_a4 = -t * _damped(t, a2, a4, a1, a3, order, b)
     if order > 0:
-        d_a2 = d_a2 + order * _damped(t, a2, a4, a3, -a1, order - 1)
-        d_a4 = d_a4 - order * _damped(t, a2, a4, a1, a3, order - 1)
-    return [_damped(t, a2, a4, 1.0, 0.0, order), d_a2, _damped(t, a2, a4, 0.0, 1.0, order), d_a4]
+        d_a2 = d_a2 + order * _damped(t, a2, a4, a3, -a1, order - 1, b)
+        d_a4 = d_a4 - order * _damped(t, a2, a4, a1, a3, order - 1, b)
+    return [_damped(t, a2, a4, 1.0, 0.0, order, b), d_a2, _damped(t, a2, a4, 0.0, 1.0, order, b), d_a4]
 
 
 class CWF(WalkingFunction):
@@ -207,7 +217,8 @@ class CWF(WalkingFunction):
     def parameter_jacobians(self, t: ArrayLike, a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Closed form of :func:`_damped_parameter_jacobian`; the constant a5 enters y only."""
         t = np.asarray(t, dtype=float)
-        return tuple(np.stack(_damped_parameter_jacobian(t, a, n) + [np.full_like(t, 1.0 if n == 0 else 0.0)],
+        basis = _damped_basis(t, a[1], a[3])
+        return tuple(np.stack(_damped_parameter_jacobian(t, a, n, basis) + [np.full_like(t, 1.0 if n == 0 else 0.0)],
                               axis=-1) for n in range(3))
 
     def gradient(self, t: ArrayLike, a: np.ndarray) -> np.ndarray:
@@ -305,10 +316,11 @@ class ECWF(WalkingFunction):
         t = np.asarray(t, dtype=float)
         kappa = a[4] * self.kappa_factor(a[1], a[3], a[5])
         k2, k4, k5, k6 = self.kappa_gradient(a)
+        basis, wave = _damped_basis(t, a[1], a[3]), np.exp(1j * a[5] * t)
         result = []
         for n in range(3):
-            d1, d2, d3, d4 = _damped_parameter_jacobian(t, a, n)
-            _, f_a5, f_kappa, f_w = _forced_partials(t, a[4], kappa, a[5], n)
+            d1, d2, d3, d4 = _damped_parameter_jacobian(t, a, n, basis)
+            _, f_a5, f_kappa, f_w = _forced_partials(t, a[4], kappa, a[5], n, wave)
             result.append(np.stack([d1, d2 + f_kappa * k2, d3, d4 + f_kappa * k4, f_a5 + f_kappa * k5,
                                     f_w + f_kappa * k6, np.full_like(t, 1.0 if n == 0 else 0.0)], axis=-1))
         return tuple(result)
@@ -324,15 +336,16 @@ class ECWF(WalkingFunction):
         return np.stack([e * np.cos(a2 * t), e * np.sin(a2 * t), forced, np.ones_like(e)], axis=-1)
 
 
-def _forced_partials(t: np.ndarray, a5: float, kappa: float, w: float,
-                     order: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def _forced_partials(t: np.ndarray, a5: float, kappa: float, w: float, order: int,
+                     wave: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """F_n, the order-th time derivative of a5 cos(w t) + kappa sin(w t), and dF_n/da5, dF_n/dkappa,
     dF_n/dw at fixed kappa.
 
     F_n = Re((a5 - i kappa) (i w)^n exp(i w t)), so dF_n/da5 = Re((i w)^n e), dF_n/dkappa =
-    Re(-i (i w)^n e) and dF_n/dw = Re((a5 - i kappa) (n i^n w^(n-1) + i t (i w)^n) e), e = exp(i w t).
+    Re(-i (i w)^n e) and dF_n/dw = Re((a5 - i kappa) (n i^n w^(n-1) + i t (i w)^n) e), e = exp(i w t)
+    (``wave``, when the caller has it).
     """
-    e = np.exp(1j * w * t)
+    e = np.exp(1j * w * t) if wave is None else wave
     power = (1j * w) ** order
     dpower = order * 1j ** order * w ** (order - 1) if order > 0 else 0.0
     amplitude = a5 - 1j * kappa

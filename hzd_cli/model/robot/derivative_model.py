@@ -36,6 +36,8 @@ class DerivativeModel:
         com_data: Data for the centre of mass and the centroidal derivatives.
         frames: Point role -> frame id in ``model``.
         total_mass: Sum of the body masses [kg].
+        anchors: Point role -> (frame id, parent joint, placement on it): read once, since a
+            frame's lookup in ``model.frames`` costs more than its kinematics.
     """
 
     model: pin.Model
@@ -45,6 +47,7 @@ class DerivativeModel:
     com_data: pin.Data
     frames: dict[str, int]
     total_mass: float
+    anchors: dict[str, tuple[int, int, pin.SE3]]
 
 
 _CACHE: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
@@ -56,8 +59,10 @@ def derivative_model(robot) -> DerivativeModel:
     if found is None:
         model = chain_base_model(robot)
         frames = {role: model.getFrameId(robot.model.frames[fid].name) for role, fid in robot.point_frames.items()}
+        anchors = {role: (fid, model.frames[fid].parentJoint, model.frames[fid].placement.copy())
+                   for role, fid in frames.items()}
         found = DerivativeModel(model, model.createData(), model.createData(), model.createData(),
-                                model.createData(), frames, float(sum(i.mass for i in model.inertias)))
+                                model.createData(), frames, float(sum(i.mass for i in model.inertias)), anchors)
         _CACHE[robot] = found
     return found
 

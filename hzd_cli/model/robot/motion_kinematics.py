@@ -21,6 +21,8 @@ d(J a + Jdot v)/dv come from its analytical algorithms on the chain-base model
 
 Segment pitches are atan2 jets of their two points, as in RobotKinematics, so outputs
 (:mod:`hzd_cli.model.outputs.definitions`) evaluate to Taylor jets unchanged.
+:class:`MotionBatch` holds the kinematics of many states (the points of a mesh) as batch jets,
+so that an output is evaluated at all of them in one pass of array operations.
 """
 
 from __future__ import annotations
@@ -100,21 +102,18 @@ class MotionKinematics(SegmentPitches):
         model, data = dm.model, dm.kinematics_data
         pin.computeForwardKinematicsDerivatives(model, data, self.q, self.v, self.a)
         pin.updateFramePlacements(model, data)
-        self._linear = {role: self._read_point(fid) for role, fid in dm.frames.items()}
+        self._linear = {role: self._read_point(*anchor) for role, anchor in dm.anchors.items()}
         self._angular = {spec.point: self._read_pitch(dm.frames[spec.point])
                          for spec in robot.description.contacts.values() if spec.type == "flat"}
         self._points: dict[str, tuple[TaylorJet, TaylorJet]] = {}
         self._pitches: dict[str, TaylorJet] = {}
 
-    def _read_point(self, fid: int) -> tuple[np.ndarray, ...]:
-        """Position, J v, classical acceleration (3,) and the rows J, d(Jv)/dq and the
-        acceleration's q and v derivatives stacked as (4, 3, nv)."""
+    def _read_point(self, fid: int, joint: int, placement: pin.SE3) -> tuple:
+        """Position, J v, classical acceleration J a + d(Jv)/dq v (3,) and the (3, nv) blocks J,
+        d(Jv)/dq and the acceleration's q and v derivatives, of the frame ``fid`` on ``joint``."""
         model, data = self._dm.model, self._dm.kinematics_data
-        frame = model.frames[fid]
-        v_q, a_q, a_v, J = pin.getPointClassicAccelerationDerivatives(model, data, frame.parentJoint,
-                                                                       frame.placement, _LWA)
-        acc = pin.getFrameClassicalAcceleration(model, data, fid, _LWA).linear
-        return data.oMf[fid].translation.copy(), J @ self.v, acc.copy(), np.stack((J, v_q, a_q, a_v))
+        v_q, a_q, a_v, J = pin.getPointClassicAccelerationDerivatives(model, data, joint, placement, _LWA)
+        return data.oMf[fid].translation.copy(), J @ self.v, J @ self.a + v_q @ self.v, (J, v_q, a_q, a_v)
 
     def _read_pitch(self, fid: int) -> tuple[np.ndarray, ...]:
         """The same for the counter-clockwise pitch of a frame (scalars and (nv,) rows)."""
@@ -131,9 +130,10 @@ class MotionKinematics(SegmentPitches):
         """(x, z) jets of a point role, world frame [m]."""
         cached = self._points.get(name)
         if cached is None:
-            pos, vel, acc, rows = self._linear[name]
+            pos, vel, acc, blocks = self._linear[name]
             cached = self._points[name] = tuple(
-                TaylorJet.of_rows(float(pos[r]), float(vel[r]), float(acc[r]), rows[:, r]) for r in (0, 2))
+                TaylorJet.of_rows(float(pos[r]), float(vel[r]), float(acc[r]), np.array([b[r] for b in blocks]))
+                for r in (0, 2))
         return cached
 
     def length(self, segment: str) -> float:
@@ -176,11 +176,53 @@ class MotionKinematics(SegmentPitches):
 
     def _contact_block(self, point: str, components: list[int], signs: np.ndarray) -> tuple[np.ndarray, ...]:
         """The 7 stacked quantities of one contact's rows (world x, z from the point, pitch)."""
-        pos, vel, acc, rows = self._linear[point]
+        pos, vel, acc, blocks = self._linear[point]
         out = [[], [], [], [], [], [], []]
         for r, sign in zip(components, signs):
-            values = self._angular[point] if r == 4 else (pos[r], rows[0, r], vel[r], rows[1, r], acc[r], rows[2, r],
-                                                         rows[3, r])
+            values = self._angular[point] if r == 4 else (pos[r], blocks[0][r], vel[r], blocks[1][r], acc[r],
+                                                         blocks[2][r], blocks[3][r])
             for i, value in enumerate(values):
                 out[i].append(value if r == 4 else sign * value)
         return tuple(np.array(o, dtype=float) for o in out)
+
+
+class MotionBatch(SegmentPitches):
+    """The kinematics of P states at once, as batch Taylor jets (value (P,), rows (P, 4, nv)).
+
+    Implements the outputs' Kinematics protocol over the states of ``kins`` (built from what
+    each MotionKinematics has read; no new Pinocchio calls except the centre of mass, which
+    each state computes when asked).
+    """
+
+    _atan2 = staticmethod(atan2)
+
+    def __init__(self, kins: list[MotionKinematics]) -> None:
+        self.kins, self.robot = kins, kins[0].robot
+        self.q, self.v, self.a = (np.array([getattr(k, n) for k in kins]) for n in ("q", "v", "a"))
+        self._points: dict[str, tuple[TaylorJet, TaylorJet]] = {}
+        self._pitches: dict[str, TaylorJet] = {}
+
+    def point(self, name: str) -> tuple[TaylorJet, TaylorJet]:
+        """(x, z) batch jets of a point role, world frame [m]."""
+        cached = self._points.get(name)
+        if cached is None:
+            pos, vel, acc, rows = (np.array(part) for part in zip(*(k._linear[name] for k in self.kins)))
+            cached = self._points[name] = tuple(
+                TaylorJet.of_rows(pos[:, r], vel[:, r], acc[:, r], rows[:, :, r]) for r in (0, 2))
+        return cached
+
+    def length(self, segment: str) -> float:
+        """Length of a segment at the neutral configuration [m]."""
+        return self.robot.lengths[segment]
+
+    def joint_output(self, name: str) -> TaylorJet:
+        """A robot-declared linear output (Zhao (25)) as a batch jet [rad]."""
+        return TaylorJet.linear(self.robot.output_coefficients(name), self.q, self.v, self.a)
+
+    def center_of_mass(self) -> tuple[TaylorJet, TaylorJet]:
+        """(x, z) batch jets of the centre of mass [m], each state's from its centroidal derivatives."""
+        per_state = [k.center_of_mass() for k in self.kins]
+        return tuple(TaylorJet.of_rows(np.array([c[r].value for c in per_state]),
+                                       np.array([c[r].rate for c in per_state]),
+                                       np.array([c[r].acc for c in per_state]),
+                                       np.array([c[r].rows for c in per_state])) for r in (0, 1))
