@@ -77,7 +77,7 @@ def dynamics_residual(robot, q: np.ndarray, v: np.ndarray, a: np.ndarray, u: np.
     """
     dm = derivative_model(robot)
     dtau_dq, dtau_dv, M = pin.computeRNEADerivatives(dm.model, dm.dynamics_data, q, v, a)
-    tau = dm.dynamics_data.tau                     # the derivatives' pass computes RNEA itself
+    tau = pin.rnea(dm.model, dm.dynamics_data, q, v, a)
     P_q, P_v = passive_jacobians(robot)
     Jc, dJtlam_dq = constraint_jacobian_and_hessian(robot, dm, q, contacts, lam)
     r = tau - P_q @ q - P_v @ v - B @ u - Jc.T @ lam
@@ -118,7 +118,7 @@ def constraint_jacobian_and_hessian(robot, dm: DerivativeModel, q: np.ndarray, c
         fid = dm.frames[point]
         J = pin.getFrameJacobian(model, data, fid, _LWA)[rows] * signs[:, None]
         weights = signs * lam[start:start + len(rows)]
-        dJtlam_dq += (weights @ frame_hessian(model, data, fid)[rows].reshape(len(rows), -1)).reshape(dJtlam_dq.shape)
+        dJtlam_dq += np.tensordot(weights, frame_hessian(model, data, fid)[rows], axes=1)
         blocks.append(J)
         start += len(rows)
     return np.vstack(blocks), dJtlam_dq

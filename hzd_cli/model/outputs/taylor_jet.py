@@ -14,10 +14,6 @@ virtual constraints y2 = y_a(q) - y_d(tau(q)) and their first two time derivativ
 (Ames (16)-(18); Zhao (32)). The drift of :class:`hzd_cli.model.outputs.jet.Jet` is
 ``acc - J a`` (:meth:`TaylorJet.drift`).
 
-A jet may also hold a batch of P states at once (the points of a collocation mesh): then
-value, rate and acc are (P,) arrays and every row (P, nv), and each operation below acts on all
-states in one array operation (one evaluation per mesh instead of one per point).
-
 Jets combine by the chain rule: for y = g(x),
     J = g' J_x,  rate = g' r_x,  rate_q = g' r_x,q + g'' r_x J_x,
     acc = g' a_x + g'' r_x^2,
@@ -51,7 +47,7 @@ class TaylorJet(Quotients):
         A(g, h, s) = [[g, 0, 0, 0], [h, g, 0, 0], [s, 2 h, g, 0], [2 h, 0, 0, g]],
 
     and for several arguments the sum of such products (:func:`chain`). The arrays may be
-    shared between jets and are never modified in place. A batch jet's ``rows`` are (P, 4, nv).
+    shared between jets and are never modified in place.
     """
 
     __slots__ = ("value", "rate", "acc", "rows")
@@ -64,12 +60,11 @@ class TaylorJet(Quotients):
         self.value = value
         self.rate = rate
         self.acc = acc
-        self.rows = np.stack((J, rate_q, acc_q, acc_v), axis=-2)
+        self.rows = np.stack((J, rate_q, acc_q, acc_v))
 
     @classmethod
-    def of_rows(cls, value: Number, rate: Number, acc: Number, rows: np.ndarray) -> "TaylorJet":
-        """A jet from its scalars and its rows (J, rate_q, acc_q, acc_v) stacked as (4, nv) (or
-        arrays (P,) and rows (P, 4, nv) for a batch)."""
+    def of_rows(cls, value: float, rate: float, acc: float, rows: np.ndarray) -> "TaylorJet":
+        """A jet from its scalars and its rows (J, rate_q, acc_q, acc_v) stacked as (4, nv)."""
         jet = cls.__new__(cls)
         jet.value, jet.rate, jet.acc, jet.rows = value, rate, acc, rows
         return jet
@@ -77,22 +72,22 @@ class TaylorJet(Quotients):
     @property
     def J(self) -> np.ndarray:
         """dy/dq (nv,)."""
-        return self.rows[..., 0, :]
+        return self.rows[0]
 
     @property
     def rate_q(self) -> np.ndarray:
         """d(ydot)/dq (nv,)."""
-        return self.rows[..., 1, :]
+        return self.rows[1]
 
     @property
     def acc_q(self) -> np.ndarray:
         """d(yddot)/dq (nv,)."""
-        return self.rows[..., 2, :]
+        return self.rows[2]
 
     @property
     def acc_v(self) -> np.ndarray:
         """d(yddot)/dv (nv,)."""
-        return self.rows[..., 3, :]
+        return self.rows[3]
 
     def __repr__(self) -> str:
         return f"TaylorJet(value={self.value!r}, rate={self.rate!r}, acc={self.acc!r})"
@@ -104,21 +99,19 @@ class TaylorJet(Quotients):
 
     @staticmethod
     def linear(c: np.ndarray, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> "TaylorJet":
-        """y = c . q (c of shape (nv,); q, v, a (nv,), or (P, nv) for a batch): J = c, rate = c . v, acc = c . a."""
+        """y = c . q (c, q, v, a of shape (nv,)): J = c, rate = c . v, acc = c . a."""
         c = np.asarray(c, dtype=float)
         rows = np.zeros((4, c.size))
         rows[0] = c
-        if np.ndim(q) == 2:
-            rows = np.broadcast_to(rows, (len(q), 4, c.size))
-        return TaylorJet.of_rows(_number(q @ c), _number(v @ c), _number(a @ c), rows)
+        return TaylorJet.of_rows(float(c @ q), float(c @ v), float(c @ a), rows)
 
     def drift(self, a: np.ndarray) -> float:
         """Jdot v = acc - J a, the drift of :class:`hzd_cli.model.outputs.jet.Jet` [unit/s^2]."""
         return float(self.acc - self.J @ a)
 
-    def __add__(self, other: Union["TaylorJet", Number]) -> "TaylorJet":
+    def __add__(self, other: Union["TaylorJet", float]) -> "TaylorJet":
         if not isinstance(other, TaylorJet):
-            return TaylorJet.of_rows(self.value + _number(other), self.rate, self.acc, self.rows)
+            return TaylorJet.of_rows(self.value + float(other), self.rate, self.acc, self.rows)
         return TaylorJet.of_rows(self.value + other.value, self.rate + other.rate, self.acc + other.acc,
                                  self.rows + other.rows)
 
@@ -127,19 +120,19 @@ class TaylorJet(Quotients):
     def __neg__(self) -> "TaylorJet":
         return TaylorJet.of_rows(-self.value, -self.rate, -self.acc, -self.rows)
 
-    def __sub__(self, other: Union["TaylorJet", Number]) -> "TaylorJet":
+    def __sub__(self, other: Union["TaylorJet", float]) -> "TaylorJet":
         if not isinstance(other, TaylorJet):
-            return TaylorJet.of_rows(self.value - _number(other), self.rate, self.acc, self.rows)
+            return TaylorJet.of_rows(self.value - float(other), self.rate, self.acc, self.rows)
         return TaylorJet.of_rows(self.value - other.value, self.rate - other.rate, self.acc - other.acc,
                                  self.rows - other.rows)
 
-    def __rsub__(self, other: Number) -> "TaylorJet":
-        return TaylorJet.of_rows(_number(other) - self.value, -self.rate, -self.acc, -self.rows)
+    def __rsub__(self, other: float) -> "TaylorJet":
+        return TaylorJet.of_rows(float(other) - self.value, -self.rate, -self.acc, -self.rows)
 
-    def __mul__(self, other: Union["TaylorJet", Number]) -> "TaylorJet":
+    def __mul__(self, other: Union["TaylorJet", float]) -> "TaylorJet":
         if not isinstance(other, TaylorJet):
-            k = _number(other)
-            return TaylorJet.of_rows(k * self.value, k * self.rate, k * self.acc, _times_rows(k, self.rows))
+            k = float(other)
+            return TaylorJet.of_rows(k * self.value, k * self.rate, k * self.acc, k * self.rows)
         # chain with gradient (w, x), Hessian [[0, 1], [1, 0]]: h = (r_w, r_x), s = (a_w, a_x)
         return _combine((self, other), self.value * other.value, (other.value, self.value),
                         (other.rate, self.rate), (other.acc, self.acc))
@@ -152,41 +145,16 @@ class TaylorJet(Quotients):
         return apply(self, 1.0 / y, -1.0 / y**2, 2.0 / y**3, -6.0 / y**4)
 
 
-def _number(x: Number) -> Number:
-    """A float, or an array for a batch."""
-    return float(x) if np.ndim(x) == 0 else np.asarray(x, dtype=float)
+def _lifted(g: float, h: float, s: float) -> np.ndarray:
+    """A(g, h, s) (4, 4) of the class docstring: how an argument's rows enter the result's."""
+    return np.array(((g, 0.0, 0.0, 0.0), (h, g, 0.0, 0.0), (s, 2.0 * h, g, 0.0), (2.0 * h, 0.0, 0.0, g)))
 
 
-def _times_rows(k: Number, rows: np.ndarray) -> np.ndarray:
-    """k rows, with a batch's k (P,) scaling its rows (P, 4, nv) state by state."""
-    return k * rows if np.ndim(k) == 0 else k[:, None, None] * rows
-
-
-def _lifted(g: Number, h: Number, s: Number) -> np.ndarray:
-    """A(g, h, s) (4, 4) of the class docstring (P, 4, 4) for a batch): how an argument's rows enter the
-    result's."""
-    if np.ndim(g) == 0:
-        return np.array(((g, 0.0, 0.0, 0.0), (h, g, 0.0, 0.0), (s, 2.0 * h, g, 0.0), (2.0 * h, 0.0, 0.0, g)))
-    return _batch_matrix(((g, 0, 0, 0), (h, g, 0, 0), (s, 2.0 * h, g, 0), (2.0 * h, 0, 0, g)))
-
-
-def _batch_matrix(entries) -> np.ndarray:
-    """A (P, a, b) array from a nested (a, b) tuple of (P,) arrays and zeros."""
-    size = next(np.size(e) for row in entries for e in row if np.ndim(e))
-    out = np.zeros((size, len(entries), len(entries[0])))
-    for i, row in enumerate(entries):
-        for j, e in enumerate(row):
-            if np.ndim(e):
-                out[:, i, j] = e
-    return out
-
-
-def apply(x: TaylorJet, g: Number, g1: Number, g2: Number, g3: Number) -> TaylorJet:
-    """Chain rule for a scalar function with value g and derivatives g1, g2, g3 at x.value (arrays (P,)
-    for a batch)."""
+def apply(x: TaylorJet, g: float, g1: float, g2: float, g3: float) -> TaylorJet:
+    """Chain rule for a scalar function with value g and derivatives g1, g2, g3 at x.value."""
     r = x.rate
     h = g2 * r
-    return TaylorJet.of_rows(_number(g), g1 * r, g1 * x.acc + h * r, _lifted(g1, h, g2 * x.acc + g3 * r * r) @ x.rows)
+    return TaylorJet.of_rows(float(g), g1 * r, g1 * x.acc + h * r, _lifted(g1, h, g2 * x.acc + g3 * r * r) @ x.rows)
 
 
 def chain(xs: Sequence[TaylorJet], g: float, grad: Sequence[float], hess: Sequence[Sequence[float]],
@@ -219,17 +187,15 @@ def _combine(xs: Sequence[TaylorJet], g: float, grad: Sequence[float], h: Sequen
     """The sums of :func:`chain` from g_i, h_i and s_i."""
     rate = sum(gi * x.rate for gi, x in zip(grad, xs))
     acc = sum(gi * x.acc + hi * x.rate for gi, hi, x in zip(grad, h, xs))
-    A = _lifted_pair(grad, h, s) if len(xs) == 2 else np.concatenate([_lifted(*c) for c in zip(grad, h, s)], axis=-1)
-    return TaylorJet.of_rows(_number(g), _number(rate), _number(acc),
-                             A @ np.concatenate([x.rows for x in xs], axis=-2))
+    A = _lifted_pair(grad, h, s) if len(xs) == 2 else np.hstack([_lifted(*c) for c in zip(grad, h, s)])
+    return TaylorJet.of_rows(float(g), float(rate), float(acc), A @ np.concatenate([x.rows for x in xs]))
 
 
-def _lifted_pair(g: Sequence[Number], h: Sequence[Number], s: Sequence[Number]) -> np.ndarray:
+def _lifted_pair(g: Sequence[float], h: Sequence[float], s: Sequence[float]) -> np.ndarray:
     """[A(g_1, h_1, s_1), A(g_2, h_2, s_2)] (4, 8) in one array (products and atan2: the hot path)."""
     (g1, g2), (h1, h2), (s1, s2) = g, h, s
-    rows = ((g1, 0.0, 0.0, 0.0, g2, 0.0, 0.0, 0.0), (h1, g1, 0.0, 0.0, h2, g2, 0.0, 0.0),
-            (s1, 2.0 * h1, g1, 0.0, s2, 2.0 * h2, g2, 0.0), (2.0 * h1, 0.0, 0.0, g1, 2.0 * h2, 0.0, 0.0, g2))
-    return np.array(rows) if np.ndim(g1) == 0 else _batch_matrix(rows)
+    return np.array(((g1, 0.0, 0.0, 0.0, g2, 0.0, 0.0, 0.0), (h1, g1, 0.0, 0.0, h2, g2, 0.0, 0.0),
+                     (s1, 2.0 * h1, g1, 0.0, s2, 2.0 * h2, g2, 0.0), (2.0 * h1, 0.0, 0.0, g1, 2.0 * h2, 0.0, 0.0, g2)))
 
 
 def sin(x: Union[TaylorJet, Number]) -> Union[TaylorJet, Number]:
@@ -256,7 +222,7 @@ def atan2(y: Union[TaylorJet, Number], x: Union[TaylorJet, Number]) -> Union[Tay
     """
     if not isinstance(y, TaylorJet):
         return np.arctan2(y, x)
-    w = 1.0 / (x.value + 1j * y.value)
+    w = 1.0 / complex(x.value, y.value)
     d1, d2, d3 = w, -w * w, 2.0 * w * w * w     # d^n log z / dz^n
     gyy, gyx, gxx = (-d2).imag, (1j * d2).imag, d2.imag
     gyyy, gyyx, gyxx, gxxx = (-1j * d3).imag, (-d3).imag, (1j * d3).imag, d3.imag
@@ -264,7 +230,7 @@ def atan2(y: Union[TaylorJet, Number], x: Union[TaylorJet, Number]) -> Union[Tay
     h = (gyy * ry + gyx * rx, gyx * ry + gxx * rx)
     s = (gyy * y.acc + gyx * x.acc + gyyy * ry * ry + 2.0 * gyyx * ry * rx + gyxx * rx * rx,
          gyx * y.acc + gxx * x.acc + gyyx * ry * ry + 2.0 * gyxx * ry * rx + gxxx * rx * rx)
-    return _combine((y, x), np.arctan2(y.value, x.value), ((1j * d1).imag, d1.imag), h, s)
+    return _combine((y, x), float(np.arctan2(y.value, x.value)), ((1j * d1).imag, d1.imag), h, s)
 
 
 def value_of(x: Union[TaylorJet, Number]) -> Number:

@@ -21,8 +21,6 @@ d(J a + Jdot v)/dv come from its analytical algorithms on the chain-base model
 
 Segment pitches are atan2 jets of their two points, as in RobotKinematics, so outputs
 (:mod:`hzd_cli.model.outputs.definitions`) evaluate to Taylor jets unchanged.
-:class:`MotionBatch` holds the kinematics of many states (the points of a mesh) as batch jets,
-so that an output is evaluated at all of them in one pass of array operations.
 """
 
 from __future__ import annotations
@@ -109,11 +107,12 @@ class MotionKinematics(SegmentPitches):
         self._pitches: dict[str, TaylorJet] = {}
 
     def _read_point(self, fid: int, joint: int, placement: pin.SE3) -> tuple:
-        """Position, J v, classical acceleration J a + d(Jv)/dq v (3,) and the (3, nv) blocks J,
+        """Position, J v, classical acceleration (3,) and the (3, nv) blocks J,
         d(Jv)/dq and the acceleration's q and v derivatives, of the frame ``fid`` on ``joint``."""
         model, data = self._dm.model, self._dm.kinematics_data
         v_q, a_q, a_v, J = pin.getPointClassicAccelerationDerivatives(model, data, joint, placement, _LWA)
-        return data.oMf[fid].translation.copy(), J @ self.v, J @ self.a + v_q @ self.v, (J, v_q, a_q, a_v)
+        acc = pin.getFrameClassicalAcceleration(model, data, fid, _LWA).linear
+        return data.oMf[fid].translation.copy(), J @ self.v, acc.copy(), (J, v_q, a_q, a_v)
 
     def _read_pitch(self, fid: int) -> tuple[np.ndarray, ...]:
         """The same for the counter-clockwise pitch of a frame (scalars and (nv,) rows)."""
@@ -185,44 +184,3 @@ class MotionKinematics(SegmentPitches):
                 out[i].append(value if r == 4 else sign * value)
         return tuple(np.array(o, dtype=float) for o in out)
 
-
-class MotionBatch(SegmentPitches):
-    """The kinematics of P states at once, as batch Taylor jets (value (P,), rows (P, 4, nv)).
-
-    Implements the outputs' Kinematics protocol over the states of ``kins`` (built from what
-    each MotionKinematics has read; no new Pinocchio calls except the centre of mass, which
-    each state computes when asked).
-    """
-
-    _atan2 = staticmethod(atan2)
-
-    def __init__(self, kins: list[MotionKinematics]) -> None:
-        self.kins, self.robot = kins, kins[0].robot
-        self.q, self.v, self.a = (np.array([getattr(k, n) for k in kins]) for n in ("q", "v", "a"))
-        self._points: dict[str, tuple[TaylorJet, TaylorJet]] = {}
-        self._pitches: dict[str, TaylorJet] = {}
-
-    def point(self, name: str) -> tuple[TaylorJet, TaylorJet]:
-        """(x, z) batch jets of a point role, world frame [m]."""
-        cached = self._points.get(name)
-        if cached is None:
-            pos, vel, acc, rows = (np.array(part) for part in zip(*(k._linear[name] for k in self.kins)))
-            cached = self._points[name] = tuple(
-                TaylorJet.of_rows(pos[:, r], vel[:, r], acc[:, r], rows[:, :, r]) for r in (0, 2))
-        return cached
-
-    def length(self, segment: str) -> float:
-        """Length of a segment at the neutral configuration [m]."""
-        return self.robot.lengths[segment]
-
-    def joint_output(self, name: str) -> TaylorJet:
-        """A robot-declared linear output (Zhao (25)) as a batch jet [rad]."""
-        return TaylorJet.linear(self.robot.output_coefficients(name), self.q, self.v, self.a)
-
-    def center_of_mass(self) -> tuple[TaylorJet, TaylorJet]:
-        """(x, z) batch jets of the centre of mass [m], each state's from its centroidal derivatives."""
-        per_state = [k.center_of_mass() for k in self.kins]
-        return tuple(TaylorJet.of_rows(np.array([c[r].value for c in per_state]),
-                                       np.array([c[r].rate for c in per_state]),
-                                       np.array([c[r].acc for c in per_state]),
-                                       np.array([c[r].rows for c in per_state])) for r in (0, 1))

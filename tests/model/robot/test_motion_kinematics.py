@@ -19,7 +19,7 @@ from hzd_cli.model.outputs.definitions import DECLARED, OUTPUTS, output
 from hzd_cli.model.outputs.taylor_jet import apply
 from hzd_cli.model.robot.derivative_model import derivative_model
 from hzd_cli.model.robot.kinematics import RobotKinematics
-from hzd_cli.model.robot.motion_kinematics import MotionBatch, MotionKinematics
+from hzd_cli.model.robot.motion_kinematics import MotionKinematics
 from tests.support.derivative_checks import (
     ROBOT_NAMES,
     central_difference,
@@ -87,29 +87,6 @@ def test_jets_agree_with_robot_kinematics(name, seed):
         np.testing.assert_allclose(ours.J, theirs.J, atol=1e-12)
         assert abs(ours.rate - theirs.rate) < 1e-11
         assert abs(ours.drift(a) - theirs.drift) < 1e-10 * max(1.0, abs(theirs.drift))
-
-
-def test_a_batch_of_states_gives_each_state_its_own_jets(name):
-    """MotionBatch evaluates every output, point, the centre of mass and chained jets (an atan2 and a
-    walking-function-like apply with per-state derivatives) at 4 states at once: each state's slice is
-    its MotionKinematics' jet, to rounding."""
-    robot = robot_named(name)
-    names = output_names(robot)
-    kins = [MotionKinematics(robot, *random_state(robot, seed)) for seed in range(4)]
-    g = np.array([0.3, -1.2, 0.7, 2.0])
-
-    def chained(kin, k):
-        first = jets(kin, robot, names)
-        x, z = kin.point("hip")
-        coefficients = [c if k is None else c[k] for c in (np.sin(g), np.cos(g), g, g * g)]
-        return first + [apply(first[0], *coefficients) - 0.5 * (x * z) / (1.0 + z * z)]
-
-    batch = chained(MotionBatch(kins), None)
-    for k, kin in enumerate(kins):
-        for ours, theirs in zip(batch, chained(kin, k)):
-            assert abs(ours.value[k] - theirs.value) < 1e-13
-            assert abs(ours.rate[k] - theirs.rate) < 1e-12 and abs(ours.acc[k] - theirs.acc) < 1e-11
-            np.testing.assert_allclose(ours.rows[k], theirs.rows, rtol=1e-13, atol=1e-11)
 
 
 @pytest.mark.parametrize("seed", [0, 1])

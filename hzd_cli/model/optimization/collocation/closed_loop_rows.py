@@ -8,7 +8,7 @@ The human-inspired controller (Ames (17), Zhao (32)/(34)) makes the outputs of a
 with tau(q) = (y_sa(q) - p0) / v_hip (Zhao (28)). Imposed at every point with the point's
 acceleration a, these rows make the transcribed motion the closed loop's own (the controller
 picks u so that they hold), whatever state a domain is entered in. Derivatives: in (q, v, a)
-through Taylor jets (batch jets over a domain's points); in the gait's parameters (v_hip, each output's walking-function
+through Taylor jets; in the gait's parameters (v_hip, each output's walking-function
 parameters alpha_o) and in p0 by the chain rule through tau and the walking functions'
 parameter Jacobians.
 """
@@ -22,7 +22,7 @@ import numpy as np
 from hzd_cli.model.outputs.definitions import output
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.taylor_jet import apply
-from hzd_cli.model.robot.motion_kinematics import MotionBatch, MotionKinematics
+from hzd_cli.model.robot.motion_kinematics import MotionKinematics
 
 
 def parameter_slices(gait: Gait) -> dict[str, slice]:
@@ -50,35 +50,38 @@ class RowDerivatives:
 def controlled_rows(kins: list[MotionKinematics], gait: Gait, names: tuple[str, ...], p0: float, epsilon: float,
                     k1: float, uses_y1: bool) -> list[RowDerivatives]:
     """The rows of the module docstring at each kinematics' (q, v, a), y1 first when used, then
-    ``names``; every output and walking function is evaluated at all points at once (batch jets)."""
-    nv, slices, V, eps, P = kins[0].robot.nv, parameter_slices(gait), gait.v_hip, epsilon, len(kins)
-    batch = MotionBatch(kins)
-    s = output(gait.velocity_output)(batch)
-    tau = (s - p0) * (1.0 / V)
-    t, td, tdd = tau.value, tau.rate, tau.acc
+    ``names``; the walking functions are evaluated at all points at once."""
+    nv, slices, V, eps = kins[0].robot.nv, parameter_slices(gait), gait.v_hip, epsilon
+    s = [output(gait.velocity_output)(kin) for kin in kins]
+    tau = [(sk - p0) * (1.0 / V) for sk in s]
+    t = np.array([tk.value for tk in tau])
+    td, tdd = np.array([tk.rate for tk in tau]), np.array([tk.acc for tk in tau])
     count, na = int(uses_y1) + len(names), gait.vector().size
-    values, dp0 = np.zeros((P, count)), np.zeros((P, count))
-    dq, dv, da, dalpha = np.zeros((P, count, nv)), np.zeros((P, count, nv)), np.zeros((P, count, nv)), np.zeros(
-        (P, count, na))
+    out = [RowDerivatives(np.zeros(count), np.zeros((count, nv)), np.zeros((count, nv)), np.zeros((count, nv)),
+                          np.zeros((count, na)), np.zeros(count)) for _ in kins]
     if uses_y1:
-        values[:, 0] = s.acc + k1 * (s.rate - V)
-        dq[:, 0], dv[:, 0], da[:, 0] = s.acc_q + k1 * s.rate_q, s.acc_v + k1 * s.J, s.J
-        dalpha[:, 0, 0] = -k1
+        for o, sk in zip(out, s):
+            o.values[0] = sk.acc + k1 * (sk.rate - V)
+            o.dq[0], o.dv[0], o.da[0] = sk.acc_q + k1 * sk.rate_q, sk.acc_v + k1 * sk.J, sk.J
+            o.dalpha[0, 0] = -k1
     for row, name in enumerate(names, start=int(uses_y1)):
         fn, a = gait.function(name), gait.params[name]
         f0, f1, f2, f3 = fn.value(t, a), fn.d1(t, a), fn.d2(t, a), fn.d3(t, a)
         G0, G1, G2 = fn.parameter_jacobians(t, a)
-        y = output(name)(batch) - apply(tau, f0, f1, f2, f3)
-        values[:, row] = y.acc + 2.0 * eps * y.rate + eps * eps * y.value
-        dq[:, row] = y.acc_q + 2.0 * eps * y.rate_q + eps * eps * y.J
-        dv[:, row], da[:, row] = y.acc_v + 2.0 * eps * y.J, y.J
-        dalpha[:, row, slices[name]] = -(G2 * (td * td)[:, None] + G1 * tdd[:, None]) - 2.0 * eps * G1 * td[:, None] \
-            - eps * eps * G0
+        dalpha = -(G2 * (td * td)[:, None] + G1 * tdd[:, None]) - 2.0 * eps * G1 * td[:, None] - eps * eps * G0
+        dp0 = (f3 * td * td + f2 * tdd + 2.0 * eps * f2 * td + eps * eps * f1) / V
         dyd, dydd = -f1 * t / V, -(f2 * t * td + f1 * td) / V
         dyddd = -(f3 * t * td * td + 2.0 * f2 * td * td + f2 * t * tdd + f1 * tdd) / V
-        dalpha[:, row, 0] = -(dyddd + 2.0 * eps * dydd + eps * eps * dyd)
-        dp0[:, row] = (f3 * td * td + f2 * tdd + 2.0 * eps * f2 * td + eps * eps * f1) / V
-    return [RowDerivatives(values[k], dq[k], dv[k], da[k], dalpha[k], dp0[k]) for k in range(P)]
+        dV = -(dyddd + 2.0 * eps * dydd + eps * eps * dyd)
+        for k, (o, kin) in enumerate(zip(out, kins)):
+            y = output(name)(kin) - apply(tau[k], f0[k], f1[k], f2[k], f3[k])
+            o.values[row] = y.acc + 2.0 * eps * y.rate + eps * eps * y.value
+            o.dq[row] = y.acc_q + 2.0 * eps * y.rate_q + eps * eps * y.J
+            o.dv[row], o.da[row] = y.acc_v + 2.0 * eps * y.J, y.J
+            o.dalpha[row, slices[name]] = dalpha[k]
+            o.dalpha[row, 0] = dV[k]
+            o.dp0[row] = dp0[k]
+    return out
 
 
 def surface_rows(kin: MotionKinematics, gait: Gait, names: tuple[str, ...], p0: float) -> tuple[RowDerivatives,
