@@ -10,7 +10,7 @@ from hzd_cli.model.robot.description import RobotDescription, parse_robot_descri
 
 
 def load_robot_description(path: Path | str) -> RobotDescription:
-    """Read and check a robot YAML file (its start gait, if named, must exist beside it)."""
+    """Read and check a robot YAML file (its start gait and design, if named, must exist beside it)."""
     p = Path(path)
     try:
         raw = load_yaml(p)
@@ -20,4 +20,6 @@ def load_robot_description(path: Path | str) -> RobotDescription:
     if description.start is not None and not description.start.is_file():
         raise RobotModelError(f"the start gait '{raw['start']}' does not exist beside the YAML", file=p,
                               name="start")
+    if description.design is not None and not description.design.is_file():
+        raise RobotModelError(f"the design '{raw['design']}' does not exist beside the YAML", file=p, name="design")
     return description

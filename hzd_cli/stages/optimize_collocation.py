@@ -3,7 +3,7 @@
 The human reference (Zhao (57), Ames (11)) of the subject, the cycle's outputs (``--outputs``
 on a single domain, the robot YAML's per domain otherwise) with CWFs on a single domain and
 ECWFs (Zhao (26)) on several; one Hermite-Simpson transcription of the step, solved by IPOPT
-from the fit (or from ``--start``, simulated and sampled on the mesh).
+from ``--start`` or the robot YAML's ``design:`` (simulated and sampled on the mesh), else from the fit.
 The design is kept only if the product's simulator walks it, its simulated step is the
 designed one, and its Poincare map is stable (:mod:`hzd_cli.model.optimization.design_check`).
 """
@@ -34,7 +34,7 @@ from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
 from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import why_not_closed_form
-from hzd_cli.stages.optimize_inputs import require_outputs, warm_start
+from hzd_cli.stages.optimize_inputs import require_outputs, shipped_design, warm_start
 from hzd_cli.stages.optimize_multi_domain import (
     correlation_lines,
     correlations_of,
@@ -189,13 +189,19 @@ def _designed(config, system: HybridSystem, reference: HumanReference, settings:
     process while this one tries the subject's fit, so that a failed fit costs no wall time. The robot
     YAML's ``start:`` is not a start here: it is the gait the simulation-based methods (HIO, SLIP)
     begin from, and need not be near a solution of this transcription (AMBER2's HIO gait is not:
-    docs/limits.md)."""
+    docs/limits.md). Its ``design:`` (a design of the reference subject) is, unless ``--from-scratch``,
+    that subject's first start: from it the solve is well-conditioned, where the design from a fit depends
+    on the start's last bits (docs/collocation.md); if the design from it fails, the fit is tried. Other
+    subjects do not start from it: from their own fits they come out cheaper (docs/collocation.md)."""
     warm = warm_start(config, system, shipped=False)
     if warm is not None:
         guess = sampled_step(system, warm.gait, warm.initial_state, settings)
         return _checked(config, system, reference, settings, options, guess)
+    from_design = _from_robot_design(config, system, reference, settings, options)
+    if from_design is not None:
+        return from_design
     other = system.robot.description.subject
-    if other is None or Path(other).resolve() == Path(config.subject).resolve():
+    if other is None or _same_file(other, config.subject):
         return _checked(config, system, reference, settings, options, None)
     base_config = replace(config, subject=other)
     base_reference = reference_of(base_config, system)
@@ -209,6 +215,28 @@ def _designed(config, system: HybridSystem, reference: HumanReference, settings:
             base_design = base.result()
             guess = sampled_step(system, base_design.gait, base_design.x_minus, settings)
     return _checked(config, system, reference, settings, options, guess, same_cost=False)
+
+
+def _from_robot_design(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
+                       options: IpoptOptions) -> tuple[GaitDesign, DesignCheck] | None:
+    """The checked design of the reference subject from the robot YAML's ``design:``; None for another
+    subject, where there is none or it is not to be used, or where the design from it fails."""
+    design = shipped_design(config, system)
+    if design is None or not _same_file(config.subject, system.robot.description.subject):
+        return None
+    log.warning("hzd optimize: starting from the robot YAML's design %s (--from-scratch: from the human fit)",
+                system.robot.description.design)
+    guess = sampled_step(system, design.gait, design.initial_state, settings)
+    try:
+        return _checked(config, system, reference, settings, options, guess)
+    except InfeasibleError as error:
+        log.warning("from the robot YAML's design: %s; designing from the human fit", error)
+        return None
+
+
+def _same_file(a: Path | str | None, b: Path | str | None) -> bool:
+    """Whether two paths name one file."""
+    return a is not None and b is not None and Path(a).resolve() == Path(b).resolve()
 
 
 def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> CollocationOptimizeResult:

@@ -33,6 +33,20 @@ def warm_start(config, system: HybridSystem, shipped: bool = True) -> GaitSpec |
     return warm
 
 
+def shipped_design(config, system: HybridSystem) -> GaitSpec | None:
+    """The robot YAML's ``design:`` (a collocation design of its reference subject), the collocation
+    method's start unless ``--start`` or ``--from-scratch`` is given; it must hold its state on the last
+    guard."""
+    path = system.robot.description.design
+    if path is None or config.start is not None or config.from_scratch:
+        return None
+    design = load_gait(path)
+    if design.initial_state is None:
+        raise ConfigError("the robot's design has no initial_state (its state on the last guard)", key="design",
+                          file=path)
+    return design
+
+
 def with_reference_subject(config, description: RobotDescription) -> Any:
     """The options with the robot YAML's reference subject (``subject:``) where none is given."""
     if config.subject is not None or description.subject is None:

@@ -9,6 +9,7 @@ description: >-
 urdf: {file: amber2.urdf}
 start: gait_subject_mean.yaml  # the shipped gait (Zhao's HIO); --method hio starts from it unless --start or --from-scratch
 subject: ../../data/subject_mean.csv  # the human reference hzd optimize uses without --subject
+design: design_subject_mean.yaml  # collocation's start (the subject's design); --start wins, --from-scratch: the fit
 optimize:                    # hzd optimize's defaults for AMBER2; flags win
   method: collocation        # designs from the human fit; --method hio starts from the shipped gait (docs/collocation.md)
 base: [x, z, pitch]          # the torso: hip position and torso pitch (counter-clockwise, leaning back)

@@ -1,4 +1,4 @@
-"""Robot YAML files as read from disk: the optimization's reference and the start gait beside them."""
+"""Robot YAML files as read from disk: the optimization's reference, the start gait and the design beside them."""
 
 import pytest
 
@@ -8,9 +8,11 @@ from tests.support.kneed_biped import robot_files
 
 
 @pytest.mark.parametrize("key, value, words", [("reference", "pendulum", "unknown reference 'pendulum'"),
-                                               ("start", "no_such_gait.yaml", "does not exist")])
-def test_reference_and_start_are_checked(tmp_path, key, value, words):
-    """The optimization's reference (human or slip) and the shipped start gait: errors name file and key."""
+                                               ("start", "no_such_gait.yaml", "does not exist"),
+                                               ("design", "no_such_design.yaml", "does not exist")])
+def test_reference_start_and_design_are_checked(tmp_path, key, value, words):
+    """The optimization's reference (human or slip), the shipped start gait and the design: errors name file and
+    key."""
     def edit(d):
         d[key] = value
     path = robot_files(tmp_path, edit)

@@ -106,3 +106,64 @@ def test_bolt_designed_with_a_bound_on_delta_squared_is_as_stable_as_asked(tmp_p
     summary = json.loads(designed.output)
     assert summary["method"] == "collocation" and summary["step_difference"] <= STEP_TOLERANCE
     assert 0.5 < summary["max_eigenvalue"] <= 0.6 + 2e-3
+
+
+class _Started(Exception):
+    """What the stand-in for the solve raises, with the start it was given."""
+
+
+class _NoBackground:
+    """A stand-in for the reference subject's design in a second process: not needed here."""
+
+    def __init__(self, *args, **kwargs):
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return False
+
+
+@pytest.mark.parametrize("options, subject, expected", [
+    ({}, "subject_mean.csv", "design"),                 # the design's own subject
+    ({}, "subject1.csv", "fit"),                        # another subject: from its own fit first
+    ({"from_scratch": True}, "subject_mean.csv", "fit"),
+    ({"start": SHIPPED_GAIT}, "subject_mean.csv", "start"),  # --start wins
+])
+def test_amber2_starts_from_its_robot_yaml_design_unless_told_otherwise(monkeypatch, options, subject, expected):
+    """`hzd optimize --robot amber2`: the mean subject from the robot YAML's design: (the solve from a
+    fit is path-dependent, docs/collocation.md); --from-scratch and other subjects from the fit; --start
+    from that gait."""
+    from hzd_cli.stages import optimize_collocation as stage
+    from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
+
+    def solve(config, system, reference, settings, options, guess, same_cost=True):
+        loaded = {"design": load_gait(REPO / "robots/amber2/design_subject_mean.yaml"), "start": load_gait(SHIPPED_GAIT)}
+        kind = "fit" if guess is None else next(k for k, g in loaded.items()
+                                                if np.isclose(guess.gait.v_hip, g.gait.v_hip, rtol=1e-12))
+        raise _Started(kind)
+
+    monkeypatch.setattr(stage, "_checked", solve)
+    monkeypatch.setattr(stage, "BackgroundSearch", _NoBackground)
+    config = OptimizeConfig(robot="amber2", subject=REPO / "data" / subject, **options)
+    with pytest.raises(_Started) as started:
+        run_optimize(config)
+    assert started.value.args[0] == expected
+
+
+def test_a_failed_design_from_the_robot_yaml_design_falls_back_to_the_fit(monkeypatch):
+    """Where the solve from the robot YAML's design fails (subject 5's refinement did), the stage
+    designs from the fit, as without a design."""
+    from hzd_cli.errors import InfeasibleError
+    from hzd_cli.stages import optimize_collocation as stage
+    from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
+
+    def solve(config, system, reference, settings, options, guess, same_cost=True):
+        if guess is not None:
+            raise InfeasibleError("the design from the robot YAML's design failed", domain="pre_impact")
+        raise _Started("fit")
+
+    monkeypatch.setattr(stage, "_checked", solve)
+    with pytest.raises(_Started, match="fit"):
+        run_optimize(OptimizeConfig(robot="amber2", subject=MEAN))

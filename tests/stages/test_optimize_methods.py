@@ -119,9 +119,10 @@ def test_a_multi_domain_human_gait_with_no_start_is_designed_by_collocation(robo
     assert method_without_start(OptimizeConfig(subject=SUBJECT, robot=robot, **options), _system(robot, cycle)) == chosen
 
 
-def test_amber2_is_designed_by_collocation_from_the_fit_not_from_its_shipped_hio_gait(monkeypatch):
+def test_amber2_is_designed_by_collocation_not_from_its_shipped_hio_gait(monkeypatch):
     """AMBER2's YAML asks for collocation (``optimize: method``). Its shipped gait (Zhao's HIO, the
-    YAML's ``start:``) is not the transcription's start; a gait named by ``--start`` is, and
+    YAML's ``start:``) is not the transcription's start (``--from-scratch``: the fit; without it, the
+    YAML's ``design:``, tests/stages/test_optimize_collocation.py); a gait named by ``--start`` is, and
     ``--method hio`` still starts from the shipped gait."""
     import hzd_cli.stages.optimize_collocation as stage
     from hzd_cli.stages.optimize import run_optimize
@@ -139,6 +140,6 @@ def test_amber2_is_designed_by_collocation_from_the_fit_not_from_its_shipped_hio
     assert with_robot_options(OptimizeConfig(robot="amber2"), description).method == "collocation"
     for start in (None, SHIPPED_GAIT):
         with pytest.raises(RuntimeError, match="stopped"):
-            run_optimize(OptimizeConfig(robot="amber2", workers=1, start=start))
+            run_optimize(OptimizeConfig(robot="amber2", workers=1, start=start, from_scratch=start is None))
     assert starts[0] is None and starts[1] is not None
     assert warm_start(OptimizeConfig(robot="amber2", method="hio"), amber2()) is not None

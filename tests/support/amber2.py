@@ -70,7 +70,8 @@ def declared_robot(tmp_path: Path, outputs: dict) -> Robot:
     raw = yaml.safe_load((ROBOTS_DIR / "amber2" / "robot.yaml").read_text())
     raw["outputs"] = outputs
     raw["urdf"] = {"file": str(ROBOTS_DIR / "amber2" / "amber2.urdf")}
-    raw.pop("start")                  # its gait lies beside the shipped YAML only
+    raw.pop("start")                  # its gait and design lie beside the shipped YAML only
+    raw.pop("design")
     path = tmp_path / "robot.yaml"
     path.write_text(yaml.safe_dump(raw))
     desc = load_robot_description(path)

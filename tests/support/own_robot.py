@@ -23,7 +23,7 @@ def write_small_amber2(folder: Path) -> Path:
     (folder / "small_amber2.urdf").write_text(generator.amber2_urdf(HEIGHT, MASS))
     text = (ROBOTS_DIR / "amber2" / "robot.yaml").read_text()
     text = text.replace("name: amber2", "name: small_amber2").replace("{file: amber2.urdf}", "{file: small_amber2.urdf}")
-    text = re.sub(r"^start: .*\n", "", text, flags=re.M)
+    text = re.sub(r"^(start|design): .*\n", "", text, flags=re.M)
     text = re.sub(r"^subject: .*\n", f"subject: {REPO / 'data' / 'subject_mean.csv'}\n", text, flags=re.M)
     text = text.replace("limit: 150.0", f"limit: {TORQUE}")
     path = folder / "small_amber2.yaml"

@@ -144,6 +144,7 @@ class RobotDescription:
     start: Path | None = None
     subject: Path | None = None
     optimize: dict[str, str | float] = field(default_factory=dict)
+    design: Path | None = None
 
     @property
     def directory(self) -> Path:
@@ -158,7 +159,7 @@ class RobotDescription:
 
 TOP_KEYS = {"name", "description", "urdf", "base", "sides", "points", "segments", "feet", "lengths", "contacts",
             "actuators", "relabel", "guard_seed", "hybrid", "lock", "springs", "closures", "outputs", "reference",
-            "start", "subject", "optimize"}
+            "start", "subject", "optimize", "design"}
 #: Options of ``hzd optimize`` a robot YAML may set for the robot (``optimize:``); flags win.
 OPTIMIZE_KEYS = ("method", "outputs", "intervals", "strike_speed")
 #: Keys of ``optimize:`` that are numbers [m/s] (as ``--strike-speed``), each greater than zero.
@@ -216,11 +217,12 @@ def parse_robot_description(raw: dict[str, Any], path: Path) -> RobotDescription
         raise RobotModelError(f"unknown reference '{reference}'; use one of {', '.join(REFERENCES)}", file=p,
                               name="reference")
     start = None if raw.get("start") is None else p.parent / str(raw["start"])
+    design = None if raw.get("design") is None else p.parent / str(raw["design"])
     subject = None if raw.get("subject") is None else Path(os.path.normpath(p.parent / str(raw["subject"])))
     optimize = _optimize(r)
     return RobotDescription(p, r.get("name", str), str(raw.get("description", "")), r.get("urdf", dict), base, sides,
                             points, segments, feet, lengths, contacts, actuators, swap, negate, seed, hybrid, lock,
-                            springs, closures, joint_outputs, reference, start, subject, optimize)
+                            springs, closures, joint_outputs, reference, start, subject, optimize, design)
 
 
 def _optimize(r: _Reader) -> dict[str, str | float]:

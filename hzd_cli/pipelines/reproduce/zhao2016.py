@@ -4,9 +4,11 @@ the SLIP walking gait that is ATRIAS's reference (Sect. II-B, Fig. 5) and ATRIAS
 SLIP-inspired gait (Appendix B, Ex. 14, Fig. 11c-d), with the paper's numbers beside ours.
 Writes ``report.md``, the artifacts and the figures into one folder.
 
-AMBER2's gait is designed from the mean subject's human fit by direct collocation (``hzd optimize
---robot amber2``, docs/collocation.md), in both variants; the fast one (CI's make
-reproduce-fast) simulates three steps instead of ten. Its correlations with the human data stand
+AMBER2's gait is designed for the mean subject by direct collocation (``hzd optimize --robot amber2``,
+docs/collocation.md): from the human fit in the full run; the fast one (CI's make reproduce-fast)
+starts from the robot YAML's ``design:`` (``robots/amber2/design_subject_mean.yaml``, a design from
+the fit) and simulates three steps instead of ten: the design from the fit is path-dependent at
+rounding level (docs/collocation.md), and a check must not rest on it. Its correlations with the human data stand
 beside those of the shipped HIO gait ``robots/amber2/gait_subject_mean.yaml`` (Zhao's problem (52)
 from earlier solutions, with its cost phase): Zhao's Fig. 11a-b give curves, not numbers. ATRIAS
 starts from its shipped solution in both (its robot YAML's ``start:``); its perturbed walk (Fig.
@@ -78,8 +80,9 @@ def gait_experiment(name: str, out_dir: Path, optimize: OptimizeConfig, steps: i
 
 
 def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
-    """AMBER2's gait on the mean subject, designed from its human fit by direct collocation."""
-    config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", method="collocation")
+    """AMBER2's gait on the mean subject by direct collocation: from its human fit, or in the fast
+    variant from the shipped design (:data:`AMBER2_DESIGN`)."""
+    config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", method="collocation", from_scratch=not fast)
     return gait_experiment("amber2.subject_mean", out_dir, config, 3 if fast else 10)
 
 
@@ -228,7 +231,10 @@ def design_checks(exp: Experiment) -> list[Check]:
 
 
 def _preamble(fast: bool) -> str:
-    variant = "the fast variant (three simulated steps of each gait)" if fast else "the full run (ten simulated steps)"
+    variant = ("the fast variant (three simulated steps of each gait; AMBER2 designed from its robot YAML's "
+               "design `robots/amber2/design_subject_mean.yaml`, which `hzd optimize --robot amber2 --from-scratch` "
+               "wrote from the fit)"
+               if fast else "the full run (ten simulated steps; AMBER2 designed from the human fit)")
     return (f"This is {variant}, on `data/subject_mean.csv` (the nine Fukuchi et al. 2018 trials pooled, 36 steps) "
             "and hzd's human-proportioned AMBER2 model (`robots/amber2`, the hardware's parameters are unpublished). "
             "The data have no trunk markers: the torso's reference is an upright trunk, and its correlation is not "

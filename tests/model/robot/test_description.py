@@ -52,6 +52,7 @@ def test_a_reset_that_holds_a_contact_not_in_its_domain_is_refused(tmp_path: Pat
     raw = yaml.safe_load((ROBOTS_DIR / "amber2" / "robot.yaml").read_text())
     raw["urdf"] = {"file": str(ROBOTS_DIR / "amber2" / "amber2.urdf")}
     raw.pop("start")
+    raw.pop("design")
     raw["hybrid"]["multi_domain"][1]["reset"] = {"impact": [], "holds": ["swing_toe"]}
     path = tmp_path / "robot.yaml"
     path.write_text(yaml.safe_dump(raw))
