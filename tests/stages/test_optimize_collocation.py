@@ -139,7 +139,8 @@ def test_amber2_starts_from_its_robot_yaml_design_unless_told_otherwise(monkeypa
     from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
 
     def solve(config, system, reference, settings, options, guess, same_cost=True):
-        loaded = {"design": load_gait(REPO / "robots/amber2/design_subject_mean.yaml"), "start": load_gait(SHIPPED_GAIT)}
+        loaded = {"design": load_gait(REPO / "robots" / "amber2" / "design_subject_mean.yaml"),
+                  "start": load_gait(SHIPPED_GAIT)}
         kind = "fit" if guess is None else next(k for k, g in loaded.items()
                                                 if np.isclose(guess.gait.v_hip, g.gait.v_hip, rtol=1e-12))
         raise _Started(kind)

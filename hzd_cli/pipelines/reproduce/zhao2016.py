@@ -8,8 +8,8 @@ AMBER2's gait is designed for the mean subject by direct collocation (``hzd opti
 docs/collocation.md): from the human fit in the full run; the fast one (CI's make reproduce-fast)
 starts from the robot YAML's ``design:`` (``robots/amber2/design_subject_mean.yaml``, a design from
 the fit) and simulates three steps instead of ten: the design from the fit is path-dependent at
-rounding level (docs/collocation.md), and a check must not rest on it. Its correlations with the human data stand
-beside those of the shipped HIO gait ``robots/amber2/gait_subject_mean.yaml`` (Zhao's problem (52)
+rounding level (docs/collocation.md), and a check must not rest on it. Its correlations with the
+human data stand beside those of the shipped HIO gait ``robots/amber2/gait_subject_mean.yaml`` (Zhao's problem (52)
 from earlier solutions, with its cost phase): Zhao's Fig. 11a-b give curves, not numbers. ATRIAS
 starts from its shipped solution in both (its robot YAML's ``start:``); its perturbed walk (Fig.
 11c) has :data:`ATRIAS_PERTURBED_STEPS` steps in both.
@@ -81,7 +81,7 @@ def gait_experiment(name: str, out_dir: Path, optimize: OptimizeConfig, steps: i
 
 def amber2_experiment(out_dir: Path, fast: bool) -> Experiment:
     """AMBER2's gait on the mean subject by direct collocation: from its human fit, or in the fast
-    variant from the shipped design (:data:`AMBER2_DESIGN`)."""
+    variant from the robot YAML's ``design:``."""
     config = OptimizeConfig(subject=MEAN_SUBJECT, robot="amber2", method="collocation", from_scratch=not fast)
     return gait_experiment("amber2.subject_mean", out_dir, config, 3 if fast else 10)
 
