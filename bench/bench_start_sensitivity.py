@@ -1,15 +1,14 @@
-"""How AMBER2's collocation design for the mean subject depends on its start at rounding level.
+"""How a robot's collocation design (default AMBER2, its reference subject) depends on its start at rounding level.
 
 For each seed the stage's starting vector of the NLP is multiplied by 1 + ``--scale`` N(0, 1)
 (1e-13 by default: a rounding-level change, such as another BLAS or an equal rewrite of a row
-gives); seed 0 leaves it as it is. Each run is ``hzd optimize --robot amber2 --from-scratch`` (the
-mean subject, from its human fit) or, with ``--start``, the same from a gait (e.g. the robot YAML's
-design), in a
+gives); seed 0 leaves it as it is. Each run is ``hzd optimize --robot R --from-scratch [--subject
+S]`` (from the human fit) or, with ``--start``, the same from a gait (e.g. the robot YAML's design), in a
 child process of its own, two at a time on the two cores. Printed per seed: the cost (57) of the
 written design or the error, IPOPT's iterations and the wall time. A well-conditioned design gives
 the same cost for every seed.
-Usage: ``.venv/bin/python bench/bench_start_sensitivity.py [--seeds 0,1,2,3] [--scale 1e-13]
-[--start robots/amber2/design_subject_mean.yaml]``.
+Usage: ``.venv/bin/python bench/bench_start_sensitivity.py [--robot amber2] [--subject S] [--seeds 0,1,2,3]
+[--scale 1e-13] [--start robots/amber2/design_subject_mean.yaml]``.
 """
 
 from __future__ import annotations
@@ -26,7 +25,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 
 
-def child(seed: int, scale: float, start: str | None, out: Path) -> None:
+def child(robot: str, subject: str | None, seed: int, scale: float, start: str | None, out: Path) -> None:
     """One design with the perturbed start; prints a JSON line."""
     import logging
 
@@ -45,22 +44,27 @@ def child(seed: int, scale: float, start: str | None, out: Path) -> None:
     transcription.guess_vector = perturbed
     begin = time.perf_counter()
     try:
-        result = run_optimize(OptimizeConfig(robot="amber2", start=Path(start) if start else None,
-                                             from_scratch=start is None, output=out))
+        result = run_optimize(OptimizeConfig(robot=robot, subject=Path(subject) if subject else None,
+                                             start=Path(start) if start else None, from_scratch=start is None,
+                                             output=out))
         line = {"cost": result.design.cost, "iterations": result.design.iterations, "status": result.design.status}
     except Exception as error:                       # the stage's refusal is a result here
         line = {"error": str(error).splitlines()[0][:160]}
     print(json.dumps({**line, "seconds": time.perf_counter() - begin}))
 
 
-def run(seed: int, scale: float, start: str | None, work: Path) -> dict:
-    args = [sys.executable, __file__, "--child", str(seed), "--scale", str(scale), "--out", str(work / f"{seed}.h5")]
-    proc = subprocess.run(args + (["--start", start] if start else []), cwd=REPO, capture_output=True, text=True)
+def run(args: argparse.Namespace, seed: int, work: Path) -> dict:
+    command = [sys.executable, __file__, "--child", str(seed), "--robot", args.robot, "--scale", str(args.scale),
+               "--out", str(work / f"{seed}.h5")]
+    command += (["--start", args.start] if args.start else []) + (["--subject", args.subject] if args.subject else [])
+    proc = subprocess.run(command, cwd=REPO, capture_output=True, text=True)
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--robot", default="amber2")
+    parser.add_argument("--subject")
     parser.add_argument("--seeds", default="0,1,2,3")
     parser.add_argument("--scale", type=float, default=1e-13)
     parser.add_argument("--start")
@@ -68,13 +72,14 @@ def main() -> None:
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     if args.child is not None:
-        child(args.child, args.scale, args.start, args.out)
+        child(args.robot, args.subject, args.child, args.scale, args.start, args.out)
         return
     seeds = [int(s) for s in args.seeds.split(",")]
     work = Path(tempfile.mkdtemp())
     with ThreadPoolExecutor(2) as pool:
-        lines = list(pool.map(lambda s: run(s, args.scale, args.start, work), seeds))
-    print(f"start: {args.start or 'the human fit'}; perturbation scale {args.scale:g}")
+        lines = list(pool.map(lambda s: run(args, s, work), seeds))
+    print(f"{args.robot}, {args.subject or 'its reference subject'}; start: {args.start or 'the human fit'}; "
+          f"perturbation scale {args.scale:g}")
     for seed, line in zip(seeds, lines):
         outcome = (f"cost {line['cost']:.4f}, {line['iterations']} iterations" if "cost" in line
                    else f"refused: {line['error']}")
