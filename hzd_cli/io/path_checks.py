@@ -116,7 +116,8 @@ def check_writable(key: str, path: Path, folder: bool) -> None:
         raise ConfigError(f"cannot write into {parent} ({error.strerror or error})", key=key) from None
 
 
-def _same(a: Path, b: Path) -> bool:
+def same_file(a: Path, b: Path) -> bool:
+    """Whether two paths name one file (the same file where both exist, else the same resolved path)."""
     if a.exists() and b.exists():
         return os.path.samefile(a, b)
     return a.resolve() == b.resolve()
@@ -147,9 +148,9 @@ def check_paths(config: Any, section: str, extra_inputs: Iterable[tuple[str, Pat
         folder = section in FOLDER_SECTIONS and key == "--output"
         check_writable(key, path, folder)
         for in_key, in_path in inputs:
-            if _same(path, in_path):
+            if same_file(path, in_path):
                 raise ConfigError(f"{path} is also the input {in_key}; hzd never writes over its input, "
                                   "choose another file", key=key)
         for other_key, other in outputs[:index]:
-            if _same(path, other):
+            if same_file(path, other):
                 raise ConfigError(f"{path} is also written as {other_key}; choose another file", key=key)

@@ -22,6 +22,7 @@ from hzd_cli.errors import ConfigError, InfeasibleError
 from hzd_cli.io.artifact import write_artifact
 from hzd_cli.io.config import as_dict
 from hzd_cli.io.gait_file import GaitSpec
+from hzd_cli.io.path_checks import same_file
 from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
@@ -201,7 +202,7 @@ def _designed(config, system: HybridSystem, reference: HumanReference, settings:
     if from_design is not None:
         return from_design
     other = system.robot.description.subject
-    if other is None or _same_file(other, config.subject):
+    if other is None or same_file(Path(other), Path(config.subject)):
         return _checked(config, system, reference, settings, options, None)
     base_config = replace(config, subject=other)
     base_reference = reference_of(base_config, system)
@@ -222,7 +223,8 @@ def _from_robot_design(config, system: HybridSystem, reference: HumanReference, 
     """The checked design of the reference subject from the robot YAML's ``design:``; None for another
     subject, where there is none or it is not to be used, or where the design from it fails."""
     design = shipped_design(config, system)
-    if design is None or not _same_file(config.subject, system.robot.description.subject):
+    subject = system.robot.description.subject
+    if design is None or subject is None or not same_file(Path(config.subject), subject):
         return None
     log.warning("hzd optimize: starting from the robot YAML's design %s (--from-scratch: from the human fit)",
                 system.robot.description.design)
@@ -232,11 +234,6 @@ def _from_robot_design(config, system: HybridSystem, reference: HumanReference, 
     except InfeasibleError as error:
         log.warning("from the robot YAML's design: %s; designing from the human fit", error)
         return None
-
-
-def _same_file(a: Path | str | None, b: Path | str | None) -> bool:
-    """Whether two paths name one file."""
-    return a is not None and b is not None and Path(a).resolve() == Path(b).resolve()
 
 
 def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> CollocationOptimizeResult:

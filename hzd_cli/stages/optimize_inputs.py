@@ -25,12 +25,7 @@ def warm_start(config, system: HybridSystem, shipped: bool = True) -> GaitSpec |
     """The gait to start from: ``--start``, else (if ``shipped``) the robot's shipped one (robot YAML
     ``start:``) unless ``--from-scratch``, else None; it must hold its state on the last guard."""
     path = config.start or (None if config.from_scratch or not shipped else system.robot.description.start)
-    if path is None:
-        return None
-    warm = load_gait(path)
-    if warm.initial_state is None:
-        raise ConfigError("the start gait has no initial_state (its state on the last guard)", key="start", file=path)
-    return warm
+    return None if path is None else _gait_on_guard(path, "start", "the start gait")
 
 
 def shipped_design(config, system: HybridSystem) -> GaitSpec | None:
@@ -40,11 +35,15 @@ def shipped_design(config, system: HybridSystem) -> GaitSpec | None:
     path = system.robot.description.design
     if path is None or config.start is not None or config.from_scratch:
         return None
-    design = load_gait(path)
-    if design.initial_state is None:
-        raise ConfigError("the robot's design has no initial_state (its state on the last guard)", key="design",
-                          file=path)
-    return design
+    return _gait_on_guard(path, "design", "the robot's design")
+
+
+def _gait_on_guard(path, key: str, what: str) -> GaitSpec:
+    """The gait at ``path``, which must hold its state on the last guard (ConfigError naming ``key``)."""
+    gait = load_gait(path)
+    if gait.initial_state is None:
+        raise ConfigError(f"{what} has no initial_state (its state on the last guard)", key=key, file=path)
+    return gait
 
 
 def with_reference_subject(config, description: RobotDescription) -> Any:

@@ -76,7 +76,7 @@ def dynamics_residual(robot, q: np.ndarray, v: np.ndarray, a: np.ndarray, u: np.
         contacts: Active contact roles.
     """
     dm = derivative_model(robot)
-    dtau_dq, dtau_dv, M = pin.computeRNEADerivatives(dm.model, dm.dynamics_data, q, v, a)
+    dtau_dq, dtau_dv, M = (np.array(x) for x in pin.computeRNEADerivatives(dm.model, dm.dynamics_data, q, v, a))
     tau = pin.rnea(dm.model, dm.dynamics_data, q, v, a)
     P_q, P_v = passive_jacobians(robot)
     Jc, dJtlam_dq = constraint_jacobian_and_hessian(robot, dm, q, contacts, lam)
