@@ -18,7 +18,7 @@ from typing import Any
 import h5py
 import yaml
 
-from hzd_cli.errors import ConfigError, InfeasibleError
+from hzd_cli.errors import ConfigError, InfeasibleError, SimulationError
 from hzd_cli.io.artifact import write_artifact
 from hzd_cli.io.config import as_dict
 from hzd_cli.io.gait_file import GaitSpec
@@ -55,6 +55,8 @@ DURATION_BOUND = 1.5
 CHECK_STEPS = 3
 #: Doublings of the mesh tried while the design fails its check (gait_search.refine).
 REFINEMENTS = 2
+#: Solves restarted from a design whose solve IPOPT stopped short of convergence (_restarted).
+RESTARTS = 1
 
 
 @dataclass
@@ -159,6 +161,34 @@ def settings_of(config, system: HybridSystem, reference: HumanReference) -> Tran
 
 def _checked(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
              options: IpoptOptions, guess, same_cost: bool = True) -> tuple[GaitDesign, DesignCheck]:
+    """A design that passed its check (:func:`_checked_once`), restarted from itself while IPOPT stopped
+    short of convergence (at most RESTARTS times) and kept only where the restart lowers the cost.
+
+    IPOPT's limited-memory Hessian stalls on the way from a rough start (docs/collocation.md); a
+    solve from the projected, checked design starts near the rows with a fresh Hessian model, its
+    barrier at 1e-3 (``same_cost=False``): the design meets the rows but is no minimizer."""
+    design, check = _checked_once(config, system, reference, settings, options, guess, same_cost)
+    for _ in range(RESTARTS):
+        if design.converged:
+            break
+        log.info("IPOPT stopped short (%s, cost %.4f): restarting from the design", design.status, design.cost)
+        try:
+            start = sampled_step(system, design.gait, design.x_minus, settings)
+            again, again_check = _checked_once(config, system, reference, settings, options, start, same_cost=False)
+        except (InfeasibleError, SimulationError) as error:
+            log.info("the restart was refused (%s); keeping the design", error)
+            break
+        if again.cost >= design.cost:
+            break
+        again.status = f"{again.status}; restarted from its design of cost {design.cost:.4f}"
+        again.iterations += design.iterations
+        again.seconds += design.seconds
+        design, check = again, again_check
+    return design, check
+
+
+def _checked_once(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
+                  options: IpoptOptions, guess, same_cost: bool = True) -> tuple[GaitDesign, DesignCheck]:
     """A design that passed its check, else InfeasibleError. While it fails, the mesh is refined: the
     simulated orbit differs from the design by the mesh's error, and a design whose margins (a normal
     force, the friction reserve, the step's end) that error uses up passes on a finer mesh."""

@@ -76,6 +76,23 @@ def test_refinement_moves_a_design_onto_twice_the_mesh_and_meets_every_row():
     assert 0 < moved < 0.05 and refined.cost == pytest.approx(coarse.cost, rel=0.05)
 
 
+def test_a_design_whose_step_does_not_finish_is_refused_by_the_refinement_naming_the_domain(monkeypatch):
+    """A design that failed its check may not finish its step (subject 3's did not reach the guard):
+    the refinement raises InfeasibleError, so the stage goes on to its next start."""
+    from hzd_cli.errors import InfeasibleError, SimulationError
+    from hzd_cli.model.optimization import gait_search
+
+    system, spec, reference, settings, coarse = shipped_step((3, 4, 3))
+
+    def unfinished(*args):
+        raise SimulationError("integration failed (Required step size is less than spacing between numbers.)",
+                              step=0, time=1.1452, domain="pre_impact", reason="integration")
+
+    monkeypatch.setattr(gait_search, "sampled_step", unfinished)
+    with pytest.raises(InfeasibleError, match="did not finish a step to refine onto 6,8,6 intervals") as refused:
+        refine(system, reference, settings, coarse)
+    assert refused.value.domain == "pre_impact"
+
 @pytest.mark.long
 def test_the_under_actuated_kneed_biped_is_designed_from_its_fit_checked_and_written(tmp_path):
     """The same back-end serves a single domain without ankle torque: from subject 1's fit, the design
@@ -168,3 +185,45 @@ def test_a_failed_design_from_the_robot_yaml_design_falls_back_to_the_fit(monkey
     monkeypatch.setattr(stage, "_checked", solve)
     with pytest.raises(_Started, match="fit"):
         run_optimize(OptimizeConfig(robot="amber2", subject=MEAN))
+
+
+@pytest.mark.parametrize("second, kept", [
+    (4.0, 4.0),          # the restart is cheaper: it is the design
+    (6.0, 5.0),          # dearer: the first design stays
+    (None, 5.0),         # refused: the first design stays
+])
+def test_a_stopped_solve_is_restarted_from_its_design_and_the_cheaper_design_kept(monkeypatch, second, kept):
+    """IPOPT stopped short of convergence (the stall stop): one restart from the checked design,
+    kept only if it is cheaper; the iterations and seconds are those of both solves."""
+    from types import SimpleNamespace
+
+    from hzd_cli.errors import InfeasibleError
+    from hzd_cli.stages import optimize_collocation as stage
+
+    starts = []
+
+    def once(config, system, reference, settings, options, guess, same_cost=True):
+        starts.append((guess, same_cost))
+        if len(starts) == 2 and second is None:
+            raise InfeasibleError("the restart's design failed its check", domain="pre_impact")
+        cost = 5.0 if len(starts) == 1 else second
+        return SimpleNamespace(cost=cost, status="stopped: no cheaper near-feasible point", converged=False,
+                               iterations=100, seconds=10.0, gait=None, x_minus=None), "check"
+
+    monkeypatch.setattr(stage, "_checked_once", once)
+    monkeypatch.setattr(stage, "sampled_step", lambda *args: "the design's step")
+    design, check = stage._checked(None, None, None, None, None, None)
+    assert starts == [(None, True), ("the design's step", False)] and design.cost == kept
+    assert (design.iterations, design.seconds, "restarted from its design of cost 5.0000" in design.status) == \
+        ((200, 20.0, True) if kept == 4.0 else (100, 10.0, False))
+
+
+def test_a_converged_solve_is_not_restarted(monkeypatch):
+    from types import SimpleNamespace
+
+    from hzd_cli.stages import optimize_collocation as stage
+
+    calls = []
+    converged = SimpleNamespace(cost=5.0, status="Solve_Succeeded", converged=True, iterations=80, seconds=8.0)
+    monkeypatch.setattr(stage, "_checked_once", lambda *args, **kwargs: calls.append(1) or (converged, "check"))
+    assert stage._checked(None, None, None, None, None, None) == (converged, "check") and calls == [1]

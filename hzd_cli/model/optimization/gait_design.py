@@ -14,7 +14,7 @@ import numpy as np
 
 from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
 from hzd_cli.model.optimization.constraint_projection import project
-from hzd_cli.model.optimization.ipopt_solver import IpoptOptions, solve
+from hzd_cli.model.optimization.ipopt_solver import CONVERGED, IpoptOptions, solve
 from hzd_cli.model.optimization.near_feasible import (
     FIND_ITERATIONS,
     NEAR,
@@ -73,6 +73,11 @@ class GaitDesign:
     @property
     def feasible(self) -> bool:
         return self.max_violation <= DESIGN_TOLERANCE
+
+    @property
+    def converged(self) -> bool:
+        """Whether IPOPT met its optimality test (not a stopped or cut-off solve's projected point)."""
+        return self.status.split(";")[0] in CONVERGED
 
     def worst(self, count: int = 3) -> list[tuple[str, float]]:
         """The most violated constraint families, largest first."""

@@ -12,7 +12,7 @@ import logging
 import time
 from dataclasses import replace
 
-from hzd_cli.errors import InfeasibleError
+from hzd_cli.errors import InfeasibleError, SimulationError
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.optimization.collocation.initial_guess import Guess, from_closed_loop
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
@@ -82,14 +82,19 @@ def refine(system: HybridSystem, reference: Reference, settings: TranscriptionSe
     minimized again: the coarse mesh's minimizer moved by its discretization error.
 
     Raises:
-        InfeasibleError: The projection did not meet every row.
+        InfeasibleError: The closed loop did not finish its step, or the projection did not meet every row.
     """
     start = time.perf_counter()
     finer = replace(settings, intervals=tuple(2 * k for k in settings.intervals_of(len(system))))
-    guess = sampled_step(system, coarse.gait, coarse.x_minus, finer)
+    mesh = ",".join(map(str, finer.intervals))
+    try:
+        guess = sampled_step(system, coarse.gait, coarse.x_minus, finer)
+    except SimulationError as error:     # a design that failed its check need not finish its step
+        raise InfeasibleError(f"the design's closed loop did not finish a step to refine onto {mesh} intervals: "
+                              f"{error}", domain=error.domain,
+                              hint="start from another gait (--start) or refine the mesh (--intervals)") from error
     transcription = GaitTranscription(system, reference.template(system), finer, reference.cost, guess)
     projection = project(transcription, transcription.x0)
-    mesh = ",".join(map(str, finer.intervals))
     log.info("refined onto %s intervals: %d Newton steps, violation %.1e", mesh, projection.steps,
              projection.max_violation)
     result = read_design(transcription, transcription.physical(projection.x), reference.cost_label,
