@@ -162,13 +162,14 @@ def settings_of(config, system: HybridSystem, reference: HumanReference) -> Tran
 def _checked(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
              options: IpoptOptions, guess, same_cost: bool = True) -> tuple[GaitDesign, DesignCheck]:
     """A design that passed its check (:func:`_checked_once`), restarted from itself while IPOPT stopped
-    short of convergence (at most RESTARTS times) and kept only where the restart lowers the cost.
+    short of convergence (at most RESTARTS times) and kept only where the restart lowers the cost. A
+    warm start of this problem (``guess`` with ``same_cost``) is not restarted: it was a design already.
 
     IPOPT's limited-memory Hessian stalls on the way from a rough start (docs/collocation.md); a
     solve from the projected, checked design starts near the rows with a fresh Hessian model, its
     barrier at 1e-3 (``same_cost=False``): the design meets the rows but is no minimizer."""
     design, check = _checked_once(config, system, reference, settings, options, guess, same_cost)
-    for _ in range(RESTARTS):
+    for _ in range(RESTARTS if guess is None or not same_cost else 0):
         if design.converged:
             break
         log.info("IPOPT stopped short (%s, cost %.4f): restarting from the design", design.status, design.cost)

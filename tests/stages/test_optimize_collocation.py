@@ -218,12 +218,17 @@ def test_a_stopped_solve_is_restarted_from_its_design_and_the_cheaper_design_kep
         ((200, 20.0, True) if kept == 4.0 else (100, 10.0, False))
 
 
-def test_a_converged_solve_is_not_restarted(monkeypatch):
+@pytest.mark.parametrize("converged, guess, same_cost", [
+    (True, None, True),                  # IPOPT met its optimality test
+    (False, "a design's step", True),    # a warm start of this problem (--start, the robot YAML's design)
+])
+def test_a_converged_solve_or_a_warm_start_is_not_restarted(monkeypatch, converged, guess, same_cost):
     from types import SimpleNamespace
 
     from hzd_cli.stages import optimize_collocation as stage
 
     calls = []
-    converged = SimpleNamespace(cost=5.0, status="Solve_Succeeded", converged=True, iterations=80, seconds=8.0)
-    monkeypatch.setattr(stage, "_checked_once", lambda *args, **kwargs: calls.append(1) or (converged, "check"))
-    assert stage._checked(None, None, None, None, None, None) == (converged, "check") and calls == [1]
+    design = SimpleNamespace(cost=5.0, status="Solve_Succeeded" if converged else "stopped", converged=converged,
+                             iterations=80, seconds=8.0)
+    monkeypatch.setattr(stage, "_checked_once", lambda *args, **kwargs: calls.append(1) or (design, "check"))
+    assert stage._checked(None, None, None, None, None, guess, same_cost) == (design, "check") and calls == [1]
