@@ -55,7 +55,7 @@ DURATION_BOUND = 1.5
 CHECK_STEPS = 3
 #: Doublings of the mesh tried while the design fails its check (gait_search.refine).
 REFINEMENTS = 2
-#: Solves restarted from a design whose solve IPOPT stopped short of convergence (_restarted).
+#: Solves restarted from a design whose solve IPOPT stopped short of convergence (_checked).
 RESTARTS = 1
 
 
@@ -169,7 +169,8 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
     solve from the projected, checked design starts near the rows with a fresh Hessian model, its
     barrier at 1e-3 (``same_cost=False``): the design meets the rows but is no minimizer."""
     design, check = _checked_once(config, system, reference, settings, options, guess, same_cost)
-    for _ in range(RESTARTS if guess is None or not same_cost else 0):
+    restarts = 0 if guess is not None and same_cost else RESTARTS
+    for _ in range(restarts):
         if design.converged:
             break
         log.info("IPOPT stopped short (%s, cost %.4f): restarting from the design", design.status, design.cost)

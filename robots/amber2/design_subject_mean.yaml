@@ -1,8 +1,9 @@
 # AMBER2's gait for the mean subject by direct collocation, written by `hzd optimize --robot amber2
 # --from-scratch` from the human fit (8 Hermite-Simpson intervals per domain, refined onto 16; eps = 20):
 # cost (57) 6.2886, checked by the simulator (designed minus simulated step 4.4e-4) and the Poincare map
-# (largest |lambda| 0.0006). robot.yaml's `design:`: hzd optimize's collocation start for every subject,
-# since the design from the fit is path-dependent at rounding level (docs/collocation.md).
+# (largest |lambda| 0.0006). robot.yaml's `design:`: hzd optimize's collocation start for the mean subject
+# (other subjects start from their own fits), since the design from the fit is path-dependent at rounding
+# level (docs/collocation.md).
 robot: amber2
 actuation: multi_domain
 epsilon: 20.0
