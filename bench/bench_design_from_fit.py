@@ -1,12 +1,11 @@
-"""A multi-domain gait from the human fit alone, as a user runs it: Zhao's HIO (the earlier way) beside collocation.
+"""A multi-domain gait from the human fit alone, as a user runs it, by collocation.
 
 For each subject, in one script on the same machine state: ``hzd optimize --robot R --subject S
---from-scratch --method M`` for M = hio (unless ``--no-hio``: it ran 12 min without a gait on
-AMBER2, docs/limits.md) and collocation, then ``hzd simulate GAIT --steps 10`` on each gait
-written. Prints per run: the wall time, the cost (57), the largest |lambda| of the design check,
+--from-scratch --method collocation``, then ``hzd simulate GAIT --steps 10`` on each gait written
+(Zhao's HIO, the earlier way, ran 12 min without a gait on AMBER2 and is removed: docs/limits.md). Prints per run: the wall time, the cost (57), the largest |lambda| of the design check,
 the stance-knee correlation, the steps simulated, or the error. ``--robot`` takes a shipped name
 or a robot YAML (a robot of one's own, with no shipped start). Usage: ``.venv/bin/python
-bench/bench_design_from_fit.py [--robot amber2] [--subjects data/subject_mean.csv ...] [--no-hio]``.
+bench/bench_design_from_fit.py [--robot amber2] [--subjects data/subject_mean.csv ...]``.
 """
 
 from __future__ import annotations
@@ -36,13 +35,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robot", default="amber2")
     parser.add_argument("--subjects", nargs="+", default=["data/subject_mean.csv"])
-    parser.add_argument("--no-hio", action="store_true", help="collocation only")
     args = parser.parse_args()
     folder = Path(tempfile.mkdtemp(prefix="bench-design-from-fit-"))
     print(f"{'subject':<14}{'method':<13}{'wall [s]':>9}{'cost':>10}{'|lambda|':>10}{'knee r':>8}  10-step walk")
     for subject in args.subjects:
-        for method in ("collocation",) if args.no_hio else ("hio", "collocation"):
-            print(run(args.robot, subject, method, folder), flush=True)
+        print(run(args.robot, subject, "collocation", folder), flush=True)
 
 
 if __name__ == "__main__":

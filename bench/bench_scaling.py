@@ -1,16 +1,11 @@
-"""How the cost of Zhao's multi-domain problems scales with domains, samples and parameters.
+"""How the cost of Zhao's simulation-based SLIP-inspired problem (63) scales with the steps simulated.
 
-Both problems are solved by Levenberg-Marquardt and SQP steps on forward-difference Jacobians,
-so a solve costs (Jacobians) x (n + 1) evaluations / (worker speed-up) plus a few trial
-evaluations per Jacobian. This measures the two factors that depend on the problem:
-
-* an evaluation: on AMBER2's HIO problem (3 domains, the shipped gait, the closed loop) the
-  time with each domain's path-sample intervals made 8 times as many in turn, giving the cost
-  of one sample of each domain and of the rest (impacts, the heel strike, x^-); on ATRIAS's
-  SLIP-inspired problem (2 domains, the shipped gait) the time with periodicity over 0, 1 and 4
-  steps, giving the cost of one simulated step (two domains);
-* a Jacobian: its time on 1 worker against (n + 1) evaluations (AMBER2), i.e. linear in the
-  number of parameters n.
+It is solved by Levenberg-Marquardt and SQP steps on forward-difference Jacobians, so a solve
+costs (Jacobians) x (n + 1) evaluations / (worker speed-up) plus a few trial evaluations per
+Jacobian. This measures an evaluation of ATRIAS's problem (2 domains, the shipped gait) with
+periodicity over 0, 1 and 4 steps, giving the cost of one simulated step (two domains), and so
+that of a Jacobian. (AMBER2's HIO problem, measured here before, is replaced by collocation:
+bench/bench_gait_design.py.)
 
 Usage: ``.venv/bin/python bench/bench_scaling.py [--repeats 5]``.
 """
@@ -22,14 +17,11 @@ import time
 from pathlib import Path
 
 import numpy as np
-from bench_hio import SHIPPED, subject_problem
 
 from hzd_cli.io.gait_file import load_gait
 from hzd_cli.io.robot_library import load_robot
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
-from hzd_cli.model.optimization import human_inspired as hio
 from hzd_cli.model.optimization import slip_inspired as sio
-from hzd_cli.model.optimization.multi_domain import DifferenceJacobians
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 #: Factor on the number of sample intervals of a domain for its per-sample cost (doubling them
@@ -51,45 +43,6 @@ def least_times(works: list, points: list[np.ndarray], repeats: int) -> list[flo
             work(x * (1.0 + 1e-9 * (k + 1)))
             times[k, c] = time.perf_counter() - t0
     return list(times.min(axis=0))
-
-
-def amber2(repeats: int) -> None:
-    """AMBER2's HIO problem: per-domain sample cost, the rest, a Jacobian against (n + 1) evaluations."""
-    system = HybridSystem(load_robot("amber2"), "multi_domain")
-    spec = load_gait(SHIPPED)
-    default = {i: f.copy() for i, f in hio.FRACTIONS.items()}
-    settings = [{}] + [{i: np.linspace(0.0, 1.0, DENSER * (f.size - 1) + 1)} for i, f in default.items()]
-    problems = [subject_problem(system, Path("data/subject_mean.csv"))[0] for _ in settings]
-    points = [p.start_from_gait(spec.gait, spec.initial_state) for p in problems]
-
-    def with_samples(problem: hio.HIOProblem, fractions: dict[int, np.ndarray]):
-        def work(x: np.ndarray) -> None:
-            hio.FRACTIONS.update(fractions)
-            try:
-                problem.evaluate(x)
-            finally:
-                hio.FRACTIONS.update(default)
-        return work
-
-    times = least_times([with_samples(p, f) for p, f in zip(problems, settings)], points, repeats)
-    problem, x, base = problems[0], points[0], times[0]
-    e, g = problem.equalities(x), problem.inequalities(x)
-    print(f"AMBER2 HIO (3 domains): {x.size} parameters, {e.size} equality and {g.size} inequality rows")
-    print(f"  one evaluation (closed loop): {base * 1e3:.1f} ms with samples "
-          + ", ".join(f"{d.name} {default[i].size}" for i, d in enumerate(system.domains)))
-    rest = base
-    for i, domain in enumerate(system.domains):
-        n = default[i].size
-        per = (times[i + 1] - base) / ((DENSER - 1) * (n - 1))
-        rest -= per * n
-        print(f"  {domain.name} ({domain.actuation}-actuated): {per * 1e3:.2f} ms per path sample "
-              f"({DENSER * (n - 1) + 1} samples: {times[i + 1] * 1e3:.1f} ms)")
-    print(f"  the rest (impacts, the heel strike, x^-): {rest * 1e3:.1f} ms")
-    with DifferenceJacobians(problem, hio.FD_STEP, 1) as jacobians:
-        t0 = time.perf_counter()
-        jacobians.both(x * (1.0 + 1e-7))
-        jac = time.perf_counter() - t0
-    print(f"  one Jacobian on 1 worker: {jac:.2f} s = {jac / ((x.size + 1) * base):.2f} x (n + 1) evaluations")
 
 
 def atrias(repeats: int) -> None:
@@ -118,7 +71,6 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5, help="evaluations per timing (the least is kept)")
     args = parser.parse_args()
-    amber2(args.repeats)
     atrias(max(1, args.repeats // 2))
 
 

@@ -17,10 +17,10 @@ make the fixed point periodic. Prints a table like Ames Table 2 / Jiang Table II
 and writes an 'optimize' artifact with the parameters and the fixed point.
 
 --method picks the gait problem: theorem1 (the above, the default on a single
-domain), hio (Zhao's (52) on a multi-domain cycle, from the robot's shipped gait),
-slip (Zhao's (63), ATRIAS's default) or collocation (any cycle as one sparse NLP by
-IPOPT from the human fit, AMBER2's and Bolt's default; the design is written only if
-the simulator walks it as designed and it is stable).""")
+domain), slip (Zhao's (63), ATRIAS's default) or collocation (any cycle as one
+sparse NLP by IPOPT from the human fit, the default of every other multi-domain
+cycle and of Bolt; the design is written only if the simulator walks it as
+designed and it is stable).""")
 def optimize(config: OptimizeConfig) -> StageResult:
     """Import the stage only when the command runs (start-up: docs/performance.md)."""
     from hzd_cli.stages.optimize import run_optimize

@@ -3,10 +3,9 @@
 Resolves the robot and its domain cycle, the options the robot YAML sets for it (``optimize:``
 method, outputs, intervals, where no flag gives them), the reference subject (the robot YAML's
 ``subject:`` where ``--subject`` is not given) and the method (``--method``, else the robot's
-default, in :mod:`hzd_cli.stages.optimize_methods`; collocation for a multi-domain cycle of human
-data with no start gait), then runs it: Ames Theorem 1 on a single domain,
-Zhao's HIO (52) or SLIP-inspired (63) problems on a multi-domain cycle, or direct collocation
-of any cycle. Each writes an ``optimize`` artifact.
+default, in :mod:`hzd_cli.stages.optimize_methods`), then runs it: Ames Theorem 1 on a single
+domain, Zhao's SLIP-inspired problem (63) for a SLIP reference, or direct collocation of any cycle.
+Each writes an ``optimize`` artifact.
 """
 
 from __future__ import annotations
@@ -36,7 +35,7 @@ def run_optimize(config: OptimizeConfig) -> OptimizeOutcome:
     given = [k for k in COLLOCATION_ONLY if getattr(config, k) is not None]
     config = with_robot_options(replace(config, actuation=system.variant), robot.description)
     try:
-        method = method_for(config.method or method_without_start(config, system), system)
+        method = method_for(config.method, system)
     except ValueError as error:
         raise ConfigError(str(error), key="method",
                           hint="methods: " + "; ".join(f"{m.name}: {m.description}" for m in METHODS.values())) from None
@@ -50,15 +49,6 @@ def run_optimize(config: OptimizeConfig) -> OptimizeOutcome:
                               "no reference subject ('subject:')", key="subject",
                               hint="pass --subject data/subject_mean.csv")
     return method.run(config, choice, system)
-
-
-def method_without_start(config: OptimizeConfig, system: HybridSystem) -> str | None:
-    """'collocation' for a multi-domain cycle fitted to human data with no start gait (none in the robot
-    YAML, none given, or --from-scratch); else None, the robot's default. Zhao's HIO crawls from the fit
-    and does not reach a gait (docs/limits.md); collocation does (docs/collocation.md)."""
-    no_start = config.start is None and (config.from_scratch or system.robot.description.start is None)
-    human = system.robot.description.reference == "human"
-    return "collocation" if len(system) > 1 and human and no_start else None
 
 
 def with_robot_options(config: OptimizeConfig, description: RobotDescription) -> OptimizeConfig:

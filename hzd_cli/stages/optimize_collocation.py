@@ -36,7 +36,7 @@ from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import why_not_closed_form
 from hzd_cli.stages.optimize_inputs import require_outputs, shipped_design, warm_start
-from hzd_cli.stages.optimize_multi_domain import (
+from hzd_cli.stages.multi_domain_result import (
     correlation_lines,
     correlations_of,
     declared_outputs,
@@ -220,8 +220,8 @@ def _designed(config, system: HybridSystem, reference: HumanReference, settings:
     depend on the subject, and from some subjects' fits IPOPT finds no point that meets them:
     docs/collocation.md). With ``workers`` > 1 the reference subject's design runs in a second
     process while this one tries the subject's fit, so that a failed fit costs no wall time. The robot
-    YAML's ``start:`` is not a start here: it is the gait the simulation-based methods (HIO, SLIP)
-    begin from, and need not be near a solution of this transcription (AMBER2's HIO gait is not:
+    YAML's ``start:`` is not a start here: it is the gait the simulation-based method (SLIP) begins
+    from, and need not be near a solution of this transcription (AMBER2's shipped HIO gait is not:
     docs/limits.md). Its ``design:`` (a design of the reference subject) is, unless ``--from-scratch``,
     that subject's first start: from it the solve is well-conditioned, where the design from a fit depends
     on the start's last bits (docs/collocation.md); if the design from it fails, the fit is tried. Other
@@ -270,6 +270,9 @@ def _from_robot_design(config, system: HybridSystem, reference: HumanReference, 
 
 def run_collocation(config, choice: RobotChoice, system: HybridSystem) -> CollocationOptimizeResult:
     """Design the gait, check it by simulation and the Poincare map, and write it (nothing if it fails)."""
+    if config.max_iterations is not None and config.max_iterations < 1:
+        raise ConfigError(f"must be at least 1 for collocation, not {config.max_iterations}: with no IPOPT "
+                          "iteration the start is not a design", key="max_iterations")
     reference = reference_of(config, system)
     settings = settings_of(config, system, reference)
     options = IpoptOptions(max_iter=config.max_iterations or ITERATIONS, limited_memory_max_history=20, tol=1e-6)

@@ -26,12 +26,11 @@ class OptimizeConfig:
                                   "Y1].")
     actuation: str = setting("full", "Domain cycle: 'full' (actuated ankle) or 'under' (no ankle torque, "
                              "Ames Sect. 6); a robot with a single cycle (AMBER2, ATRIAS: 'multi_domain') uses it.")
-    method: str | None = setting(None, "Gait problem: theorem1 (Ames Theorem 1, single domain), hio (Zhao (52)), slip "
-                                 "(Zhao (63)) or collocation (any cycle, direct collocation by IPOPT) [default: the "
-                                 "robot YAML's optimize.method (collocation for AMBER2 and Bolt), else theorem1 for "
-                                 "a single domain, hio for a multi-domain cycle with a start gait, collocation "
-                                 "without one, slip for a SLIP reference].",
-                                 choices=("theorem1", "hio", "slip", "collocation"))
+    method: str | None = setting(None, "Gait problem: theorem1 (Ames Theorem 1, single domain), slip (Zhao (63)) or "
+                                 "collocation (any cycle, direct collocation by IPOPT) [default: the robot YAML's "
+                                 "optimize.method (collocation for Bolt), else theorem1 for a single domain, slip "
+                                 "for a SLIP reference, collocation for any other multi-domain cycle].",
+                                 choices=("theorem1", "slip", "collocation"))
     hzd: str = setting("partial", "Constraint (C2) for partial HZD or (C2') for full HZD (Ames Theorem 1 and "
                        "its remark).", choices=("partial", "full"))
     fit: Path | None = setting(None, "A 'fit' artifact to start from (default: fit the subject on the fly).",
@@ -49,20 +48,21 @@ class OptimizeConfig:
     h_max: float = setting(0.01, "Multi-domain: peak of the swing-foot clearance quadratic, Zhao (RC9-10) [m].")
     min_step_length: float = setting(0.2, "Multi-domain: MIN_steplength of Zhao (RC11), stance toe to swing heel "
                                      "at the strike [m].")
-    max_iterations: int | None = setting(None, "Multi-domain: evaluation limit of the cost phase (the cost (57), or "
-                                         "(59) for a SLIP reference, on the constraints; a Jacobian counts one; 0 "
-                                         "skips it and returns the restored gait) [default: 300 for a human "
-                                         "reference, 0 for a SLIP one, whose Jacobians take ~30 s].")
-    restore_evaluations: int = setting(800, "Multi-domain: evaluation limit of each restoration of the constraints "
+    max_iterations: int | None = setting(None, "Multi-domain: collocation's IPOPT iteration limit (at least 1) "
+                                         "[default: 500]; slip's evaluation limit of the cost phase (the cost (59) "
+                                         "on the constraints; a Jacobian counts one; 0 skips it and returns the "
+                                         "restored gait) [default: 0, its Jacobians take ~30 s].")
+    restore_evaluations: int = setting(800, "Slip: evaluation limit of each restoration of the constraints "
                                        "(before and after the cost phase).")
-    workers: int = setting(2, "Multi-domain: processes for HIO's difference Jacobians; collocation with 2 or more "
-                           "designs the robot's reference subject beside the subject's own fit, in case it fails.")
+    workers: int = setting(2, "Multi-domain: processes for slip's difference Jacobians; collocation with 2 or "
+                           "more designs the robot's reference subject beside the subject's own fit, in case it fails.")
     start: Path | None = setting(None, "Multi-domain: a gait of the same cycle to start from (an optimize artifact "
-                                 "or gait YAML, e.g. a previous solution) [default: hio and slip start from the "
-                                 "robot's shipped gait (robot YAML 'start:'), collocation from the human fit].",
+                                 "or gait YAML, e.g. a previous solution) [default: slip starts from the robot's "
+                                 "shipped gait (robot YAML 'start:'), collocation from the robot YAML's design: "
+                                 "or the human fit].",
                                  metavar="GAIT")
-    from_scratch: bool = setting(False, "Multi-domain: ignore the robot's shipped start gait (robot YAML "
-                                 "'start:') and begin from the human fit or the kinematic SLIP-like start.")
+    from_scratch: bool = setting(False, "Multi-domain: ignore the robot's shipped start (robot YAML 'start:' or "
+                                 "'design:') and begin from the human fit or the kinematic SLIP-like start.")
     intervals: str | None = setting(None, "Collocation: Hermite-Simpson intervals, one count for every domain or one "
                                     "per domain (e.g. 6,10,8) [default: the robot YAML's optimize.intervals, else 8 per "
                                     "domain].")

@@ -54,12 +54,6 @@ def _single_domain(system: HybridSystem) -> str | None:
     return None if len(system) == 1 else f"the cycle '{system.variant}' has {len(system)} domains, not one"
 
 
-def _multi_domain(system: HybridSystem) -> str | None:
-    if system.robot.description.reference != "human":
-        return f"its reference is '{system.robot.description.reference}', not human data"
-    return None if len(system) > 1 else f"the cycle '{system.variant}' has one domain"
-
-
 def _slip(system: HybridSystem) -> str | None:
     return None if system.robot.description.reference == "slip" else "the robot YAML's reference is not 'slip'"
 
@@ -73,8 +67,6 @@ def _human_reference(system: HybridSystem) -> str | None:
 METHODS: dict[str, GaitMethod] = {m.name: m for m in (
     GaitMethod("theorem1", "Ames 2011 Theorem 1 on a single domain (closed-form PHZD constraints)",
                "hzd_cli.stages.optimize_theorem1", "run_theorem1", _single_domain),
-    GaitMethod("hio", "Zhao's human-inspired optimization (52) over simulated steps of a multi-domain cycle",
-               "hzd_cli.stages.optimize_multi_domain", "run_multi_domain", _multi_domain),
     GaitMethod("slip", "Zhao's SLIP-inspired optimization (63) over simulated steps (ATRIAS)",
                "hzd_cli.stages.optimize_slip_inspired", "run_slip_inspired", _slip),
     GaitMethod("collocation", "direct collocation of any cycle: one sparse NLP with exact derivatives, by IPOPT",

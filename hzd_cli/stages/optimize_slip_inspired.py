@@ -6,7 +6,7 @@ The reference is the stable SLIP walking gait of ``hzd slip`` with its default p
 :func:`~hzd_cli.model.optimization.slip_inspired.kinematic_start` (a SLIP-like motion of the
 legs with ECWF fits of the four motor outputs of Zhao Ex. 10) with ``--from-scratch``, else
 ``--start GAIT`` or the robot's shipped gait (robot YAML ``start:``). The
-artifact is the multi-domain ``optimize`` artifact (:mod:`hzd_cli.stages.optimize_multi_domain`)
+artifact is the multi-domain ``optimize`` artifact (:mod:`hzd_cli.stages.multi_domain_result`)
 without human data; its curves hold the robot's and the SLIP's centre-of-mass paths (Fig. 11d).
 """
 
@@ -25,11 +25,8 @@ from hzd_cli.model.optimization.slip_inspired import (
     kinematic_start,
     optimize_slip_inspired,
 )
-from hzd_cli.stages.optimize_multi_domain import (
-    MULTI_DOMAIN_TOL,
-    MultiDomainOptimizeResult,
-    warm_start,
-)
+from hzd_cli.stages.multi_domain_result import MULTI_DOMAIN_TOL, MultiDomainOptimizeResult
+from hzd_cli.stages.optimize_inputs import warm_start
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 
 log = logging.getLogger(__name__)

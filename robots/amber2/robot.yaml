@@ -7,11 +7,10 @@ description: >-
   actuated joints (hips, knees, ankles); a human-proportioned model (Winter 2009 fractions,
   H = 1.70 m, M = 70 kg) standing in for AMBER2, whose hardware parameters are unpublished.
 urdf: {file: amber2.urdf}
-start: gait_subject_mean.yaml  # the shipped gait (Zhao's HIO); --method hio starts from it unless --start or --from-scratch
 subject: ../../data/subject_mean.csv  # the human reference hzd optimize uses without --subject
 design: design_subject_mean.yaml  # collocation's start (the subject's design); --start wins, --from-scratch: the fit
 optimize:                    # hzd optimize's defaults for AMBER2; flags win
-  method: collocation        # designs from the human fit; --method hio starts from the shipped gait (docs/collocation.md)
+  method: collocation        # direct collocation (docs/collocation.md); gait_subject_mean.yaml is Zhao's HIO gait, shipped as a gait
 base: [x, z, pitch]          # the torso: hip position and torso pitch (counter-clockwise, leaning back)
 sides: {stance: left, swing: right}
 points:

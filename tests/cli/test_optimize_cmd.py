@@ -13,13 +13,22 @@ SUBJECT = REPO / "data" / "subject1.csv"
 
 
 @pytest.mark.slow
-def test_unsolved_hio_problem_fails_with_the_domain_and_no_artifact(tmp_path: Path):
+def test_an_unsolved_collocation_problem_fails_with_the_domain_and_no_artifact(tmp_path: Path):
+    """One IPOPT iteration from the fit solves nothing: the error names the domain and the rows, for
+    the subject's fit and for the reference subject's design tried after it, and nothing is written."""
     out = tmp_path / "amber2.optimize.h5"
-    result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "--robot", "amber2",
-                                      "--max-iterations", "1", "--restore-evaluations", "1", "--workers", "1",
-                                      "--method", "hio", "--from-scratch", "-o", str(out)])
+    result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "--robot", "amber2", "--from-scratch",
+                                      "--max-iterations", "1", "--workers", "1", "-o", str(out)])
     assert result.exit_code != 0
-    assert "domain 'pre_impact'" in result.output and "RC" in result.output
+    assert "domain 'post_impact'" in result.output and "Maximum_Iterations_Exceeded" in result.output
+    assert "RC3" in result.output and "Traceback" not in result.output
+    assert not out.exists()
+
+
+def test_no_iteration_is_refused_for_collocation_before_any_work(tmp_path: Path):
+    out = tmp_path / "never.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "amber2", "--max-iterations", "0", "-o", str(out)])
+    assert result.exit_code != 0 and "max_iterations" in result.output and "at least 1" in result.output
     assert not out.exists()
 
 

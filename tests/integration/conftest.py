@@ -20,8 +20,8 @@ def amber2_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict]:
     """`hzd run` of the fast variant of configs/zhao2016_amber2.yaml from the repository root (the
     configs name their data relative to it, as `make demo` runs them), with `--json`: its output
     folder and summary. The variant is the config with AMBER2_RUN_STEPS steps and the fast sweep's Poincare
-    map (tests/support/sweep.py); its optimize is the config's: AMBER2's warm start (the mean subject,
-    eps = 10, the shipped gait, no cost phase), which both its users check. They are in the xdist
+    map (tests/support/sweep.py); its optimize is the config's: AMBER2's collocation from the robot
+    YAML's design of the mean subject (eps = 20), which both its users check. They are in the xdist
     group ``AMBER2_RUN`` (tests/support/amber2.py; `make test` runs `--dist loadgroup`), so one
     worker runs it once."""
     out = tmp_path_factory.mktemp("zhao2016_amber2")

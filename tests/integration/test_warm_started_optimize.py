@@ -1,14 +1,13 @@
-"""Multi-domain gaits from optimize (warm-started from the shipped gait) to simulate: AMBER2 on the
-mean subject, ATRIAS on its SLIP reference.
+"""Multi-domain gaits from optimize (warm-started) to simulate: AMBER2 on the mean subject from its
+robot YAML's design, ATRIAS on its SLIP reference from its shipped gait.
 
-AMBER2's warm start is the optimize of `hzd run configs/zhao2016_amber2.yaml` (the same options), so its
+AMBER2's is the optimize of `hzd run configs/zhao2016_amber2.yaml` (the same options), so its
 test reads that one run (the session fixture ``amber2_run`` of tests/integration/conftest.py, shared
 with tests/integration/test_run.py) instead of optimizing again."""
 
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import h5py
 import numpy as np
@@ -18,7 +17,8 @@ from click.testing import CliRunner
 from hzd_cli.cli.main import hzd
 from hzd_cli.io.gait_file import load_gait
 from hzd_cli.model.optimization import slip_inspired as so
-from tests.support.amber2 import AMBER2_RUN, AMBER2_RUN_STEPS, SHIPPED_GAIT
+from hzd_cli.io.robot_library import ROBOTS_DIR
+from tests.support.amber2 import AMBER2_RUN, AMBER2_RUN_STEPS
 from tests.support.hzd_run import stage_summary
 from tests.support.paths import REPO
 
@@ -26,22 +26,24 @@ from tests.support.paths import REPO
 pytestmark = pytest.mark.slow
 
 SHIPPED = REPO / "robots" / "atrias" / "gait_slip.yaml"
+DESIGN = ROBOTS_DIR / "amber2" / "design_subject_mean.yaml"
 
 
 @pytest.mark.xdist_group(AMBER2_RUN)
-def test_warm_started_optimize_writes_an_artifact_simulate_reads(amber2_run):
-    """AMBER2 from the shipped gait with no cost phase: every row to 1e-6 at once (no Jacobian), the shipped fixed
-    point kept, an artifact with the periodicity rows and the human data, which simulate walks."""
+def test_amber2_from_its_design_writes_an_artifact_simulate_reads(amber2_run):
+    """AMBER2 from the robot YAML's design of the mean subject: a design within 5 % of that one's cost
+    (6.2886; from it the solve is well-conditioned, docs/limits.md) that meets its rows and passes the
+    check (the simulated step is the designed one, stable), an artifact with the human data and a
+    pre-impact configuration near the design's, which simulate walks."""
     folder, run = amber2_run
     out = folder / "optimize-phzd.h5"
     summary = stage_summary(run, "optimize-phzd")
-    assert summary["success"] and summary["max_equality"] < 1e-6 and summary["worst_inequality"] >= -1e-6
-    assert summary["iterations"] == 0                       # no difference Jacobian: the start meets every row
+    assert summary["method"] == "collocation" and abs(summary["cost"] / 6.2886 - 1.0) < 0.05
+    assert summary["max_violation"] < 1e-6 and summary["step_difference"] < 5e-3 and summary["max_eigenvalue"] < 1
     spec = load_gait(out)
-    assert spec.actuation == "multi_domain" and spec.initial_state.shape == (18,)
-    assert np.max(np.abs(spec.initial_state - load_gait(SHIPPED_GAIT).initial_state)) < 1e-6
+    assert spec.actuation == "multi_domain" and spec.initial_state.shape == (18,) and spec.epsilon == 20
+    assert np.max(np.abs(spec.initial_state[:9] - load_gait(DESIGN).initial_state[:9])) < 0.05   # q: the same step
     with h5py.File(out) as h5:
-        assert h5.attrs["multi_domain"] and "periodicity" in " ".join(h5["constraints/equalities"].attrs)
         assert h5["human/theta_sk/data"].shape == h5["human/t"].shape
     walked = stage_summary(run, "simulate")
     assert walked["gait"] == str(out) and walked["steps"] == AMBER2_RUN_STEPS and walked["contact_violations"] == 0

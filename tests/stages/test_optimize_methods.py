@@ -13,7 +13,7 @@ from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.errors import ConfigError
 from hzd_cli.io.robot_file import load_robot_description
 from hzd_cli.io.robot_library import robot_yaml_path
-from hzd_cli.stages.optimize import OptimizeConfig, method_without_start, with_robot_options
+from hzd_cli.stages.optimize import OptimizeConfig, with_robot_options
 from hzd_cli.stages.optimize_methods import METHODS, method_for
 from tests.support.paths import REPO
 
@@ -26,13 +26,13 @@ def _system(robot: str, cycle: str) -> HybridSystem:
 
 @pytest.mark.parametrize("robot, cycle, default", [
     ("kneed_biped", "full", "theorem1"), ("kneed_biped", "under", "theorem1"), ("bolt", "under", "theorem1"),
-    ("amber2", "multi_domain", "hio"), ("atrias", "multi_domain", "slip")])
+    ("amber2", "multi_domain", "collocation"), ("atrias", "multi_domain", "slip")])
 def test_each_robot_gets_the_method_its_reference_and_cycle_call_for(robot, cycle, default):
     assert method_for(None, _system(robot, cycle)).name == default
 
 
 @pytest.mark.parametrize("name, robot, cycle, reason", [
-    ("theorem1", "amber2", "multi_domain", "has 3 domains"), ("hio", "kneed_biped", "full", "has one domain"),
+    ("theorem1", "amber2", "multi_domain", "has 3 domains"), ("theorem1", "atrias", "multi_domain", "not human"),
     ("slip", "amber2", "multi_domain", "not 'slip'"), ("collocation", "atrias", "multi_domain", "'slip'")])
 def test_a_method_that_cannot_pose_the_problem_says_why(name, robot, cycle, reason):
     with pytest.raises(ValueError, match=reason):
@@ -109,21 +109,10 @@ def test_a_robot_with_one_cycle_runs_it_under_its_own_name(monkeypatch):
     assert config.actuation == system.variant == "under"
 
 
-@pytest.mark.parametrize("robot, cycle, options, chosen", [
-    ("amber2", "multi_domain", {"from_scratch": True}, "collocation"),      # no start: HIO crawls from the fit
-    ("amber2", "multi_domain", {}, None),                                   # the shipped start: the robot's default
-    ("amber2", "multi_domain", {"from_scratch": True, "start": Path("gait.yaml")}, None),
-    ("kneed_biped", "under", {"from_scratch": True}, None),                 # one domain: Theorem 1
-    ("atrias", "multi_domain", {"from_scratch": True}, None)])              # the SLIP reference
-def test_a_multi_domain_human_gait_with_no_start_is_designed_by_collocation(robot, cycle, options, chosen):
-    assert method_without_start(OptimizeConfig(subject=SUBJECT, robot=robot, **options), _system(robot, cycle)) == chosen
-
-
-def test_amber2_is_designed_by_collocation_not_from_its_shipped_hio_gait(monkeypatch):
-    """AMBER2's YAML asks for collocation (``optimize: method``). Its shipped gait (Zhao's HIO, the
-    YAML's ``start:``) is not the transcription's start (``--from-scratch``: the fit; without it, the
-    YAML's ``design:``, tests/stages/test_optimize_collocation.py); a gait named by ``--start`` is, and
-    ``--method hio`` still starts from the shipped gait."""
+def test_amber2_is_designed_by_collocation_from_a_given_start_or_its_fit(monkeypatch):
+    """AMBER2 is designed by collocation: from its fit with ``--from-scratch`` (without it, from the
+    YAML's ``design:``, tests/stages/test_optimize_collocation.py), from a gait named by ``--start``.
+    Its shipped HIO gait is a gait, not a start: the YAML names no ``start:``."""
     import hzd_cli.stages.optimize_collocation as stage
     from hzd_cli.stages.optimize import run_optimize
     from hzd_cli.stages.optimize_inputs import warm_start
@@ -142,4 +131,4 @@ def test_amber2_is_designed_by_collocation_not_from_its_shipped_hio_gait(monkeyp
         with pytest.raises(RuntimeError, match="stopped"):
             run_optimize(OptimizeConfig(robot="amber2", workers=1, start=start, from_scratch=start is None))
     assert starts[0] is None and starts[1] is not None
-    assert warm_start(OptimizeConfig(robot="amber2", method="hio"), amber2()) is not None
+    assert description.start is None and warm_start(OptimizeConfig(robot="amber2"), amber2()) is None

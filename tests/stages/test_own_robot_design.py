@@ -28,13 +28,14 @@ def test_a_robot_with_no_start_is_posed_by_collocation_with_exact_derivatives(tm
     from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
     from hzd_cli.model.optimization.collocation.transcription import GaitTranscription
     from hzd_cli.model.optimization.derivative_check import check_derivatives
-    from hzd_cli.stages.optimize import OptimizeConfig, method_without_start
+    from hzd_cli.stages.optimize import OptimizeConfig
+    from hzd_cli.stages.optimize_methods import method_for
     from hzd_cli.stages.optimize_collocation import reference_of
 
     robot = write_small_amber2(tmp_path)
     config = OptimizeConfig(robot=str(robot), subject=Path(str(REPO / "data" / "subject_mean.csv")))
     system = HybridSystem(RobotChoice.resolve(str(robot)).build(), "multi_domain")
-    assert method_without_start(config, system) == "collocation"
+    assert method_for(config.method, system).name == "collocation"
     assert max(a.limit for a in system.robot.description.actuators.values()) == TORQUE
     reference = reference_of(config, system)
     settings = TranscriptionSettings(epsilon=20.0, intervals=(2, 2, 2))

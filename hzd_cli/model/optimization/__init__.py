@@ -4,10 +4,8 @@ The problems (each turns a reference into a gait):
 
 * :mod:`~hzd_cli.model.optimization.phzd_problem` – Ames 2011 Theorem 1 / Jiang (10) on a
   single domain: the human-data cost (11) over alpha under (C1)-(C3), closed form, no simulation;
-* :mod:`~hzd_cli.model.optimization.human_inspired` – Zhao's HIO problem (52) on a multi-domain
-  cycle with the human reference (RC1-RC11, cost (57)), constraints by simulated steps;
-* :mod:`~hzd_cli.model.optimization.slip_inspired` – the same with the SLIP reference
-  (SC1-SC9, cost (59)), for ATRIAS;
+* :mod:`~hzd_cli.model.optimization.slip_inspired` – Zhao's problem (52) with the SLIP reference
+  (SC1-SC9, cost (59)) on ATRIAS's two domains, constraints by simulated steps;
 * :mod:`~hzd_cli.model.optimization.collocation` – any cycle of a robot YAML as one sparse NLP by
   Hermite-Simpson direct collocation with exact first derivatives (Hereid et al. 2018), with
   :mod:`~hzd_cli.model.optimization.references` (what a gait is fitted to),
@@ -22,6 +20,6 @@ The solvers:
 * :mod:`~hzd_cli.model.optimization.derivative_check` – its derivatives against differences;
 * :mod:`~hzd_cli.model.optimization.constrained_least_squares`,
   :mod:`~hzd_cli.model.optimization.feasibility`, :mod:`~hzd_cli.model.optimization.multi_domain` –
-  the first-order solvers of the simulated-step problems (Levenberg-Marquardt restoration and a
+  the first-order solvers of the simulated-step problem (Levenberg-Marquardt restoration and a
   composite-step SQP over difference Jacobians).
 """

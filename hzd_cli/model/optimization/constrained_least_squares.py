@@ -36,7 +36,7 @@ the Jacobian reuse (Broyden updates) are those of
 :func:`hzd_cli.model.optimization.feasibility.solve_feasibility`.
 
 Why not a quadratic penalty w |r|^2 + |c^-|^2 (the solver before): its minimizer violates the
-constraints by O(w), and on AMBER2's HIO problem the way back was long. Measured with
+constraints by O(w), and on AMBER2's former HIO problem the way back was long. Measured with
 ``hzd optimize --robot amber2 --subject data/subject11.csv --epsilon 10`` (w = 1e-4): the
 penalty phase (24 Jacobians, 85 s) ended at cost 8.53 with RC8 and RC9-10 rows violated by
 1.4e-3, whose linearization needed a step of 0.45 to satisfy (0.029 for the equalities alone, a

@@ -12,7 +12,7 @@ each step from the linearized problem, with *all* inequality rows in it:
 semismooth Newton iteration on its active set costs nothing next to one Jacobian of
 the gait constructions. A least-squares solver that linearizes only the rows violated
 at the current point (scipy's ``least_squares`` on min(0, g)) steps across the
-satisfied ones and zig-zags: measured on AMBER2's HIO problem, 250 evaluations left a
+satisfied ones and zig-zags: measured on AMBER2's former HIO problem, 250 evaluations left a
 violation of 1.5e-2. The damping lambda follows the ratio of the actual to the
 predicted decrease of m (Nocedal & Wright, Alg. 4.1 with the Marquardt update).
 

@@ -1,12 +1,12 @@
-"""What a multi-domain gait optimization returns, and the solver both of Zhao's use.
+"""What a simulation-based multi-domain gait optimization returns, and its solver.
 
-Zhao's HIO problem (52) takes two forms: the human-data fit of Appendix A (AMBER2,
-:mod:`hzd_cli.model.optimization.human_inspired`) and the SLIP-inspired optimization (63)
-of Appendix B (ATRIAS, :mod:`hzd_cli.model.optimization.slip_inspired`). Both extend the
-parameters alpha to beta with a few numbers that fix a point of the zero dynamics
-surface (hip positions, pre-impact zero-dynamics state), impose named equality and
-inequality constraints and return a :class:`MultiDomainResult`, which the optimize stage
-writes and ``simulate`` / ``stability`` / ``export-trajectory`` read like any gait.
+Zhao's SLIP-inspired optimization (63) of Appendix B (ATRIAS,
+:mod:`hzd_cli.model.optimization.slip_inspired`) extends the parameters alpha to beta with a few
+numbers that fix a point of the zero dynamics surface (hip positions, pre-impact zero-dynamics
+state), imposes named equality and inequality constraints on simulated steps and returns a
+:class:`MultiDomainResult`, which the optimize stage writes and ``simulate`` / ``stability`` /
+``export-trajectory`` read like any gait. (Its human-data twin, Appendix A, is designed by direct
+collocation instead: :mod:`hzd_cli.model.optimization.collocation`.)
 """
 
 from __future__ import annotations

@@ -77,10 +77,10 @@ approximation: motor angles approximate link angles; t^S is used as tau). The op
 minimizes it times :data:`COST_SCALE`.
 
 Solver (:func:`optimize_slip_inspired`): Levenberg-Marquardt on the constraints
-(:func:`hzd_cli.model.optimization.multi_domain.restore_feasibility`, the solver of AMBER2's HIO
-problem), first on SC1-SC9 alone from the start, then with the periodicity rows, then
-optionally the cost (59) on the constraints (a composite-step SQP) and the constraints again,
-with :data:`REFRESH` accepted steps per difference Jacobian (Broyden updates in between). Forward differences need
+(:func:`hzd_cli.model.optimization.multi_domain.restore_feasibility`), first on SC1-SC9 alone
+from the start, then with the periodicity rows, then optionally the cost (59) on the constraints
+(a composite-step SQP) and the constraints again, with :data:`REFRESH` accepted steps per
+difference Jacobian (Broyden updates in between). Forward differences need
 FD_STEP = 1e-7: the stiff, lightly damped springs (swing-leg mode ~120 rad/s, body bounce
 ~27 rad/s) make the end state of a step strongly curved in the knee constants and in
 theta_z_dot^-.

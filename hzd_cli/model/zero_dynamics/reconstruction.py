@@ -81,8 +81,8 @@ def integrate_step(loop: ClosedLoop, x_minus: np.ndarray, rate: float) -> JointT
 
 def integrate_cycle(loop: ClosedLoop, x_minus: np.ndarray, rate: float) -> JointTrajectory:
     """One step of a multi-domain gait's closed loop from its state before the major impact, every
-    domain sampled at ``rate`` (its designed step is the closed loop's, Zhao Appendix A as posed
-    by :mod:`hzd_cli.model.optimization.human_inspired`); every domain uses the same actuators."""
+    domain sampled at ``rate`` (its designed step is the closed loop's, Zhao Appendix A); every
+    domain uses the same actuators."""
     sim = Simulator(loop, Tolerances(1e-11, 1e-11), samples_per_second=rate)
     segments = sim.run(x_minus, 1, record=True).segments
     n, t0 = loop.n, segments[0].t[0]

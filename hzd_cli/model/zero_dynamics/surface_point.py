@@ -48,9 +48,6 @@ class SurfaceConditions:
         fixed_rates: Coordinate index -> value of v.
         contact_x: Contact role -> its world x [m], for contacts after the first (whose x is
             otherwise free: fixed by the guard, or by where the foot landed).
-        y2, dy2: Values of the domain's relative degree two outputs and their rates [rad, rad/s]
-            instead of zero (a point the closed loop passes off PZ, :mod:`output_transient`);
-            empty: zero.
     """
 
     hip: float | None = None
@@ -59,8 +56,6 @@ class SurfaceConditions:
     fixed: tuple[tuple[int, float], ...] = ()
     fixed_rates: tuple[tuple[int, float], ...] = ()
     contact_x: tuple[tuple[str, float], ...] = ()
-    y2: tuple[float, ...] = ()
-    dy2: tuple[float, ...] = ()
 
 
 class SurfacePoints:
@@ -106,8 +101,7 @@ class SurfacePoints:
                 velocity, y2 = state.velocity, state.y2
             else:
                 velocity, y2 = output(gait.velocity_output)(kin), [output(n)(kin) - t for n, t in zip(names, targets)]
-            offset = cond.y2 or (0.0,) * len(y2)
-            res, jac = [pos, [y.value - o for y, o in zip(y2, offset)]], [J, *[y.J[None, :] for y in y2]]
+            res, jac = [pos, [y.value for y in y2]], [J, *[y.J[None, :] for y in y2]]
             if cond.hip is not None:
                 res.append([velocity.value - cond.hip])
                 jac.append(velocity.J[None, :])
@@ -136,8 +130,7 @@ class SurfacePoints:
         kin = RobotKinematics(self.robot, q, np.zeros(self.robot.nv))
         J, _, _, _ = contact_constraints(kin, domain.contacts)
         state = output_state(kin, gait, gait.outputs_of(i), tau_start)
-        rates = np.asarray(cond.dy2, float) if cond.dy2 else np.zeros(len(state.y2))
-        rows, rhs = [J, *[y.J[None, :] for y in state.y2]], [np.zeros(J.shape[0]), rates]
+        rows, rhs = [J, *[y.J[None, :] for y in state.y2]], [np.zeros(J.shape[0]), np.zeros(len(state.y2))]
         if cond.speed is not None:
             rows.append(state.velocity.J[None, :])
             rhs.append([cond.speed])

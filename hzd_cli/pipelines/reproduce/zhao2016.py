@@ -40,7 +40,7 @@ from hzd_cli.pipelines.reproduce.paper_numbers import (
 )
 from hzd_cli.stages.figures.plot import FiguresConfig, run_figures
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
-from hzd_cli.stages.optimize_multi_domain import MULTI_DOMAIN_TOL, correlations_of
+from hzd_cli.stages.multi_domain_result import MULTI_DOMAIN_TOL, correlations_of
 from hzd_cli.stages.simulate import SimulateConfig, run_simulate
 from hzd_cli.stages.slip_gait import SlipConfig, run_slip
 from hzd_cli.stages.stability import StabilityConfig, run_stability

@@ -156,10 +156,9 @@ def test_an_edge_without_relabelling_keeps_the_labels(name, index):
 
 
 def amber2_files(tmp_path: Path, edit) -> Path:
-    """A copy of AMBER2's YAML (its URDF by absolute path, no start gait or design) with ``edit`` applied."""
+    """A copy of AMBER2's YAML (its URDF by absolute path, no design) with ``edit`` applied."""
     raw = yaml.safe_load((ROBOTS_DIR / "amber2" / "robot.yaml").read_text())
     raw["urdf"] = {"file": str(ROBOTS_DIR / "amber2" / "amber2.urdf")}
-    raw.pop("start")
     raw.pop("design")
     edit(raw)
     path = tmp_path / "robot.yaml"

@@ -51,7 +51,6 @@ def test_declared_output_may_not_shadow_a_builtin(tmp_path: Path):
 def test_a_reset_that_holds_a_contact_not_in_its_domain_is_refused(tmp_path: Path):
     raw = yaml.safe_load((ROBOTS_DIR / "amber2" / "robot.yaml").read_text())
     raw["urdf"] = {"file": str(ROBOTS_DIR / "amber2" / "amber2.urdf")}
-    raw.pop("start")
     raw.pop("design")
     raw["hybrid"]["multi_domain"][1]["reset"] = {"impact": [], "holds": ["swing_toe"]}
     path = tmp_path / "robot.yaml"

@@ -1,13 +1,11 @@
-"""``hzd optimize`` on a multi-domain cycle: Zhao's HIO problem (52).
+"""What the multi-domain optimize methods write and print: the artifact of a multi-domain gait.
 
-With the human reference (Appendix A, e.g. AMBER2's three domains) the cost is the
-human-data cost (57) and the constraints RC1-RC11 of
-:mod:`hzd_cli.model.optimization.human_inspired`; the start is the ECWF fit (26) of the
-subject with the hip offset p0 and the heel-lift and foot-flat shares of the step from the
-human data.
-Writes an ``optimize`` artifact that ``simulate``, ``stability`` and
-``export-trajectory`` read like a single-domain one (its initial state is the designed
-pre-impact state on the last domain's guard), with every constraint by name.
+The SLIP-inspired method (:mod:`hzd_cli.stages.optimize_slip_inspired`, Zhao (63)) writes a
+:class:`MultiDomainOptimizeResult`; it and the collocation method
+(:mod:`hzd_cli.stages.optimize_collocation`) share the outputs they declare, the human data of the
+artifact and the correlations with it. The artifact's initial state is the designed pre-impact state
+on the last domain's guard, so ``simulate``, ``stability`` and ``export-trajectory`` read it like a
+single-domain one, with every constraint by name.
 """
 
 from __future__ import annotations
@@ -20,26 +18,12 @@ import h5py
 import numpy as np
 import yaml
 
-from hzd_cli.errors import ConfigError, InfeasibleError
-from hzd_cli.human.subject import Subject
 from hzd_cli.io.artifact import write_artifact
-from hzd_cli.io.config import as_dict
 from hzd_cli.io.gait_file import GaitSpec
-from hzd_cli.io.robot_library import RobotChoice
-from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
-from hzd_cli.model.optimization.human_inspired import (
-    COST_EVALUATIONS,
-    HIOProblem,
-    HIOSettings,
-)
 from hzd_cli.model.optimization.multi_domain import MultiDomainResult
-from hzd_cli.model.outputs.definitions import output
 from hzd_cli.model.outputs.gait import Gait
-from hzd_cli.model.outputs.human_kinematics import HumanKinematics
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
-from hzd_cli.stages.fit import fit_subject
-from hzd_cli.stages.optimize_inputs import warm_start
 
 #: Equalities a multi-domain solution must meet (the issue's 1e-6).
 MULTI_DOMAIN_TOL = 1e-6
@@ -98,21 +82,6 @@ class MultiDomainOptimizeResult:
                 h5.create_dataset(f"curves/{key}", data=value)
 
 
-def human_start(system: HybridSystem, subject: Subject,
-                names: tuple[str, ...]) -> tuple[Gait, float, tuple[float, float]]:
-    """The ECWF fit (26) of the outputs as a gait, the human hip offset p0 [m] and the shares of the
-    step at heel lift and at foot flat (the ends of v^i and v+)."""
-    fit = fit_subject(subject, names, "ecwf")
-    params = fit.params()
-    gait = Gait(names[0], float(params[names[0]][0]), names[1:], {n: "ecwf" for n in names[1:]},
-                {n: params[n] for n in names[1:]})
-    p0 = float(np.asarray(output(names[0])(HumanKinematics.of_subject(subject)))[0])
-    events = (subject.metadata or {}).get("events", {})
-    shares = (float(events.get("stance_heel_lift", {}).get("mean_fraction", 0.5)),
-              float(events.get("stance_foot_flat", {}).get("mean_fraction", 0.15)))
-    return system.gait_for(gait), p0, shares
-
-
 def write_human_outputs(h5: h5py.File, data: HumanOutputs, correlations: dict[str, float]) -> None:
     """The ``human`` group of an optimize artifact: the human outputs the cost compares with."""
     group = h5.create_group("human")
@@ -139,39 +108,3 @@ def correlation_lines(correlations: dict[str, float]) -> list[str]:
     return [f"{'output':<12}{'correlation':>12}"] + [
         f"{n:<12}{c:12.4f}" if np.isfinite(c) else f"{n:<12}{'-':>12}  (the human reference is constant)"
         for n, c in correlations.items()]
-
-
-def run_multi_domain(config, choice: RobotChoice, system: HybridSystem) -> MultiDomainOptimizeResult:
-    """Solve the HIO problem for the subject's human reference and write the artifact."""
-    subject = read_subject_csv(config.subject)
-    names = declared_outputs(config, system)
-    if len(names) < 2:
-        raise ConfigError(f"the domains of cycle '{system.variant}' declare no outputs", key="actuation",
-                          hint="list each domain's outputs in the robot YAML (docs/robots.md)")
-    start, p0, shares = human_start(system, subject, names)
-    data = HumanOutputs.of_subject(subject, names)
-    settings = HIOSettings(sigma=config.sigma, h_max=config.h_max, min_step_length=config.min_step_length,
-                           max_step_time=config.max_step_time or 2.0 * data.duration, epsilon=config.epsilon)
-    problem = HIOProblem(system, data, start, settings)
-    warm = warm_start(config, system)
-    if warm is not None:
-        x0 = problem.start_from_gait(warm.gait, warm.initial_state)
-    else:
-        x0 = problem.start_vector(start, p0, shares[0], data.duration, shares[1])
-    result = problem.solve(x0,
-                           max_iterations=COST_EVALUATIONS if config.max_iterations is None else config.max_iterations,
-                           tolerance=MULTI_DOMAIN_TOL, workers=config.workers,
-                           restore_evaluations=config.restore_evaluations, zhao_first=warm is None)
-    if not result.success:
-        violated = result.violated(MULTI_DOMAIN_TOL)
-        listing = "; ".join(f"{k} (by {v:.3g})" for k, v in sorted(violated.items(), key=lambda kv: -kv[1])[:4])
-        raise InfeasibleError(f"the HIO problem was not solved to {MULTI_DOMAIN_TOL:g} ({result.message}); at the "
-                              f"best point: {listing or 'solver did not converge'}", domain=system.domains[-1].name,
-                              residuals=violated, hint="raise --max-iterations, loosen --min-step-length or --h-max")
-    spec = GaitSpec(choice, system.variant, result.gait, config.epsilon, None, result.x_minus, Path(config.subject))
-    out = MultiDomainOptimizeResult(spec, result, data, subject.name, correlations_of(data, result.gait),
-                                    list(system.robot.coordinates))
-    path = config.output or Path("out") / f"{Path(config.subject).stem}.{system.robot.name}.optimize.h5"
-    out.write(path, as_dict(config), {"subject": config.subject})
-    out.artifact = path
-    return out
