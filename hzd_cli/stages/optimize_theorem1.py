@@ -93,7 +93,7 @@ class OptimizeResult:
         rows.append(f"{g.velocity_output:<11}{g.v_hip:9.4f}{'':>45}{r.output_costs[g.velocity_output]:9.4f}"
                     f"{r.correlations[g.velocity_output]:9.4f}")
         for name in g.outputs:
-            cells = "".join(f"{a:9.4f}" for a in g.params[name])
+            cells = "".join(_cell(a) for a in g.params[name])
             rows.append(f"{name:<11}{'*':>9}{cells}{r.output_costs[name]:9.4f}{r.correlations[name]:9.4f}")
         checks = (f"(C1) max |y2(vartheta)| = {np.max(np.abs(p.c1)):.2e}, (C2) max = {np.max(np.abs(p.c2)):.2e}, "
                   f"(C3) dh/dt = {p.c3:.3f} m/s, tau(vartheta) = {p.tau_end:.4f} s (t_K = {self.data.duration:.4f} s); "
@@ -200,3 +200,9 @@ def run_theorem1(config: OptimizeConfig, choice: RobotChoice, system: HybridSyst
     out.write(path, as_dict(config), inputs)
     out.artifact = path
     return out
+
+
+def _cell(a: float) -> str:
+    """A parameter in the table's 9 columns: fixed point, or exponent where that would not fit or show it
+    (a critically damped output's a2 near zero and its a3 = b / a2, docs/performance.md)."""
+    return f"{a:9.4f}" if a == 0.0 or 1e-2 <= abs(a) < 1e4 else f"{a:9.2e}"

@@ -34,10 +34,14 @@ def test_cli_optimize_simulate_stability_end_to_end(optimized, tmp_path):
 
 
 def test_under_actuated_gait_is_periodic_and_stable(tmp_path):
-    """Ames Sect. 6: without ankle torque the optimizer's point is a fixed point of a stable orbit."""
+    """Ames Sect. 6: without ankle torque the optimizer's point is a fixed point of a stable orbit.
+    SLSQP converges (in the damped-limit variables; in Ames's (a2, a3) it ran to its 200-iteration
+    limit) to the infimum 4.466386, which the cost reaches along a2 a3 = 9.42 as a2 -> 0 (the rows met
+    by Gauss-Newton at a2 = 1e-3, docs/performance.md)."""
     out = tmp_path / "under.h5"
     result = run_optimize(OptimizeConfig(subject=SUBJECT, actuation="under", starts=1, output=out))
-    assert result.result.success
+    assert result.result.success and result.result.message == "Optimization terminated successfully"
+    assert abs(result.result.cost - 4.466386) < 1e-4 and result.result.iterations < 100
     runner = CliRunner()
     st = runner.invoke(hzd, ["stability", str(out), "-o", str(tmp_path / "st.h5"), "--json", "--no-verify"])
     assert st.exit_code == 0, st.output

@@ -1,8 +1,10 @@
 """An SLSQP callback that stops the solver once it wanders off its best feasible point.
 
-On the under-actuated Theorem-1 problem (Ames 2011 Sect. 6) SLSQP reaches a point that meets every
-constraint near the optimum within tens of iterations, then leaves it, trading constraint violation
-for cost along the curved constraint surface, until its iteration limit (docs/performance.md). The
+On the under-actuated Theorem-1 problem (Ames 2011 Sect. 6) in Ames's parameters SLSQP reached a
+point that meets every constraint near the optimum within tens of iterations, then left it, trading
+constraint violation for cost along the curve towards the walking functions' critically damped
+limit, until its iteration limit (docs/performance.md); in the variables of
+:mod:`~hzd_cli.model.optimization.damped_limit` it converges, and this stays a safeguard. The
 callback keeps the cheapest iterate that meets the constraints to the tolerance and stops the solver
 (``StopIteration``, which scipy's SLSQP honours) when STALL iterations in a row have not lowered that
 cost by a relative RTOL.

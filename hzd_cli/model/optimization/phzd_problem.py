@@ -13,6 +13,8 @@ from the unconstrained fit and seeded perturbations of it (multi-start; the same
 gives the same result), each run stopped once it no longer improves on its best feasible
 iterate (:mod:`hzd_cli.model.optimization.feasible_stall`); the cost gradient is analytic and
 the constraint Jacobians exact (phzd_sensitivity, restricted_map_sensitivity; no simulation).
+SLSQP works in :mod:`~hzd_cli.model.optimization.damped_limit`'s variables, in which the walking
+functions' critically damped limit, where the under-actuated optimum lies, is a finite point.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ import numpy as np
 from scipy.optimize import minimize
 
 from hzd_cli.errors import HzdError, InfeasibleError
+from hzd_cli.model.optimization.damped_limit import DampedLimitVariables
 from hzd_cli.model.optimization.feasible_stall import FeasibleStall
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
@@ -297,14 +300,18 @@ class PHZDProblem:
         x0 = start.vector()
         candidates = [x0] + [x0 * (1.0 + spread * rng.standard_normal(x0.size)) for _ in range(starts - 1)]
         best, history = None, []
+        v = DampedLimitVariables(start)
         for index, xs in enumerate(candidates):
             watch = FeasibleStall(self.cost, self.violation, tolerance, self._reporter(index, len(candidates)))
             with np.errstate(all="ignore"):       # diverging trial points are rejected by value, not warned about
-                sol = minimize(self.cost, xs, jac=self.cost_gradient, method="SLSQP", callback=watch,
-                               constraints=[{"type": "eq", "fun": self.equalities, "jac": self.equality_jacobian},
-                                            {"type": "ineq", "fun": self.inequalities,
-                                             "jac": self.inequality_jacobian}],
+                sol = minimize(_on_gait(v, self.cost), v.to_solver(xs), jac=_gradient_on_gait(v, self.cost_gradient),
+                               method="SLSQP", callback=_on_gait(v, watch),
+                               constraints=[{"type": "eq", "fun": _on_gait(v, self.equalities),
+                                             "jac": _jacobian_on_gait(v, self.equality_jacobian)},
+                                            {"type": "ineq", "fun": _on_gait(v, self.inequalities),
+                                             "jac": _jacobian_on_gait(v, self.inequality_jacobian)}],
                                options={"maxiter": max_iterations, "ftol": 1e-12})
+            sol.x = v.to_gait(sol.x)
             watch.apply(sol)
             violation = self.violation(sol.x)
             feasible = violation < tolerance
@@ -353,3 +360,18 @@ class PHZDProblem:
         ok = bool(sol.success) and self.violation(sol.x) < tol
         return OptimizationResult(g, point, float(sum(costs.values())), costs, cors, ok, str(sol.message), starts,
                                   int(sol.nit), seconds, history)
+
+
+def _on_gait(v: DampedLimitVariables, f):
+    """f of the gait vector as a function of the solver's variables z."""
+    return lambda z: f(v.to_gait(z))
+
+
+def _gradient_on_gait(v: DampedLimitVariables, gradient):
+    """The gradient in z of a function whose gradient in the gait vector is ``gradient`` (chain rule)."""
+    return lambda z: v.jacobian(z).T @ gradient(v.to_gait(z))
+
+
+def _jacobian_on_gait(v: DampedLimitVariables, jacobian):
+    """The Jacobian in z of rows whose Jacobian in the gait vector is ``jacobian`` (chain rule)."""
+    return lambda z: jacobian(v.to_gait(z)) @ v.jacobian(z)
