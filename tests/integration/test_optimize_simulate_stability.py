@@ -3,6 +3,7 @@ under-actuated gait of Ames Sect. 6 from optimize to stability."""
 
 import json
 
+import numpy as np
 import pytest
 from click.testing import CliRunner
 
@@ -47,3 +48,18 @@ def test_under_actuated_gait_is_periodic_and_stable(tmp_path):
     assert st.exit_code == 0, st.output
     s = json.loads(st.output)
     assert s["stable"] and s["distance_to_given_point"] < 1e-6
+
+
+def test_an_under_actuated_gait_of_subject_7_within_the_rate_bounds_walks(tmp_path):
+    """Subject 7 without ankle torque: without the bound on the walking functions' rates SLSQP put a
+    888 rad/s oscillation into the stance knee that pulls the foot off the ground 2 ms into the step,
+    and the stage refused it; with it the gait passes the stage's simulated step and is stable."""
+    from hzd_cli.model.optimization.phzd_problem import MAX_RATE
+    out = tmp_path / "under7.h5"
+    result = run_optimize(OptimizeConfig(subject=REPO / "data" / "subject7.csv", actuation="under", output=out))
+    assert result.result.success and out.is_file()
+    for params in result.spec.gait.params.values():
+        assert np.all(np.abs(params[[1, 3]]) <= MAX_RATE + 1e-9)
+    st = CliRunner().invoke(hzd, ["stability", str(out), "-o", str(tmp_path / "st.h5"), "--json", "--no-verify"])
+    assert st.exit_code == 0, st.output
+    assert json.loads(st.output)["stable"]

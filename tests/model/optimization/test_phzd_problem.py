@@ -9,7 +9,8 @@ import pytest
 
 from hzd_cli.errors import InfeasibleError
 from hzd_cli.io.gait_file import closed_loop_of, load_gait
-from hzd_cli.model.optimization.phzd_problem import INFEASIBLE_VALUE, PHZDProblem
+from hzd_cli.model.optimization.phzd_problem import INFEASIBLE_VALUE, MAX_RATE, PHZDProblem, rate_bounds
+from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
 from hzd_cli.model.zero_dynamics.closed_form_periodicity import ClosedFormPeriodicity
 from hzd_cli.stages.optimize import OptimizeConfig, run_optimize
@@ -86,3 +87,15 @@ def test_the_constraint_jacobians_slsqp_gets_agree_with_central_differences(unde
         assert exact.shape == differences.shape
         scale = np.maximum(np.max(np.abs(differences), axis=1, keepdims=True), 1e-3)
         assert np.max(np.abs(exact - differences) / scale) < TOLERANCE
+
+
+def test_the_rate_bounds_hold_each_damped_functions_frequencies_and_decay_rates_only():
+    """+-MAX_RATE on a2 and a4 of a CWF and on a2, a4 and a6 of an ECWF (the gait vector's layout: v_hip,
+    then each output's parameters); v_hip, the amplitudes and the offsets are free."""
+    gait = Gait("p_hip", 0.9, ("theta_sk", "theta_hip"), {"theta_sk": "cwf", "theta_hip": "ecwf"},
+                {"theta_sk": np.ones(5), "theta_hip": np.ones(7)})
+    lower, upper = rate_bounds(gait)
+    bounded = [2, 4, 7, 9, 11]                 # CWF a2, a4 (x 1..5), ECWF a2, a4, a6 (x 6..12)
+    assert np.array_equal(np.flatnonzero(np.isfinite(upper)), bounded)
+    assert np.all(upper[bounded] == MAX_RATE) and np.all(lower[bounded] == -MAX_RATE)
+    assert np.all(np.isinf(lower[[0, 1, 3, 5, 6, 8, 10, 12]]))
