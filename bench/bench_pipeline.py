@@ -5,7 +5,8 @@ Times, on this machine (median of repeats where cheap):
 * ``fit``: all seven of Jiang's candidate outputs of one subject (target < 1 s);
 * ``optimize (full, 1 start)`` and ``(full, 3 starts)``: Ames Theorem 1 (target < 1 s;
   Ames Sect. 6: about 10 s; the naive baseline of the product guide: 16.5 s);
-* ``optimize (under)``: the under-actuated ankle (target < 30 s; Ames: about 12 min);
+* ``optimize (under)``: the under-actuated ankle with the default 3 starts, as users run it (issue 17's
+  target < 5 s; Ames: about 12 min);
 * ``simulate 10 steps`` and ``stability`` (target < 2 s; naive baseline: about 4 min for
   both together).
 
@@ -59,9 +60,9 @@ def main() -> None:
     t, _ = timed(lambda: run_stability(StabilityConfig(gait=gait, verify=False, output=tmp / "st.h5")))
     rows.append(("stability: Newton + Jacobian (no check run)", t, 2.0, 240.0))
     if not args.skip_under:
-        t, _ = timed(lambda: run_optimize(OptimizeConfig(subject=args.subject, actuation="under", starts=1,
+        t, _ = timed(lambda: run_optimize(OptimizeConfig(subject=args.subject, actuation="under",
                                                          output=tmp / "under.h5")))
-        rows.append(("optimize: under-actuated, 1 start", t, 30.0, 720.0))
+        rows.append(("optimize: under-actuated, 3 starts (default)", t, 5.0, 720.0))
     print(f"{'task':<46}{'time [s]':>10}{'target [s]':>12}{'ratio':>8}{'reference [s]':>15}{'speed-up':>10}")
     for name, t, target, reference in rows:
         ratio = f"{t / target:8.2f}" if target else f"{'':>8}"
