@@ -1,7 +1,8 @@
 # Bolt's gait for subject 1 (single support, no ankle torque; base upright through theta_tor),
 # written by `hzd optimize --robot bolt --subject data/subject1.csv`: direct collocation on 24
 # Hermite-Simpson intervals (robot.yaml's optimize:), human-data cost (57) 2.7003, checked by the
-# simulator (designed minus simulated step 1.1e-3) and the Poincare map (largest |lambda| 0.712).
+# simulator (designed minus simulated step 1.1e-3) and the Poincare map (largest |lambda| 0.712). Written
+# before the collocation bounded the walking functions' rates (2026-12-25); that command now gives 2.7667.
 # `hzd simulate`, `hzd stability` and `hzd validate` read it directly (README.md: Gait).
 robot: bolt
 actuation: under

@@ -28,8 +28,9 @@ import numpy as np
 from scipy.optimize import Bounds, minimize
 
 from hzd_cli.errors import HzdError, InfeasibleError
-from hzd_cli.model.optimization.damped_limit import DAMPED, DampedLimitVariables
+from hzd_cli.model.optimization.damped_limit import DampedLimitVariables
 from hzd_cli.model.optimization.feasible_stall import FeasibleStall
+from hzd_cli.model.optimization.walking_rates import rate_bounds
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
 from hzd_cli.model.recent_values import recent_value
@@ -57,11 +58,9 @@ DENSE_FRACTIONS = np.linspace(0.1, 0.95, 18)
 MIN_CLEARANCE = 1e-4
 #: Constraint value returned where (23) has no solution, so SLSQP backs off.
 INFEASIBLE_VALUE = 1.0
-#: Largest |frequency| and |decay rate| of a damped walking function, a2 and a4 of the CWF and ECWF
-#: (a6 too for the ECWF) [rad/s, 1/s]: about twice the fastest of the shipped subjects' fits (a2 up to
-#: 17.1 rad/s, |a4| up to 4.5 1/s). The cost holds the functions only at the data's samples and the
-#: rows only at the impact, so faster transients cost the solver nothing: without the bound it used
-#: stance-knee frequencies of 888-2210 rad/s that pull the foot off the ground within 4 ms (docs/limits.md).
+#: Largest |rate| of a damped walking function (walking_rates.py) [rad/s, 1/s]: about twice the fastest of
+#: the shipped subjects' CWF fits (a2 up to 17.1 rad/s). Without it SLSQP met the rows with stance-knee
+#: frequencies of 888-2210 rad/s (docs/limits.md); at 60 subject 7's gait still pulled on the ground.
 MAX_RATE = 30.0
 #: Parameter vectors whose PHZD points, clearances and derivatives are kept (SLSQP evaluates the values and
 #: the Jacobians of the equalities and inequalities at the same points).
@@ -307,7 +306,7 @@ class PHZDProblem:
         candidates = [x0] + [x0 * (1.0 + spread * rng.standard_normal(x0.size)) for _ in range(starts - 1)]
         best, history = None, []
         v = DampedLimitVariables(start)
-        lower, upper = rate_bounds(start)
+        lower, upper = rate_bounds(start, MAX_RATE)
         for index, xs in enumerate(candidates):
             xs = np.clip(xs, lower, upper)
             watch = FeasibleStall(self.cost, self.violation, tolerance, self._reporter(index, len(candidates)))
@@ -383,17 +382,3 @@ def _gradient_on_gait(v: DampedLimitVariables, gradient):
 def _jacobian_on_gait(v: DampedLimitVariables, jacobian):
     """The Jacobian in z of rows whose Jacobian in the gait vector is ``jacobian`` (chain rule)."""
     return lambda z: jacobian(v.to_gait(z)) @ v.jacobian(z)
-
-
-def rate_bounds(template: Gait) -> tuple[np.ndarray, np.ndarray]:
-    """Bounds (lower, upper) on the gait vector: +-MAX_RATE on each damped walking function's rates
-    (a2, a4, and the ECWF's a6), none elsewhere. The same in the solver's variables, which change a3 only."""
-    lower, upper = np.full(template.vector().size, -np.inf), np.full(template.vector().size, np.inf)
-    k = 1
-    for name in template.outputs:
-        function = template.function(name)
-        if function.name in DAMPED:
-            rates = [k + function.param_names.index(p) for p in ("a2", "a4", "a6") if p in function.param_names]
-            lower[rates], upper[rates] = -MAX_RATE, MAX_RATE
-        k += function.n_params
-    return lower, upper

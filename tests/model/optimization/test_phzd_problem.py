@@ -9,7 +9,8 @@ import pytest
 
 from hzd_cli.errors import InfeasibleError
 from hzd_cli.io.gait_file import closed_loop_of, load_gait
-from hzd_cli.model.optimization.phzd_problem import INFEASIBLE_VALUE, MAX_RATE, PHZDProblem, rate_bounds
+from hzd_cli.model.optimization.phzd_problem import INFEASIBLE_VALUE, MAX_RATE, PHZDProblem
+from hzd_cli.model.optimization.walking_rates import rate_bounds
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
 from hzd_cli.model.zero_dynamics.closed_form_periodicity import ClosedFormPeriodicity
@@ -94,7 +95,7 @@ def test_the_rate_bounds_hold_each_damped_functions_frequencies_and_decay_rates_
     then each output's parameters); v_hip, the amplitudes and the offsets are free."""
     gait = Gait("p_hip", 0.9, ("theta_sk", "theta_hip"), {"theta_sk": "cwf", "theta_hip": "ecwf"},
                 {"theta_sk": np.ones(5), "theta_hip": np.ones(7)})
-    lower, upper = rate_bounds(gait)
+    lower, upper = rate_bounds(gait, MAX_RATE)
     bounded = [2, 4, 7, 9, 11]                 # CWF a2, a4 (x 1..5), ECWF a2, a4, a6 (x 6..12)
     assert np.array_equal(np.flatnonzero(np.isfinite(upper)), bounded)
     assert np.all(upper[bounded] == MAX_RATE) and np.all(lower[bounded] == -MAX_RATE)

@@ -48,6 +48,9 @@ class TranscriptionSettings:
             the domain's others (the outputs' transients right after an impact are fastest).
         last_interval: In domains that end in an impact, the last interval's length relative to
             the others (the swing leg brakes fastest just before it strikes).
+        max_rate: Largest |rate| of a damped walking function, a2, a4 and a6 [rad/s, 1/s]
+            (walking_rates.py): about twice the fastest of the shipped subjects' ECWF fits (28.4);
+            None: no bound.
     """
 
     epsilon: float = 20.0
@@ -70,6 +73,7 @@ class TranscriptionSettings:
     first_interval: float = 0.25
     last_interval: float = 0.25
     scale_by_start: bool = False
+    max_rate: float | None = 60.0
 
     @property
     def k1(self) -> float:

@@ -56,7 +56,7 @@ class GaitTranscription:
         self.plans: list[DomainPlan] = domain_plans(system, self.template)
         self.fractions = settings.fractions_of(system)
         self.point_fractions = [hs.point_fractions(f) for f in self.fractions]
-        self.layout = step_layout(self.robot, self.plans, self.template.vector().size, guess.gait.vector(), settings)
+        self.layout = step_layout(self.robot, self.plans, self.template, guess.gait.vector(), settings)
         self.z0 = guess_vector(self.layout, self.plans, guess)
         self._start_multipliers(guess)
         if settings.scale_by_start:

@@ -5,7 +5,8 @@ Per domain i (its 2 K + 1 points): ``T[i]`` the duration [s]; ``q[i]``, ``v[i]``
 then contacts, as :func:`~hzd_cli.model.dynamics.contact_dynamics.contact_constraints`). In an
 over-actuated domain, the least-norm input's y[i] (P, nv) (u = B^T y, Jc y = 0). After each impact: ``v_plus[i]`` (nv,) and
 ``impulse[i]`` (k_held,) [N s]. Shared: ``alpha`` (the gait vector: v_hip, then each output's
-walking-function parameters) and ``p0``, the tau offset y_sa(theta+) [m] (Zhao (28)).
+walking-function parameters, their rates within ``settings.max_rate``: walking_rates.py) and ``p0``,
+the tau offset y_sa(theta+) [m] (Zhao (28)).
 """
 
 from __future__ import annotations
@@ -17,6 +18,8 @@ from hzd_cli.model.optimization.collocation.domain_plan import DomainPlan
 from hzd_cli.model.optimization.collocation.initial_guess import Guess
 from hzd_cli.model.optimization.collocation.layout import VariableLayout
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
+from hzd_cli.model.optimization.walking_rates import rate_bounds
+from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.robot.description import CONTACT_TYPES
 
 #: Typical magnitudes: rates [rad/s or m/s], accelerations [rad/s^2], durations [s], p0 [m].
@@ -25,13 +28,14 @@ VELOCITY_SCALE, ACCELERATION_SCALE, DURATION_SCALE, OFFSET_SCALE = 1.0, 10.0, 0.
 SPEED_RANGE = (0.05, 5.0)
 
 
-def step_layout(robot, plans: list[DomainPlan], n_alpha: int, alpha0: np.ndarray,
+def step_layout(robot, plans: list[DomainPlan], template: Gait, alpha0: np.ndarray,
                 settings: TranscriptionSettings) -> VariableLayout:
     """The layout of one step's variables (module docstring), scaled to order one."""
     lay, nv = VariableLayout(), robot.nv
     weight = robot.total_mass * 9.81
-    alpha_lower = np.full(n_alpha, -np.inf)
-    alpha_upper = np.full(n_alpha, np.inf)
+    n_alpha = template.vector().size
+    alpha_lower, alpha_upper = (np.full(n_alpha, -np.inf), np.full(n_alpha, np.inf)) if settings.max_rate is None \
+        else rate_bounds(template, settings.max_rate)
     alpha_lower[0], alpha_upper[0] = SPEED_RANGE
     lay.add("alpha", (n_alpha,), np.maximum(np.abs(alpha0), 0.1), alpha_lower, alpha_upper)
     lay.add("p0", (), OFFSET_SCALE)

@@ -247,3 +247,21 @@ def test_rows_without_a_value_at_a_far_point_are_nan_for_the_solver_to_step_back
     monkeypatch.setattr(tr, "_groups", no_value)
     assert np.isnan(tr.constraints(x)).all() and np.isnan(tr.jacobian_values(x)).all()
     assert np.isfinite(tr.objective(x))
+
+
+def test_the_walking_functions_rates_are_bounded_in_the_solvers_variables():
+    """AMBER2's ECWF outputs: a2, a4 and a6 of each within +-max_rate (physical units, the layout's scale
+    undone), v_hip within its speed range, every other parameter free; max_rate None: no rate bound."""
+    tr = amber2_transcription((2, 2, 2))
+    alpha = tr.layout["alpha"]
+    cut = slice(alpha.start, alpha.start + alpha.size)
+    lower, upper = (b[cut] * tr.layout.scale[cut] for b in (tr.lbx, tr.ubx))
+    rates = [1 + 7 * k + j for k in range(len(tr.template.outputs)) for j in (1, 3, 5)]
+    assert np.allclose(upper[rates], tr.settings.max_rate) and np.allclose(lower[rates], -tr.settings.max_rate)
+    free = [i for i in range(1, alpha.size) if i not in rates]
+    assert np.all(np.isinf(lower[free])) and np.all(np.isinf(upper[free])) and np.isfinite(upper[0])
+    system, reference = amber2(), amber2_reference()
+    unbounded = GaitTranscription(system, tr.template, replace(tr.settings, max_rate=None), reference.cost,
+                                  from_closed_loop(ClosedLoop(system, load_gait(SHIPPED_GAIT).gait, 10.0),
+                                                   load_gait(SHIPPED_GAIT).initial_state, tr.fractions))
+    assert np.all(np.isinf(unbounded.ubx[cut][1:]))

@@ -1,0 +1,35 @@
+"""Bounds on the walking functions' rates: the transients a gait problem does not see.
+
+The damped walking functions (the CWF, Ames (9) y_H,2, and the ECWF, Zhao (26)) have a frequency
+a2 and a decay rate a4, and the ECWF a forcing frequency a6 [rad/s, 1/s]. A gait problem holds the
+functions only at points: the human-data cost at the data's samples, Theorem 1's rows at the impact,
+a transcription's rows at its nodes. A transient much faster than those points are apart costs the
+solver nothing, and a solver finds one: a stance-knee oscillation of 888 rad/s that meets Theorem
+1's rows and pulls the stance foot off the ground 2 ms into the step (docs/limits.md). So each
+problem bounds the rates at about twice the fastest of the shipped subjects' fits.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hzd_cli.model.optimization.damped_limit import DAMPED
+from hzd_cli.model.outputs.gait import Gait
+
+#: The rate parameters of the damped walking functions.
+RATES = ("a2", "a4", "a6")
+
+
+def rate_bounds(template: Gait, limit: float) -> tuple[np.ndarray, np.ndarray]:
+    """(lower, upper) on the gait vector (:meth:`Gait.vector`): +-limit on each damped walking function's
+    rates, none elsewhere."""
+    size = template.vector().size
+    lower, upper = np.full(size, -np.inf), np.full(size, np.inf)
+    k = 1
+    for name in template.outputs:
+        function = template.function(name)
+        if function.name in DAMPED:
+            rates = [k + function.param_names.index(p) for p in RATES if p in function.param_names]
+            lower[rates], upper[rates] = -limit, limit
+        k += function.n_params
+    return lower, upper
