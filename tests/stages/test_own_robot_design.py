@@ -50,8 +50,7 @@ def test_a_robot_with_no_start_is_posed_by_collocation_with_exact_derivatives(tm
 def test_a_robot_with_no_start_gets_a_stable_gait_within_its_torque_bounds(tmp_path):
     robot = write_small_amber2(tmp_path)
     gait = tmp_path / "small.optimize.h5"
-    designed = CliRunner().invoke(hzd, ["optimize", "--robot", str(robot), "--intervals", "4", "--max-iterations",
-                                        "110", "--json", "-o", str(gait)])
+    designed = CliRunner().invoke(hzd, ["optimize", "--robot", str(robot), "--json", "-o", str(gait)])
     assert designed.exit_code == 0, designed.output
     summary = json.loads(designed.output)
     assert summary["method"] == "collocation" and summary["subject"] == "subject_mean"
