@@ -13,6 +13,10 @@ The problems (each turns a reference into a gait):
   :mod:`~hzd_cli.model.optimization.gait_design` (the result) and
   :mod:`~hzd_cli.model.optimization.design_check` (the simulator's and the Poincare map's verdict).
 
+Shared by the problems: :mod:`~hzd_cli.model.optimization.walking_rates` (bounds on the walking
+functions' rates) and :mod:`~hzd_cli.model.optimization.damped_limit` (the solver variables in which
+their critically damped limit is a point).
+
 The solvers:
 
 * :mod:`~hzd_cli.model.optimization.sparse_nlp` – the protocol of a sparse NLP and its result;

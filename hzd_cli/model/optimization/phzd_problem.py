@@ -14,7 +14,8 @@ gives the same result), each run stopped once it no longer improves on its best 
 iterate (:mod:`hzd_cli.model.optimization.feasible_stall`); the cost gradient is analytic and
 the constraint Jacobians exact (phzd_sensitivity, restricted_map_sensitivity; no simulation).
 SLSQP works in :mod:`~hzd_cli.model.optimization.damped_limit`'s variables, in which the walking
-functions' critically damped limit, where the under-actuated optimum lies, is a finite point.
+functions' critically damped limit, where the under-actuated optimum lies, is a finite point, with
+the functions' rates bounded (:mod:`~hzd_cli.model.optimization.walking_rates`, MAX_RATE).
 """
 
 from __future__ import annotations
