@@ -48,8 +48,8 @@ class OptimizeConfig:
     h_max: float = setting(0.01, "Multi-domain: peak of the swing-foot clearance quadratic, Zhao (RC9-10) [m].")
     min_step_length: float = setting(0.2, "Multi-domain: MIN_steplength of Zhao (RC11), stance toe to swing heel "
                                      "at the strike [m].")
-    max_iterations: int | None = setting(None, "Multi-domain: collocation's IPOPT iteration limit (at least 1) "
-                                         "[default: 500]; slip's evaluation limit of the cost phase (the cost (59) "
+    max_iterations: int | None = setting(None, "Collocation's IPOPT iteration limit (at least 1) [default: "
+                                         "500]; slip's evaluation limit of the cost phase (the cost (59) "
                                          "on the constraints; a Jacobian counts one; 0 skips it and returns the "
                                          "restored gait) [default: 0, its Jacobians take ~30 s].")
     restore_evaluations: int = setting(800, "Slip: evaluation limit of each restoration of the constraints "
