@@ -1,11 +1,11 @@
 """What the multi-domain optimize methods write and print: the artifact of a multi-domain gait.
 
 The SLIP-inspired method (:mod:`hzd_cli.stages.optimize_slip_inspired`, Zhao (63)) writes a
-:class:`MultiDomainOptimizeResult`; it and the collocation method
-(:mod:`hzd_cli.stages.optimize_collocation`) share the outputs they declare, the human data of the
-artifact and the correlations with it. The artifact's initial state is the designed pre-impact state
-on the last domain's guard, so ``simulate``, ``stability`` and ``export-trajectory`` read it like a
-single-domain one, with every constraint by name.
+:class:`MultiDomainOptimizeResult` (no human data: its reference is the SLIP's); the collocation
+method (:mod:`hzd_cli.stages.optimize_collocation`) uses the outputs the cycle declares, the human
+data of the artifact and the correlations with it from here. The artifact's initial state is the
+designed pre-impact state on the last domain's guard, so ``simulate``, ``stability`` and
+``export-trajectory`` read it like a single-domain one, with every constraint by name.
 """
 
 from __future__ import annotations
@@ -35,7 +35,6 @@ class MultiDomainOptimizeResult:
 
     spec: GaitSpec
     result: MultiDomainResult
-    data: HumanOutputs | None
     subject_name: str
     correlations: dict[str, float]
     coordinates: list[str]
@@ -76,8 +75,6 @@ class MultiDomainOptimizeResult:
             g.create_group("extras").attrs.update(r.extras)
             h5.create_dataset("fixed_point/x_minus", data=r.x_minus)
             h5["fixed_point"].create_dataset("coordinates", data=self.coordinates, dtype=h5py.string_dtype())
-            if self.data is not None:
-                write_human_outputs(h5, self.data, self.correlations)
             for key, value in r.curves.items():
                 h5.create_dataset(f"curves/{key}", data=value)
 

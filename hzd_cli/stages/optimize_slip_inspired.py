@@ -66,7 +66,7 @@ def run_slip_inspired(config, choice: RobotChoice, system: HybridSystem) -> Mult
                               domain=system.domains[-1].name, residuals=violated,
                               hint="raise --restore-evaluations, or start from a gait (--start)")
     spec = GaitSpec(choice, system.variant, result.gait, config.epsilon, None, result.x_minus, None)
-    out = MultiDomainOptimizeResult(spec, result, None, "slip", {}, list(system.robot.coordinates))
+    out = MultiDomainOptimizeResult(spec, result, "slip", {}, list(system.robot.coordinates))
     out.write(path, as_dict(config), {"slip": reference})
     out.artifact = path
     return out

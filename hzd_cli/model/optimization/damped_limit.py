@@ -27,6 +27,18 @@ DAMPED = ("cwf", "ecwf")
 SMALLEST_FREQUENCY = 1e-12
 
 
+def damped_indices(template: Gait, names: tuple[str, ...]) -> np.ndarray:
+    """Indices in the gait vector (:meth:`Gait.vector`: v_hip, then each output's parameters) of the
+    parameters ``names`` of every damped output, those its walking function has."""
+    indices, k = [], 1
+    for output in template.outputs:
+        function = template.function(output)
+        if function.name in DAMPED:
+            indices += [k + function.param_names.index(p) for p in names if p in function.param_names]
+        k += function.n_params
+    return np.array(indices, dtype=int)
+
+
 class DampedLimitVariables:
     """The change of variables a3 -> b = a2 a3 for every damped output of a gait template.
 
@@ -36,13 +48,7 @@ class DampedLimitVariables:
     """
 
     def __init__(self, template: Gait) -> None:
-        frequencies, k = [], 1
-        for name in template.outputs:
-            function = template.function(name)
-            if function.name in DAMPED:
-                frequencies.append(k + function.param_names.index("a2"))
-            k += function.n_params
-        self.a2 = np.array(frequencies, dtype=int)
+        self.a2 = damped_indices(template, ("a2",))
         self.a3 = self.a2 + 1
 
     def to_solver(self, x: np.ndarray) -> np.ndarray:

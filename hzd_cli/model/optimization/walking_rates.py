@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from hzd_cli.model.optimization.damped_limit import DAMPED
+from hzd_cli.model.optimization.damped_limit import damped_indices
 from hzd_cli.model.outputs.gait import Gait
 
 #: The rate parameters of the damped walking functions.
@@ -25,11 +25,6 @@ def rate_bounds(template: Gait, limit: float) -> tuple[np.ndarray, np.ndarray]:
     rates, none elsewhere."""
     size = template.vector().size
     lower, upper = np.full(size, -np.inf), np.full(size, np.inf)
-    k = 1
-    for name in template.outputs:
-        function = template.function(name)
-        if function.name in DAMPED:
-            rates = [k + function.param_names.index(p) for p in RATES if p in function.param_names]
-            lower[rates], upper[rates] = -limit, limit
-        k += function.n_params
+    rates = damped_indices(template, RATES)
+    lower[rates], upper[rates] = -limit, limit
     return lower, upper

@@ -34,8 +34,7 @@ def step_layout(robot, plans: list[DomainPlan], template: Gait, alpha0: np.ndarr
     lay, nv = VariableLayout(), robot.nv
     weight = robot.total_mass * 9.81
     n_alpha = template.vector().size
-    alpha_lower, alpha_upper = (np.full(n_alpha, -np.inf), np.full(n_alpha, np.inf)) if settings.max_rate is None \
-        else rate_bounds(template, settings.max_rate)
+    alpha_lower, alpha_upper = rate_bounds(template, np.inf if settings.max_rate is None else settings.max_rate)
     alpha_lower[0], alpha_upper[0] = SPEED_RANGE
     lay.add("alpha", (n_alpha,), np.maximum(np.abs(alpha0), 0.1), alpha_lower, alpha_upper)
     lay.add("p0", (), OFFSET_SCALE)
