@@ -60,8 +60,7 @@ MIN_CLEARANCE = 1e-4
 #: Constraint value returned where (23) has no solution, so SLSQP backs off.
 INFEASIBLE_VALUE = 1.0
 #: Largest |rate| of a damped walking function (walking_rates.py) [rad/s, 1/s]: about twice the fastest of
-#: the shipped subjects' CWF fits (a2 up to 17.1 rad/s). Without it SLSQP met the rows with stance-knee
-#: frequencies of 888-2210 rad/s (docs/limits.md); at 60 subject 7's gait still pulled on the ground.
+#: the shipped subjects' CWF fits (a2 up to 17.1 rad/s); the measurements behind it: docs/limits.md.
 MAX_RATE = 30.0
 #: Parameter vectors whose PHZD points, clearances and derivatives are kept (SLSQP evaluates the values and
 #: the Jacobians of the equalities and inequalities at the same points).

@@ -4,8 +4,7 @@ The damped walking functions (the CWF, Ames (9) y_H,2, and the ECWF, Zhao (26)) 
 a2 and a decay rate a4, and the ECWF a forcing frequency a6 [rad/s, 1/s]. A gait problem holds the
 functions only at points: the human-data cost at the data's samples, Theorem 1's rows at the impact,
 a transcription's rows at its nodes. A transient much faster than those points are apart costs the
-solver nothing, and a solver finds one: a stance-knee oscillation of 888 rad/s that meets Theorem
-1's rows and pulls the stance foot off the ground 2 ms into the step (docs/limits.md). So each
+solver nothing, and can ask for torques and ground forces no robot has (docs/limits.md). So each
 problem bounds the rates at about twice the fastest of the shipped subjects' fits.
 """
 
