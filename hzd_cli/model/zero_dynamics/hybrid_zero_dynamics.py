@@ -123,7 +123,7 @@ class HybridZeroDynamics:
         guesses = self._guesses if self._guesses is not None and len(self._guesses) == NODES else None
         configurations, velocities = [], []
         for k, tau in enumerate(taus):
-            q = self.constraints.configuration_at(gait, float(tau), tau_start, guesses[k] if guesses else q)
+            q = self.constraints.configuration_along(gait, float(tau), tau_start, q, guesses[k] if guesses else None)
             configurations.append(q)
             w = self.constraints.zero_dynamics_velocity(q, gait, tau_start, gait.v_hip)  # dq/dtau (tau_dot = 1)
             velocities.append(w)

@@ -36,6 +36,10 @@ NEWTON_TOL = 1e-12
 NEWTON_ITERATIONS = 40
 #: Largest Newton step in any coordinate [rad or m]: keeps Newton on the seed's branch.
 MAX_NEWTON_STEP = 0.3
+#: Largest change of any coordinate between neighbouring configurations of a sweep along tau [rad or m].
+#: A solution from another gait's configuration that jumps further is taken to be on another branch
+#: of (43) (a leg turned by pi solves a slope output too) and is solved again from its neighbour.
+BRANCH_JUMP = 1.0
 
 
 @dataclass
@@ -145,6 +149,23 @@ class PHZDConstraints:
         cond = SurfaceConditions(hip=tau_start + gait.v_hip * tau)
         return self.points.configuration(0, gait, tau_start, cond, q_guess)
 
+    def configuration_along(self, gait: Gait, tau: float, tau_start: float, previous: np.ndarray,
+                            guess: np.ndarray | None = None) -> np.ndarray:
+        """:meth:`configuration_at` for a sweep along tau: from ``guess`` (another gait's solution at this
+        tau, which saves Newton iterations) if its solution continues ``previous`` (the sweep's
+        configuration before, (nq,)) to within :data:`BRANCH_JUMP`, else from ``previous``. Without the
+        check a guess from a trial point can carry a sweep onto another branch for good: measured on
+        subject 4's under-actuated gait, a swing thigh turned by pi at one node made the restricted map
+        periodic (residual 1e-11) where the continued sweep gives -0.032."""
+        if guess is not None:
+            try:
+                q = self.configuration_at(gait, tau, tau_start, guess)
+                if np.max(np.abs(q - previous)) <= BRANCH_JUMP:
+                    return q
+            except InfeasibleError:
+                pass
+        return self.configuration_at(gait, tau, tau_start, previous)
+
     def swing_clearance(self, gait: Gait, point: "PHZDPoint", fractions: np.ndarray,
                         guesses: list[np.ndarray] | None = None) -> tuple[np.ndarray, list[np.ndarray]]:
         """Height [m] of the guard's point at tau = f tau(vartheta) along PZ_alpha, for each fraction f.
@@ -155,8 +176,8 @@ class PHZDConstraints:
         tau_start = point.tau_start
         heights, configurations, q = [], [], point.q_plus.copy()
         for k, f in enumerate(fractions):
-            guess = guesses[k] if guesses is not None else q
-            q = self.configuration_at(gait, float(f) * point.tau_end, tau_start, guess)
+            q = self.configuration_along(gait, float(f) * point.tau_end, tau_start, q,
+                                         guesses[k] if guesses is not None else None)
             configurations.append(q)
             heights.append(self.robot.point_position(q, self.domain.spec.guard[1])[1])
         return np.asarray(heights), configurations

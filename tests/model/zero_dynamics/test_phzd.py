@@ -25,3 +25,24 @@ def test_published_table2_satisfies_c1_c2_to_its_rounding_with_point_masses():
     assert np.max(np.abs(c2)) < 0.1           # rad/s: bound from rounding ~0.1
     _, c2_winter = table2_residuals("winter")
     assert np.max(np.abs(c2_winter)) > 1.0    # Winter's placement leaves (C2) off by order one
+
+
+def test_a_sweep_along_tau_keeps_its_branch_when_a_guess_is_on_another(optimized):
+    """A swing leg turned by pi solves (43) too (its slope output cannot tell), so a guess from another
+    gait on that branch converges there; configuration_along must continue the sweep instead."""
+    _, path = optimized
+    spec = load_gait(path)
+    system = HybridSystem(spec.robot.build(), "under")
+    constraints = PHZDConstraints(system)
+    point = constraints.point(spec.gait)
+    tau = 0.8 * point.tau_end                  # where subject 4's under-actuated design met the other branch
+    previous = constraints.configuration_at(spec.gait, tau - 0.01, point.tau_start, point.q_plus)
+    continued = constraints.configuration_at(spec.gait, tau, point.tau_start, previous)
+    turned = continued.copy()
+    turned[system.robot.coordinate_index("right_thigh_pitch")] += np.pi
+    on_other_branch = constraints.configuration_at(spec.gait, tau, point.tau_start, turned)
+    assert np.max(np.abs(on_other_branch - continued)) > 3.0           # the premise: another solution
+    q = constraints.configuration_along(spec.gait, tau, point.tau_start, previous, turned)
+    np.testing.assert_allclose(q, continued, atol=1e-9)
+    assert np.array_equal(constraints.configuration_along(spec.gait, tau, point.tau_start, previous, continued),
+                          constraints.configuration_at(spec.gait, tau, point.tau_start, continued))
