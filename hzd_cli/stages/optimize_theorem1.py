@@ -33,7 +33,7 @@ from hzd_cli.io.gait_file import GaitSpec, closed_loop_of
 from hzd_cli.io.robot_library import RobotChoice
 from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
-from hzd_cli.model.optimization.design_check import STEP_TOLERANCE, periodic_step_difference
+from hzd_cli.model.optimization.design_check import STEP_TOLERANCE, periodic_step
 from hzd_cli.model.optimization.phzd_nlp import PHZDTargets
 from hzd_cli.model.optimization.phzd_problem import OptimizationResult, PHZDProblem
 from hzd_cli.model.optimization.phzd_search import PHZDSearch
@@ -60,6 +60,8 @@ class OptimizeResult:
         step_length: Swing foot ahead of the stance foot at impact [m].
         coordinates: The robot's coordinate names (order of the fixed point).
         simulated_difference: Largest |x_end - x^-| of the simulator's step from x^- (but base x).
+        simulated_step_time: That step's duration [s] (tau(vartheta) is the hip's travel over v_hip, not a
+            time: a hip that slows mid-step makes the step longer).
     """
 
     spec: GaitSpec
@@ -70,6 +72,7 @@ class OptimizeResult:
     step_length: float
     coordinates: list[str]
     simulated_difference: float = float("nan")
+    simulated_step_time: float = float("nan")
     artifact: Path | None = None
 
     def summary(self) -> dict[str, Any]:
@@ -81,6 +84,7 @@ class OptimizeResult:
                               "C2_full": float(abs(p.c2_full)), "C3": float(p.c3)},
                 "tau_end": p.tau_end, "step_duration": self.data.duration, "v_hip": self.spec.gait.v_hip,
                 "step_length": self.step_length, "simulated_step_difference": self.simulated_difference,
+                "simulated_step_time": self.simulated_step_time,
                 "gait": self.spec.gait.to_dict(), "fixed_point": p.x_minus.tolist(),
                 "artifact": str(self.artifact) if self.artifact else None}
 
@@ -97,7 +101,8 @@ class OptimizeResult:
             rows.append(f"{name:<11}{'*':>9}{cells}{r.output_costs[name]:9.4f}{r.correlations[name]:9.4f}")
         checks = (f"(C1) max |y2(vartheta)| = {np.max(np.abs(p.c1)):.2e}, (C2) max = {np.max(np.abs(p.c2)):.2e}, "
                   f"(C3) dh/dt = {p.c3:.3f} m/s, tau(vartheta) = {p.tau_end:.4f} s (t_K = {self.data.duration:.4f} s); "
-                  f"simulated step: admissible, back at x^- to {self.simulated_difference:.1e}")
+                  f"simulated step: admissible, {self.simulated_step_time:.4f} s, back at x^- to "
+                  f"{self.simulated_difference:.1e}")
         return "\n".join([head, *rows, checks] + ([f"artifact: {self.artifact}"] if self.artifact else []))
 
     def write(self, path: Path, config: dict[str, Any], inputs: dict[str, Path]) -> None:
@@ -111,6 +116,7 @@ class OptimizeResult:
             h5.attrs["message"] = r.message
             h5.attrs["seconds"] = r.seconds
             h5.attrs["simulated_step_difference"] = self.simulated_difference
+            h5.attrs["simulated_step_time"] = self.simulated_step_time
             g = h5.create_group("fixed_point")
             for key in ("q_minus", "v_minus", "q_plus", "v_plus", "c1", "c2"):
                 g.create_dataset(key, data=getattr(p, key))
@@ -136,19 +142,19 @@ def start_gait(names: tuple[str, ...], fit: FitResult) -> Gait:
                 {n: fit.fits[n].function for n in names[1:]}, {n: fit.fits[n].params.copy() for n in names[1:]})
 
 
-def simulated_check(spec: GaitSpec, domain: str) -> float:
+def simulated_check(spec: GaitSpec, domain: str) -> tuple[float, float]:
     """The solution's step simulated from x^- with every admissibility check (Theorem 1's rows do not
-    hold the stance force along the step): its return to x^- [rad, m, rad/s, m/s]; raises InfeasibleError
-    naming what fails, so that no artifact is written for a gait the simulator refuses."""
+    hold the stance force along the step): its return to x^- [rad, m, rad/s, m/s] and its duration [s];
+    raises InfeasibleError naming what fails, so that no artifact is written for a gait the simulator refuses."""
     try:
-        difference = periodic_step_difference(closed_loop_of(spec), spec.initial_state)
+        difference, duration = periodic_step(closed_loop_of(spec), spec.initial_state)
     except SimulationError as error:
         raise InfeasibleError(f"the optimized gait fails the simulator's check: {error}", domain=error.domain,
                               hint="try more --starts, another --seed or another output combination") from None
     if not difference <= STEP_TOLERANCE:
         raise InfeasibleError(f"the simulated step does not return to the optimized x^-: it differs by "
                               f"{difference:.3g} (more than {STEP_TOLERANCE:g})", domain=domain)
-    return difference
+    return difference, duration
 
 
 def run_theorem1(config: OptimizeConfig, choice: RobotChoice, system: HybridSystem) -> OptimizeResult:
@@ -194,7 +200,7 @@ def run_theorem1(config: OptimizeConfig, choice: RobotChoice, system: HybridSyst
                     None, result.point.x_minus, Path(config.subject))
     out = OptimizeResult(spec, result, data, combination, subject.name,
                          constraints.step_length(result.point.q_minus), list(system.robot.coordinates),
-                         simulated_check(spec, system.domains[0].name))
+                         *simulated_check(spec, system.domains[0].name))
     path = config.output or Path("out") / f"{Path(config.subject).stem}.{combination}.optimize.h5"
     inputs = {"subject": config.subject} | ({"fit": config.fit} if config.fit else {})
     out.write(path, as_dict(config), inputs)

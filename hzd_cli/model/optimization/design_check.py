@@ -21,7 +21,7 @@ from hzd_cli.model.stability.poincare import StabilityResult, section_point, sta
 
 #: Integration of the checks [rtol, atol].
 CHECK_TOLERANCES = Tolerances(rtol=1e-10, atol=1e-10, max_domain_time=3.0)
-#: Integration of the one-step check of :func:`periodic_step_difference`: its bound STEP_TOLERANCE is
+#: Integration of the one-step check of :func:`periodic_step`: its bound STEP_TOLERANCE is
 #: five orders above what 1e-8 leaves.
 STEP_CHECK_TOLERANCES = Tolerances(rtol=1e-8, atol=1e-8, max_domain_time=3.0)
 #: Integration of the Poincare map's steps: the check decides stability, not the eigenvalues' last
@@ -76,13 +76,14 @@ class DesignCheck:
         return ""
 
 
-def periodic_step_difference(loop: ClosedLoop, x_minus: np.ndarray) -> float:
+def periodic_step(loop: ClosedLoop, x_minus: np.ndarray) -> tuple[float, float]:
     """One step of the closed loop from x^- (2 nv,) with every admissibility check: the largest
-    |x_end - x^-| over every coordinate but the base's x [rad, m, rad/s, m/s]. A gait whose orbit is
-    one step (Ames Theorem 1) returns to x^-; raises SimulationError where the step is not admissible
-    (checked at the recorded samples, 500 per second: a run without them checks the domains' starts only)."""
-    end = Simulator(loop, STEP_CHECK_TOLERANCES).run(x_minus, 1, record=True, check=True).step_ends[0]
-    return state_difference(loop, end, x_minus)
+    |x_end - x^-| over every coordinate but the base's x [rad, m, rad/s, m/s], and the step's duration
+    [s]. A gait whose orbit is one step (Ames Theorem 1) returns to x^-; raises SimulationError where the
+    step is not admissible (checked at the recorded samples, 500 per second: a run without them checks
+    the domains' starts only)."""
+    run = Simulator(loop, STEP_CHECK_TOLERANCES).run(x_minus, 1, record=True, check=True)
+    return state_difference(loop, run.step_ends[0], x_minus), run.step_times()[0]
 
 
 def state_difference(loop: ClosedLoop, a: np.ndarray, b: np.ndarray) -> float:
