@@ -56,6 +56,18 @@ def work_antiderivative(nodes: np.ndarray, integrand: np.ndarray) -> np.polynomi
     return series.integ(lbnd=-1.0)
 
 
+def step_duration(momenta: np.ndarray, zetas: np.ndarray, weights: np.ndarray, tau_end: float, sign: float) -> float:
+    """T = tau_end / 2 sum_k omega_k a_k / (sign sqrt(2 zeta_k)) [s] over the Gauss nodes (inf if a zeta_k <= 0).
+
+    Args:
+        momenta: a_k = dL/dtau_dot at the nodes [kg m^2]; zetas: zeta(tau_k) [kg^2 m^4/s^2];
+        weights: the Gauss weights omega_k; sign: sign of L along the step.
+    """
+    if np.min(zetas) <= 0.0:
+        return float("inf")
+    return float(0.5 * tau_end * weights @ (momenta / (sign * np.sqrt(2.0 * zetas))))
+
+
 @dataclass(frozen=True)
 class RestrictedPoincare:
     """The restricted Poincare map zeta- -> delta^2 zeta- + W of a gait.
@@ -65,6 +77,9 @@ class RestrictedPoincare:
         work: W(tau_end) [kg^2 m^4 / s^2] (twice the kinetic-energy-like scale of zeta).
         zeta_minus: zeta at the gait's pre-impact state (L- of vartheta_dot).
         zeta_min: Smallest zeta along the step from zeta+ = delta^2 zeta_minus.
+        duration: The step's time [s] from zeta+, T = int a(tau) / L(tau) dtau with L = sign(L-) sqrt(2 zeta(tau))
+            (tau_dot = L / a): tau is the hip's travel over v_hip, so a hip that slows makes T longer than
+            tau_end; inf where zeta reaches 0 at a node (the robot stops).
         configurations, velocities: q and w = dq/dtau [1/s] at the Gauss nodes (NODES of (nv,)), for the
             derivatives (:mod:`hzd_cli.model.zero_dynamics.restricted_map_sensitivity`).
     """
@@ -73,6 +88,7 @@ class RestrictedPoincare:
     work: float
     zeta_minus: float
     zeta_min: float
+    duration: float = float("nan")
     configurations: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
     velocities: tuple[np.ndarray, ...] = field(default=(), repr=False, compare=False)
 
@@ -119,7 +135,7 @@ class HybridZeroDynamics:
         tau_start = point.tau_start
         nodes, weights = np.polynomial.legendre.leggauss(NODES)
         taus = 0.5 * point.tau_end * (nodes + 1.0)
-        integrand, q = [], point.q_plus.copy()
+        integrand, momenta, q = [], [], point.q_plus.copy()
         guesses = self._guesses if self._guesses is not None and len(self._guesses) == NODES else None
         configurations, velocities = [], []
         for k, tau in enumerate(taus):
@@ -129,6 +145,7 @@ class HybridZeroDynamics:
             velocities.append(w)
             a, torque = momentum_terms(robot, self.contact_point, q, w)
             integrand.append(torque * a)
+            momenta.append(a)
         self._guesses = configurations
         integrand = np.asarray(integrand)
         work = float(0.5 * point.tau_end * weights @ integrand)
@@ -142,6 +159,8 @@ class HybridZeroDynamics:
         delta = l_plus / l_minus
         zeta_minus = 0.5 * l_minus**2
         zeta_plus = delta**2 * zeta_minus
-        return RestrictedPoincare(delta, work, zeta_minus, float(zeta_plus + np.min(cumulative)), tuple(configurations),
-                                  tuple(velocities))
+        duration = step_duration(np.asarray(momenta), zeta_plus + 0.5 * point.tau_end * antiderivative(nodes),
+                                 weights, point.tau_end, np.sign(l_minus))
+        return RestrictedPoincare(delta, work, zeta_minus, float(zeta_plus + np.min(cumulative)), duration,
+                                  tuple(configurations), tuple(velocities))
 

@@ -24,7 +24,10 @@ closed form in x, so its derivative is the chain rule through:
 * W = tau_end / 2 sum_k omega_k torque_k a_k and W(tau) on the dense grid, linear in the node values;
 * zeta_min = zeta+ + min_j W(tau_j) on the dense grid: the derivative of the grid's smallest value
   is that of its argmin j* (exact wherever the argmin is unique, as the envelope theorem gives for
-  the minimum over a finite set; at a tie it is one of the one-sided derivatives).
+  the minimum over a finite set; at a tie it is one of the one-sided derivatives);
+* the duration T = tau_end / 2 sum_k omega_k a_k / L_k, L_k = sign sqrt(2 zeta_k), zeta_k = zeta+ + W(tau_k)
+  (W at the nodes, linear in the node values like the grid's): dT = dtau_end / 2 sum omega_k a_k / L_k
+  + tau_end / 2 sum omega_k (da_k / L_k - a_k / L_k^3 dzeta_k).
 
 Every derivative is a row (n,) in x; tests/model/zero_dynamics/test_restricted_map_sensitivity.py
 compares them with central differences of the restricted map.
@@ -68,12 +71,14 @@ class RestrictedMapSensitivity:
         work: dW(tau_end)/dx [kg^2 m^4/s^2].
         zeta_minus: d(L-^2/2)/dx [kg^2 m^4/s^2].
         zeta_min: d zeta_min/dx at the dense grid's argmin [kg^2 m^4/s^2].
+        duration: dT/dx [s].
     """
 
     delta: np.ndarray
     work: np.ndarray
     zeta_minus: np.ndarray
     zeta_min: np.ndarray
+    duration: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -122,15 +127,18 @@ def momentum_sensitivity(robot, contact_point: str, q: np.ndarray, v: np.ndarray
 
 @dataclass(frozen=True)
 class NodeSensitivity:
-    """One Gauss node's integrand torque * a and its x-derivative.
+    """One Gauss node's integrand torque * a, its momentum a and their x-derivatives.
 
     Attributes:
         integrand: m g (x_com - x_c) a at the node, the integrand of W [kg^2 m^4/s^3].
         d_integrand: its derivative (n,).
+        momentum: a = A(q_k) w_k [kg m^2]; d_momentum: its derivative (n,).
     """
 
     integrand: float
     d_integrand: np.ndarray
+    momentum: float
+    d_momentum: np.ndarray
 
 
 def node_sensitivity(zero_dynamics: HybridZeroDynamics, gait: Gait, q: np.ndarray, w: np.ndarray, tau: float,
@@ -159,16 +167,20 @@ def node_sensitivity(zero_dynamics: HybridZeroDynamics, gait: Gait, q: np.ndarra
     dw = np.linalg.solve(G_q, rhs - Gw_q @ dq)
     m = contact_momentum(robot, kin, zero_dynamics.contact_point)
     a, da = m.value, m.dq @ dq + m.dv @ dw
-    return NodeSensitivity(m.torque * a, m.torque_q @ dq * a + m.torque * da)
+    return NodeSensitivity(m.torque * a, m.torque_q @ dq * a + m.torque * da, a, da)
 
 
 @lru_cache(maxsize=4)
 def grid_weights(nodes: int) -> np.ndarray:
     """M (4 nodes, nodes) with W(tau_j) = tau_end / 2 (M @ integrand)_j on the map's dense grid (the antiderivative of
     the interpolating Legendre series is linear in the node values)."""
+    return antiderivative_weights(nodes, np.linspace(-1.0, 1.0, 4 * nodes))
+
+
+def antiderivative_weights(nodes: int, points: np.ndarray) -> np.ndarray:
+    """M (points, nodes) with W(tau(s_j)) = tau_end / 2 (M @ integrand)_j at the points s_j of [-1, 1]."""
     s, _ = np.polynomial.legendre.leggauss(nodes)
-    grid = np.linspace(-1.0, 1.0, 4 * nodes)
-    return np.stack([work_antiderivative(s, unit)(grid) for unit in np.eye(nodes)], axis=1)
+    return np.stack([work_antiderivative(s, unit)(points) for unit in np.eye(nodes)], axis=1)
 
 
 def restricted_map_sensitivity(zero_dynamics: HybridZeroDynamics, gait: Gait, point: PHZDPoint,
@@ -184,16 +196,39 @@ def restricted_map_sensitivity(zero_dynamics: HybridZeroDynamics, gait: Gait, po
     nodes, weights = np.polynomial.legendre.leggauss(len(r.configurations))
     fractions = 0.5 * (nodes + 1.0)
     alpha = parameter_jacobians(gait, fractions * point.tau_end)
-    integrand, d_integrand = [], []
+    integrand, d_integrand, momenta, d_momenta = [], [], [], []
     for k, (f, q, w) in enumerate(zip(fractions, r.configurations, r.velocities)):
         node = node_sensitivity(zero_dynamics, gait, q, w, float(f * point.tau_end), f * s.tau_end, s.tau_start,
                                 {name: (j[0][k], j[1][k]) for name, j in alpha.items()})
         integrand.append(node.integrand)
         d_integrand.append(node.d_integrand)
+        momenta.append(node.momentum)
+        d_momenta.append(node.d_momentum)
     integrand, d_integrand = np.asarray(integrand), np.asarray(d_integrand)
     d_work = 0.5 * s.tau_end * (weights @ integrand) + 0.5 * point.tau_end * weights @ d_integrand
     M = grid_weights(len(nodes))
     j = int(np.argmin(M @ integrand))
     d_cumulative = 0.5 * s.tau_end * (M[j] @ integrand) + 0.5 * point.tau_end * M[j] @ d_integrand
+    d_duration = duration_sensitivity((point.tau_end, s.tau_end), (0.5 * l_plus**2, l_plus * dl_plus),
+                                      (np.asarray(momenta), np.asarray(d_momenta)), (integrand, d_integrand),
+                                      float(np.sign(l_minus)))
     return RestrictedMapSensitivity((dl_plus - delta * dl_minus) / l_minus, d_work, l_minus * dl_minus,
-                                    l_plus * dl_plus + d_cumulative)
+                                    l_plus * dl_plus + d_cumulative, d_duration)
+
+
+def duration_sensitivity(tau_end: tuple[float, np.ndarray], zeta_plus: tuple[float, np.ndarray],
+                         momenta: tuple[np.ndarray, np.ndarray], integrand: tuple[np.ndarray, np.ndarray],
+                         sign: float) -> np.ndarray:
+    """dT/dx (n,) of the step's duration (module docstring). Each argument is (value, d value/dx): tau_end [s],
+    zeta+, the nodes' a_k and the nodes' W integrand ((K,) and (K, n)); sign: that of L along the step.
+    Zero where zeta reaches 0 at a node (the hip stops and T is infinite, as the map reports it)."""
+    (t, dt), (z0, dz0), (a, da), (f, df) = tau_end, zeta_plus, momenta, integrand
+    nodes, weights = np.polynomial.legendre.leggauss(a.size)
+    N = antiderivative_weights(a.size, nodes)
+    zetas = z0 + 0.5 * t * (N @ f)
+    if np.min(zetas) <= 0.0:
+        return np.zeros_like(dt)
+    d_zetas = dz0[None, :] + 0.5 * np.outer(N @ f, dt) + 0.5 * t * (N @ df)
+    L = sign * np.sqrt(2.0 * zetas)
+    d_terms = da / L[:, None] - (a / L**3)[:, None] * d_zetas
+    return 0.5 * dt * (weights @ (a / L)) + 0.5 * t * (weights @ d_terms)

@@ -1,4 +1,4 @@
-"""The exact derivatives of the restricted Poincare map (delta, W, zeta-, zeta_min) in the gait
+"""The exact derivatives of the restricted Poincare map (delta, W, zeta-, zeta_min, duration) in the gait
 parameters agree with central differences of HybridZeroDynamics.restricted_map, on subject 1's
 under-actuated kneed biped at the fit and near it."""
 
@@ -28,11 +28,11 @@ def integrand(zero_dynamics, q: np.ndarray, w: np.ndarray) -> float:
     return a * torque
 
 
-def values(pieces, x: np.ndarray) -> np.ndarray:
+def values(pieces, x: np.ndarray, quantities: tuple[str, ...] = QUANTITIES) -> np.ndarray:
     constraints, zero_dynamics, template = pieces
     gait = template.with_vector(x)
     r = zero_dynamics.restricted_map(gait, constraints.point(gait))
-    return np.array([getattr(r, name) for name in QUANTITIES])
+    return np.array([getattr(r, name) for name in quantities])
 
 
 @pytest.mark.parametrize("perturbation", [0.0, 0.02])
@@ -56,3 +56,21 @@ def test_every_derivative_of_the_restricted_map_agrees_with_central_differences(
         assert derivative.shape == x.shape
         error = np.max(np.abs(derivative - row)) / np.max(np.abs(row))
         assert error < TOLERANCE, (name, error)
+
+
+@pytest.mark.parametrize("perturbation", [0.0, 0.02])
+def test_the_duration_s_derivative_agrees_with_central_differences(pieces, perturbation):
+    """At the fit the hip stops (zeta reaches 0, the duration is infinite); at twice its v_hip the step lasts
+    0.566 s with zeta_min / zeta- = 0.18."""
+    constraints, zero_dynamics, template = pieces
+    x = template.vector() * (1.0 + perturbation * np.random.default_rng(2).standard_normal(template.vector().size))
+    x[0] = 2.0 * template.vector()[0]
+    gait = template.with_vector(x)
+    point = constraints.point(gait)
+    r = zero_dynamics.restricted_map(gait, point)
+    assert 0.3 < r.duration < 1.0
+    exact = restricted_map_sensitivity(zero_dynamics, gait, point, r, point_sensitivity(constraints, gait, point))
+    steps = STEP * np.maximum(1.0, np.abs(x))
+    row = np.array([(values(pieces, x + h * e, ("duration",)) - values(pieces, x - h * e, ("duration",)))[0] / (2 * h)
+                    for h, e in zip(steps, np.eye(x.size))])
+    assert np.max(np.abs(exact.duration - row)) / np.max(np.abs(row)) < TOLERANCE
