@@ -132,6 +132,12 @@ class OptimizeResult:
             h5.create_dataset("history", data=np.array(r.history, dtype=float).reshape(-1, 3))
 
 
+#: Under-actuated gaits: the step may last at most this many times t^H[K] (or --max-step-time). The cost (11)
+#: compares the outputs along tau as if it were the human's time, but an under-actuated hip's speed is not
+#: held: without the row subjects 3-5's hips nearly stopped mid-step (2.1-2.3 s steps; docs/limits.md).
+MAX_STEP_TIME_RATIO = 1.5
+
+
 def start_gait(names: tuple[str, ...], fit: FitResult) -> Gait:
     """The unconstrained fit as a gait (the first start of the search)."""
     missing = [n for n in names if n not in fit.fits]
@@ -172,7 +178,8 @@ def run_theorem1(config: OptimizeConfig, choice: RobotChoice, system: HybridSyst
     periodicity = None
     if system.domains[0].actuation == "under":
         try:
-            periodicity = ClosedFormPeriodicity(HybridZeroDynamics(system, constraints))
+            periodicity = ClosedFormPeriodicity(HybridZeroDynamics(system, constraints), MAX_STEP_TIME_RATIO * (
+                data.duration if config.max_step_time is None else float(config.max_step_time)))
         except ValueError as error:
             raise ConfigError(f"under-actuated gaits of '{config.robot}' are not supported: {error}",
                               key="actuation") from None

@@ -63,3 +63,25 @@ def test_an_under_actuated_gait_of_subject_7_within_the_rate_bounds_walks(tmp_pa
     st = CliRunner().invoke(hzd, ["stability", str(out), "-o", str(tmp_path / "st.h5"), "--json", "--no-verify"])
     assert st.exit_code == 0, st.output
     assert json.loads(st.output)["stable"]
+
+
+def test_an_under_actuated_hip_is_not_let_stop_mid_step(tmp_path):
+    """tau is the hip's travel over v_hip, not a time. Without the step-time row subject 4's design met every
+    other row with a hip that nearly stopped mid-step: a 2.13 s step against the human's 0.50 s. The row
+    (at most MAX_STEP_TIME_RATIO t^H[K]) is imposed once the solution is too slow, and the design's step,
+    simulated, lasts what the zero dynamics say."""
+    from hzd_cli.stages.optimize_theorem1 import MAX_STEP_TIME_RATIO
+    out = tmp_path / "under4.h5"
+    result = run_optimize(OptimizeConfig(subject=REPO / "data" / "subject4.csv", actuation="under", output=out))
+    assert result.result.success and out.is_file()
+    assert result.simulated_step_time <= MAX_STEP_TIME_RATIO * result.data.duration + 1e-3
+    assert result.simulated_step_time > result.result.point.tau_end      # the hip's speed is not held
+
+
+def test_an_under_actuated_swing_foot_stays_off_the_ground_between_clearance_checks(tmp_path):
+    """Checked 5 % of the step apart, subject 11's under-actuated swing foot stood 0.1 mm above the ground
+    at 80 % and 85 % and went through it between them, so the simulated step ended at 80 % and the stage
+    refused it; checked 1 % apart the design walks (its simulated step returns to x^-)."""
+    out = tmp_path / "under11.h5"
+    result = run_optimize(OptimizeConfig(subject=REPO / "data" / "subject11.csv", actuation="under", output=out))
+    assert result.result.success and result.simulated_difference < 1e-5

@@ -54,7 +54,9 @@ STRIKE_SPEED = 0.05
 #: the guard must not be reached before the end of the step); the solution is then
 #: checked on DENSE_FRACTIONS and re-solved with those where it scuffs between samples.
 CLEARANCE_FRACTIONS = np.array([0.2, 0.4, 0.6, 0.8])
-DENSE_FRACTIONS = np.linspace(0.1, 0.95, 18)
+#: 1 % apart, as the fully actuated search's: at 5 % subject 11's under-actuated design held its swing foot at
+#: 0.1 mm at 80 % and 85 % of the step and through the ground between them, so its simulated step ended there.
+DENSE_FRACTIONS = np.linspace(0.1, 0.95, 86)
 #: Smallest swing-foot height at those times [m].
 MIN_CLEARANCE = 1e-4
 #: Constraint value returned where (23) has no solution, so SLSQP backs off.
@@ -283,7 +285,9 @@ class PHZDProblem:
               max_iterations: int = 200, tolerance: float = 1e-9) -> OptimizationResult:
         """Multi-start SLSQP. Swing-foot clearance is checked on DENSE_FRACTIONS after each solve
         and, where violated, imposed at CLEARANCE_FRACTIONS, then at DENSE_FRACTIONS, and re-solved
-        (most gaits clear the ground without it, and the cheaper problem is solved first)."""
+        (most gaits clear the ground without it, and the cheaper problem is solved first). Likewise an
+        under-actuated solution whose step lasts longer than the periodicity's bound is re-solved with that
+        row (:class:`ClosedFormPeriodicity` ``time_row``)."""
         t0 = time.perf_counter()
         result = None
         for fractions in (np.empty(0), CLEARANCE_FRACTIONS, DENSE_FRACTIONS):
@@ -293,6 +297,9 @@ class PHZDProblem:
             self.fractions, self._clearance_guess = DENSE_FRACTIONS, None
             if self.violation(result.gait.vector()) <= tolerance:
                 break
+        if self.periodicity is not None and self.periodicity.too_slow(result.gait, result.point):
+            self.periodicity.time_row = True
+            result = self._solve(result.gait, 1, seed, spread, max_iterations, tolerance)
         result.seconds, result.starts = time.perf_counter() - t0, starts
         result.success = result.success and self.violation(result.gait.vector()) <= tolerance
         return result
@@ -350,8 +357,7 @@ class PHZDProblem:
         ineq_names = ["(C3) swing foot strikes downward", "tau(vartheta) > 0", "tau(vartheta) <= max step time",
                       "impact impulse compressive", "trailing foot lifts off"]
         ineq_names += [f"swing foot above ground at {f:.0%} of the step" for f in self.fractions]
-        ineq_names += [f"zero dynamics condition {k + 1}" for k in range(self.periodicity.n_inequalities
-                                                                         if self.periodicity else 0)]
+        ineq_names += self.periodicity.inequality_names if self.periodicity else []
         ineq = dict(zip(ineq_names, np.maximum(0.0, -self.inequalities(x))))
         return {k: float(v) for k, v in {**eq, **ineq}.items() if v > 1e-9}
 
