@@ -1,7 +1,9 @@
 """Event-driven simulation of the closed-loop hybrid system, Ames (19) / Zhao (3).
 
 Each domain's flow is integrated by ``scipy.integrate.solve_ivp`` (DOP853) until its
-guard crosses zero decreasing (a terminal event located on the dense output); then the
+guard crosses zero decreasing (a terminal event located on the dense output; a height guard's
+point that dips below the ground and back within one integration step shows as a minimum of
+its height below zero, and the strike is then located before it); then the
 reset map of the edge (impact, relabelling) is applied and the next domain starts. A
 height guard whose point starts on the ground (a foot lifting off, the trailing foot after
 an impact) is armed once the point has risen ``Tolerances.clearance`` above it: armed at
@@ -28,6 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
 
 from hzd_cli.errors import SimulationError
 from hzd_cli.model.dynamics.contact_dynamics import contact_constraints, normal_index
@@ -193,7 +196,11 @@ class Simulator:
             below = float(sol.t_events[1][0]) if len(sol.t_events[1]) else None
             start, x_start = float(sol.t_events[0][0]), sol.y_events[0][0]
             pieces.append(sol)
-        sol = self._integrate(rhs, start, t_max, x_start, [guard], record, step, domain.name)
+        lowest = self._height_minimum(i)
+        sol = self._integrate(rhs, start, t_max, x_start, [guard] + lowest, record, step, domain.name)
+        dips = [t for t, y in zip(sol.t_events[1], sol.y_events[1]) if guard(t, y) < 0.0] if lowest else []
+        if dips:
+            sol = self._crossing_before(rhs, start, x_start, float(dips[0]), guard, step, domain.name)
         if sol.status != 1 or len(sol.t_events[0]) == 0:
             raise SimulationError(f"the guard ({domain.spec.guard[0]} of {domain.spec.guard[1]}) was not reached "
                                   f"within {self.tol.max_domain_time} s", step=step, time=float(sol.t[-1]),
@@ -213,6 +220,32 @@ class Simulator:
         else:
             ts, xs = np.array([t0, t_end]), np.stack([x0, x_end])
         return Segment(step, i, ts, xs, tau_start, below_ground=below)
+
+    def _height_minimum(self, i: int) -> list:
+        """[event] at the minima of a height guard's point's height (its rate crossing zero upward,
+        not terminal), or [] for a force guard. Between two integration steps the point may go below the
+        ground and back: the guard's sign is the same at both, so only the minimum shows the strike."""
+        loop, domain = self.loop, self.loop.system.domains[i]
+        if domain.spec.guard[0] != "height":
+            return []
+        point, n = domain.spec.guard[1], loop.n
+
+        def lowest(_t: float, x: np.ndarray) -> float:
+            return RobotKinematics(loop.robot, x[:n], x[n:]).point(point)[1].rate
+
+        lowest.terminal, lowest.direction = False, 1.0
+        return [lowest]
+
+    def _crossing_before(self, rhs, t0: float, x0: np.ndarray, t_dip: float, guard, step: int, domain: str):
+        """The flow from (t0, x0) integrated again to t_dip (a minimum of the guard below zero) with dense output,
+        and its first downward crossing of the guard located on it by Brent's method: a solution whose
+        only event is that crossing (status 1), as the guard's own event would have given."""
+        sol = self._integrate(rhs, t0, t_dip, x0, [], True, step, domain)
+        heights = np.array([guard(t, y) for t, y in zip(sol.t, sol.y.T)])
+        k = int(np.flatnonzero(heights > 0.0)[-1])
+        t_cross = brentq(lambda t: guard(t, sol.sol(t)), float(sol.t[k]), t_dip, xtol=1e-14)
+        sol.t_events, sol.y_events, sol.status = [np.array([t_cross])], [sol.sol(t_cross)[None, :]], 1
+        return sol
 
     def _integrate(self, rhs, t0: float, t1: float, x0: np.ndarray, events: list, dense: bool, step: int,
                    domain: str):

@@ -7,7 +7,6 @@ import copy
 import numpy as np
 import pytest
 
-from hzd_cli.errors import InfeasibleError
 from hzd_cli.io.gait_file import closed_loop_of, load_gait
 from hzd_cli.model.optimization.phzd_problem import INFEASIBLE_VALUE, MAX_RATE, PHZDProblem
 from hzd_cli.model.optimization.walking_rates import rate_bounds
@@ -49,18 +48,19 @@ def test_simulated_step_lands_on_the_guard_at_vartheta(optimized):
 
 
 @pytest.mark.slow
-def test_full_hzd_variant_keeps_y1_through_impact_and_its_degenerate_gait_is_refused(tmp_path):
-    """(C2') and (C2) hold at the solution of subject 1 (one start), but its stance-knee walking function
-    has a decay rate of about 5670 /s, a transient between the data's samples that the cost cannot see:
-    the closed loop pulls on the ground 2 ms into the step, so the stage's simulation refuses it and
-    writes nothing (docs/limits.md)."""
+def test_full_hzd_variant_keeps_y1_through_impact_and_its_gait_walks(tmp_path):
+    """(C2') and (C2) hold at the solution of subject 1 (one start). Its swing foot meets the ground at
+    tau(vartheta) at the strike-speed margin (0.05 m/s) and its walking functions lift it again within a
+    millisecond, inside one integration step: the simulator used to miss that strike and run on to pull on
+    the ground at 0.93 s, and the stage refused the gait. Under full HZD the hip's speed is held, so the
+    simulated step lasts tau(vartheta) and returns to x^-."""
     problem = subject1_full_hzd()
     result = problem.solve(problem.template, starts=1, tolerance=1e-8)
     assert abs(result.point.c2_full) < 1e-8 and np.max(np.abs(result.point.c2)) < 1e-8
     out = tmp_path / "full.h5"
-    with pytest.raises(InfeasibleError, match="fails the simulator's check.*pulls on the ground"):
-        run_optimize(OptimizeConfig(subject=SUBJECT, starts=1, hzd="full", output=out))
-    assert not out.exists()
+    written = run_optimize(OptimizeConfig(subject=SUBJECT, starts=1, hzd="full", output=out))
+    assert out.is_file() and written.simulated_difference < 1e-6
+    assert written.simulated_step_time == pytest.approx(written.result.point.tau_end, abs=1e-6)
 
 
 @pytest.fixture(scope="module")
