@@ -81,7 +81,16 @@ def test_an_under_actuated_hip_is_not_let_stop_mid_step(tmp_path):
 def test_an_under_actuated_swing_foot_stays_off_the_ground_between_clearance_checks(tmp_path):
     """Checked 5 % of the step apart, subject 11's under-actuated swing foot stood 0.1 mm above the ground
     at 80 % and 85 % and went through it between them, so the simulated step ended at 80 % and the stage
-    refused it; checked 1 % apart the design walks (its simulated step returns to x^-)."""
+    refused it; checked 1 % apart the design walks (its simulated step returns to x^-). With the floor
+    MID_STEP_CLEARANCE 4 f (1 - f) its foot no longer grazes the ground mid-step (0.17 mm without it)."""
+    from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+    from hzd_cli.model.optimization.phzd_problem import DENSE_FRACTIONS, clearance_floor
+    from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
     out = tmp_path / "under11.h5"
     result = run_optimize(OptimizeConfig(subject=REPO / "data" / "subject11.csv", actuation="under", output=out))
     assert result.result.success and result.simulated_difference < 1e-5
+    constraints = PHZDConstraints(HybridSystem(result.spec.robot.build(), "under"))
+    heights, _ = constraints.swing_clearance(result.result.gait, result.result.point, DENSE_FRACTIONS)
+    assert np.min(heights - clearance_floor(DENSE_FRACTIONS)) > -1e-8
+    middle = (DENSE_FRACTIONS > 0.3) & (DENSE_FRACTIONS < 0.9)
+    assert np.min(heights[middle]) > 2e-3

@@ -59,6 +59,16 @@ CLEARANCE_FRACTIONS = np.array([0.2, 0.4, 0.6, 0.8])
 DENSE_FRACTIONS = np.linspace(0.1, 0.95, 86)
 #: Smallest swing-foot height at those times [m].
 MIN_CLEARANCE = 1e-4
+#: Peak [m] of the parabola 4 f (1 - f) under which the swing foot may not pass at fraction f of the step
+#: (the idea of Zhao's h_quad, RC9-10): at MIN_CLEARANCE alone subject 11's under-actuated foot passed
+#: 0.1 mm above the ground at 80-85 % of the step, and in MuJoCo it touched there and stumbled.
+#: Subjects 1-10's under-actuated feet stay above it (docs/limits.md).
+MID_STEP_CLEARANCE = 5e-3
+
+
+def clearance_floor(fractions: np.ndarray) -> np.ndarray:
+    """The smallest swing-foot height [m] at each fraction of the step (the larger of the two bounds above)."""
+    return np.maximum(MIN_CLEARANCE, MID_STEP_CLEARANCE * 4.0 * fractions * (1.0 - fractions))
 #: Constraint value returned where (23) has no solution, so SLSQP backs off.
 INFEASIBLE_VALUE = 1.0
 #: Largest |rate| of a damped walking function (walking_rates.py) [rad/s, 1/s]: about twice the fastest of
@@ -209,7 +219,7 @@ class PHZDProblem:
         if p is None:
             return np.full(n, -INFEASIBLE_VALUE)
         found = self.clearance(x, p)
-        clearance = np.full(self.fractions.size, -INFEASIBLE_VALUE) if found is None else found[0] - MIN_CLEARANCE
+        clearance = np.full(self.fractions.size, -INFEASIBLE_VALUE) if found is None else found[0] - clearance_floor(self.fractions)
         extra = self._periodicity_inequalities(x, p)
         return np.concatenate([[-p.c3 - STRIKE_SPEED, p.tau_end - STRICT_MARGIN, self.max_step_time - p.tau_end,
                                 p.impact.normal_impulse(p.impact_contact) - STRICT_MARGIN,
