@@ -200,7 +200,7 @@ class Simulator:
         sol = self._integrate(rhs, start, t_max, x_start, [guard] + lowest, record, step, domain.name)
         dips = [t for t, y in zip(sol.t_events[1], sol.y_events[1]) if guard(t, y) < 0.0] if lowest else []
         if dips:
-            sol = self._crossing_before(rhs, start, x_start, float(dips[0]), guard, step, domain.name)
+            sol = self._crossing_before(rhs, start, x_start, float(dips[0]), guard, step, domain.name) or sol
         if sol.status != 1 or len(sol.t_events[0]) == 0:
             raise SimulationError(f"the guard ({domain.spec.guard[0]} of {domain.spec.guard[1]}) was not reached "
                                   f"within {self.tol.max_domain_time} s", step=step, time=float(sol.t[-1]),
@@ -239,9 +239,12 @@ class Simulator:
     def _crossing_before(self, rhs, t0: float, x0: np.ndarray, t_dip: float, guard, step: int, domain: str):
         """The flow from (t0, x0) integrated again to t_dip (a minimum of the guard below zero) with dense output,
         and its first downward crossing of the guard located on it by Brent's method: a solution whose
-        only event is that crossing (status 1), as the guard's own event would have given."""
+        only event is that crossing (status 1), as the guard's own event would have given. None where
+        the new integration ends at t_dip above the ground (a minimum that was below it by rounding only)."""
         sol = self._integrate(rhs, t0, t_dip, x0, [], True, step, domain)
         heights = np.array([guard(t, y) for t, y in zip(sol.t, sol.y.T)])
+        if not heights[-1] < 0.0 or not np.any(heights > 0.0):
+            return None
         k = int(np.flatnonzero(heights > 0.0)[-1])
         t_cross = brentq(lambda t: guard(t, sol.sol(t)), float(sol.t[k]), t_dip, xtol=1e-14)
         sol.t_events, sol.y_events, sol.status = [np.array([t_cross])], [sol.sol(t_cross)[None, :]], 1
