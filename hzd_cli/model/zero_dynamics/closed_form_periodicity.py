@@ -51,10 +51,14 @@ class ClosedFormPeriodicity:
         self._derivatives: OrderedDict[bytes, RestrictedMapSensitivity] = OrderedDict()
 
     @property
+    def timed(self) -> bool:
+        """Whether the step-time row is posed."""
+        return self.time_row and self.max_duration is not None
+
+    @property
     def inequality_names(self) -> list[str]:
-        timed = self.time_row and self.max_duration is not None
         return ["restricted map contracts (1 - delta^2 > 0)", "the step completes (zeta_min > 0)"] + (
-            [f"the step lasts at most {self.max_duration:.3f} s"] if timed else [])
+            [f"the step lasts at most {self.max_duration:.3f} s"] if self.timed else [])
 
     @property
     def n_inequalities(self) -> int:
@@ -84,7 +88,7 @@ class ClosedFormPeriodicity:
         """(1 - delta^2 - MARGIN, zeta_min / zeta- - MARGIN[, 1 - T / T_max]), non-negative where feasible."""
         r = self._map(gait, point)
         rows = [1.0 - r.eigenvalue - self.MARGIN, r.zeta_min / r.zeta_minus - self.MARGIN]
-        if self.n_inequalities == 3:
+        if self.timed:                  # T is infinite where the hip stops
             rows.append(1.0 - min(r.duration, 1e3 * self.max_duration) / self.max_duration)
         return np.array(rows)
 
@@ -94,10 +98,10 @@ class ClosedFormPeriodicity:
         return -2.0 * r.delta * d.delta - d.work / r.zeta_minus + r.work * d.zeta_minus / r.zeta_minus**2
 
     def inequality_jacobian(self, gait: Gait, point: PHZDPoint, sensitivity: PHZDSensitivity) -> np.ndarray:
-        """d inequalities/dx (n_inequalities, n); the step-time row's is 0 where the hip stops (T infinite)."""
+        """d inequalities/dx (n_inequalities, n); the step-time row's derivative is 0 where the hip stops."""
         r, d = self._map(gait, point), self._map_derivatives(gait, point, sensitivity)
         completion = d.zeta_min / r.zeta_minus - r.zeta_min * d.zeta_minus / r.zeta_minus**2
         rows = [-2.0 * r.delta * d.delta, completion]
-        if self.n_inequalities == 3:
+        if self.timed:
             rows.append(-d.duration / self.max_duration)
         return np.stack(rows)
