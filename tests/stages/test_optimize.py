@@ -26,7 +26,7 @@ def test_the_solution_is_simulated_before_it_is_written(optimized):
     its surface) ends 0.37 away and with v_hip 30 % higher its impact pulls on the ground, each refused."""
     result, _ = optimized
     assert result.simulated_difference < 1e-8
-    assert result.simulated_step_time == pytest.approx(0.5520, abs=1e-3)    # hzd simulate: 0.5520 s; tau(vartheta) 0.5436
+    assert result.simulated_step_time == pytest.approx(0.5520, abs=1e-3)    # hzd simulate's; tau(vartheta) 0.5436
     spec = result.spec
     for factor, words in ((1.02, "does not return to the optimized x"), (1.3, "pulls on the ground")):
         gait = spec.gait.with_vector(np.concatenate([[spec.gait.v_hip * factor], spec.gait.vector()[1:]]))

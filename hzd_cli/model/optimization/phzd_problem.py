@@ -219,7 +219,8 @@ class PHZDProblem:
         if p is None:
             return np.full(n, -INFEASIBLE_VALUE)
         found = self.clearance(x, p)
-        clearance = np.full(self.fractions.size, -INFEASIBLE_VALUE) if found is None else found[0] - clearance_floor(self.fractions)
+        floor = clearance_floor(self.fractions)
+        clearance = np.full(self.fractions.size, -INFEASIBLE_VALUE) if found is None else found[0] - floor
         extra = self._periodicity_inequalities(x, p)
         return np.concatenate([[-p.c3 - STRIKE_SPEED, p.tau_end - STRICT_MARGIN, self.max_step_time - p.tau_end,
                                 p.impact.normal_impulse(p.impact_contact) - STRICT_MARGIN,
