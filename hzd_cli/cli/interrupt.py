@@ -12,7 +12,10 @@ import was interrupted, and the next annotation that uses it raises TypeError): 
 ends the command after a SIGINT arrived is that interrupt's consequence and ends it as one.
 Where Python cannot propagate the interrupt (a weakref callback of the import system, a
 ``__del__``) it would print it as "Exception ignored"; such an interrupt is dropped silently,
-since the repeated one arrives next.
+since the repeated one arrives next. Nor is it raised inside the import system (for up to
+:data:`IMPORT_WAIT_S`): an exception thrown into a compiled module's initialisation can abort the
+interpreter (seen once in CI: exit -6 from an interrupt raised under ``_load_unlocked``), so the
+repeated interrupt raises it once the import has returned.
 
 Standard library (and hzd_cli.errors) only: installed before anything heavy is imported.
 """
@@ -22,6 +25,7 @@ from __future__ import annotations
 import contextlib
 import signal
 import sys
+import time
 from collections.abc import Iterator
 from types import FrameType
 from typing import Any
@@ -34,8 +38,10 @@ EXIT_INTERRUPTED = 130
 REPEAT_S = 0.1
 #: The one line printed on stderr.
 MESSAGE = "hzd: interrupted"
+#: Longest an interrupt waits for an import to return before it is raised inside it anyway [s].
+IMPORT_WAIT_S = 10.0
 
-_received: list[bool] = []      # non-empty once a SIGINT arrived in this process
+_received: list[float] = []     # the monotonic times of the SIGINTs this process received
 
 
 def _being_handled() -> bool:
@@ -48,17 +54,33 @@ def _being_handled() -> bool:
     return False
 
 
-def _on_sigint(_signum: int, _frame: FrameType | None) -> None:
-    _received.append(True)
+def _inside_import(frame: FrameType | None) -> bool:
+    """True while the import system is on the stack (a module's initialisation runs)."""
+    while frame is not None:
+        if frame.f_code.co_filename.startswith("<frozen importlib."):
+            return True
+        frame = frame.f_back
+    return False
+
+
+def _may_raise(frame: FrameType | None) -> bool:
+    """Whether the interrupt may be raised at this frame now (module docstring)."""
+    if _being_handled():
+        return False
+    return not (_inside_import(frame) and time.monotonic() - _received[0] < IMPORT_WAIT_S)
+
+
+def _on_sigint(_signum: int, frame: FrameType | None) -> None:
+    _received.append(time.monotonic())
     if hasattr(signal, "setitimer"):
         signal.signal(signal.SIGALRM, _on_repeat)
         signal.setitimer(signal.ITIMER_REAL, REPEAT_S, REPEAT_S)
-    if not _being_handled():
+    if _may_raise(frame):
         raise Interrupted
 
 
-def _on_repeat(_signum: int, _frame: FrameType | None) -> None:
-    if not _being_handled():
+def _on_repeat(_signum: int, frame: FrameType | None) -> None:
+    if _may_raise(frame):
         raise Interrupted
 
 

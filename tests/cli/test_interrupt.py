@@ -125,3 +125,28 @@ def test_an_interrupt_python_cannot_propagate_is_not_printed(tmp_path):
     """)
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=30)
     assert (done.returncode, done.stderr, done.stdout) == (EXIT_INTERRUPTED, MESSAGE + "\n", "")
+
+
+def test_an_interrupt_waits_for_the_import_it_lands_in(tmp_path):
+    """Raised inside a module's initialisation an interrupt can abort a compiled module's import (exit -6,
+    seen once in CI); it is raised by the repeated interrupt once the import has returned."""
+    (tmp_path / "slow_module.py").write_text(textwrap.dedent(f"""
+        import os, signal, time
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(0.5)
+        open({str(tmp_path / "imported")!r}, "w").close()
+    """))
+    script = textwrap.dedent(f"""
+        import sys, time
+        sys.path.insert(0, {str(tmp_path)!r})
+        from hzd_cli.cli.interrupt import abort_on_interrupt
+        with abort_on_interrupt():
+            import slow_module
+            time.sleep(5)
+            open({str(tmp_path / "after")!r}, "w").close()
+    """)
+    start = time.perf_counter()
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=30, cwd=REPO)
+    assert (done.returncode, done.stderr, done.stdout) == (EXIT_INTERRUPTED, MESSAGE + "\n", "")
+    assert (tmp_path / "imported").exists() and not (tmp_path / "after").exists()
+    assert time.perf_counter() - start < 4.0
