@@ -14,8 +14,7 @@ Where Python cannot propagate the interrupt (a weakref callback of the import sy
 ``__del__``) it would print it as "Exception ignored"; such an interrupt is dropped silently,
 since the repeated one arrives next. Nor is it raised inside the import system (for up to
 :data:`IMPORT_WAIT_S`): an exception thrown into a compiled module's initialisation can abort the
-interpreter (seen once in CI: exit -6 from an interrupt raised under ``_load_unlocked``), so the
-repeated interrupt raises it once the import has returned.
+interpreter, so the repeated interrupt raises it once the import has returned.
 
 Standard library (and hzd_cli.errors) only: installed before anything heavy is imported.
 """

@@ -134,7 +134,7 @@ class OptimizeResult:
 
 #: Under-actuated gaits: the step may last at most this many times t^H[K] (or --max-step-time). The cost (11)
 #: compares the outputs along tau as if it were the human's time, but an under-actuated hip's speed is not
-#: held: without the row subjects 3-5's hips nearly stopped mid-step (2.1-2.3 s steps; docs/limits.md).
+#: held, and without the row it can nearly stop mid-step (docs/limits.md).
 MAX_STEP_TIME_RATIO = 1.5
 
 

@@ -31,6 +31,7 @@ from scipy.optimize import Bounds, minimize
 from hzd_cli.errors import HzdError, InfeasibleError
 from hzd_cli.model.optimization.damped_limit import DampedLimitVariables
 from hzd_cli.model.optimization.feasible_stall import FeasibleStall
+from hzd_cli.model.optimization.phzd_nlp import MIN_CLEARANCE, STRICT_MARGIN, STRIKE_SPEED
 from hzd_cli.model.optimization.walking_rates import rate_bounds
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
@@ -45,30 +46,17 @@ from hzd_cli.model.zero_dynamics.phzd_sensitivity import (
 
 log = logging.getLogger(__name__)
 
-#: Margin of the strict inequalities tau > 0 [s] and of the impact conditions [N s, m/s].
-STRICT_MARGIN = 1e-3
-#: Smallest descent speed of the swing foot at impact [m/s]: (C3) with a margin, so that
-#: the guard is crossed transversally and event location is well conditioned.
-STRIKE_SPEED = 0.05
 #: Fractions of the step at which the swing foot must be above the ground (no scuffing:
 #: the guard must not be reached before the end of the step); the solution is then
 #: checked on DENSE_FRACTIONS and re-solved with those where it scuffs between samples.
 CLEARANCE_FRACTIONS = np.array([0.2, 0.4, 0.6, 0.8])
-#: 1 % apart, as the fully actuated search's: at 5 % subject 11's under-actuated design held its swing foot at
-#: 0.1 mm at 80 % and 85 % of the step and through the ground between them, so its simulated step ended there.
+#: 1 % apart (also the fully actuated search's): 5 % apart a foot can pass through the ground between two
+#: of them (docs/limits.md).
 DENSE_FRACTIONS = np.linspace(0.1, 0.95, 86)
-#: Smallest swing-foot height at those times [m].
-MIN_CLEARANCE = 1e-4
 #: Peak [m] of the parabola 4 f (1 - f) under which the swing foot may not pass at fraction f of the step
-#: (the idea of Zhao's h_quad, RC9-10): at MIN_CLEARANCE alone subject 11's under-actuated foot passed
-#: 0.1 mm above the ground at 80-85 % of the step, and in MuJoCo it touched there and stumbled.
-#: Subjects 1-10's under-actuated feet stay above it (docs/limits.md).
+#: (the idea of Zhao's h_quad, RC9-10): MIN_CLEARANCE alone lets a design graze the ground mid-step, which a
+#: compliant contact then touches (docs/limits.md).
 MID_STEP_CLEARANCE = 5e-3
-
-
-def clearance_floor(fractions: np.ndarray) -> np.ndarray:
-    """The smallest swing-foot height [m] at each fraction of the step (the larger of the two bounds above)."""
-    return np.maximum(MIN_CLEARANCE, MID_STEP_CLEARANCE * 4.0 * fractions * (1.0 - fractions))
 #: Constraint value returned where (23) has no solution, so SLSQP backs off.
 INFEASIBLE_VALUE = 1.0
 #: Largest |rate| of a damped walking function (walking_rates.py) [rad/s, 1/s]: about twice the fastest of
@@ -77,6 +65,12 @@ MAX_RATE = 30.0
 #: Parameter vectors whose PHZD points, clearances and derivatives are kept (SLSQP evaluates the values and
 #: the Jacobians of the equalities and inequalities at the same points).
 CACHE_SIZE = 64
+
+
+def clearance_floor(fractions: np.ndarray) -> np.ndarray:
+    """The smallest swing-foot height [m] at each fraction of the step: MIN_CLEARANCE, or the parabola
+    MID_STEP_CLEARANCE 4 f (1 - f) where that is higher."""
+    return np.maximum(MIN_CLEARANCE, MID_STEP_CLEARANCE * 4.0 * fractions * (1.0 - fractions))
 
 
 @dataclass

@@ -24,7 +24,7 @@ import numpy as np
 from hzd_cli.errors import InfeasibleError
 from hzd_cli.model.optimization.ipopt_solver import WARM_START, IpoptOptions, solve
 from hzd_cli.model.optimization.phzd_nlp import MIN_CLEARANCE, PHZDNLP, PHZDTargets
-from hzd_cli.model.optimization.phzd_problem import OptimizationResult
+from hzd_cli.model.optimization.phzd_problem import DENSE_FRACTIONS, OptimizationResult
 from hzd_cli.model.optimization.sparse_nlp import NLPResult
 from hzd_cli.model.optimization.variable_scaling import ScaledVariables
 from hzd_cli.model.outputs.gait import Gait
@@ -33,9 +33,6 @@ from hzd_cli.model.zero_dynamics.phzd import PHZDConstraints
 
 log = logging.getLogger(__name__)
 
-#: Fractions of the step at which the swing foot must be above the ground (checked; imposed where violated),
-#: 1 % apart: at 5 % subject 11's foot touched the ground between two of them (its step then ends early).
-DENSE_FRACTIONS = np.linspace(0.1, 0.95, 86)
 #: Rounds of adding violated clearance fractions before all of DENSE_FRACTIONS are imposed.
 CLEARANCE_ROUNDS = 3
 #: IPOPT settings: the problem is small and dense (n = 16 for four CWF outputs), so the L-BFGS

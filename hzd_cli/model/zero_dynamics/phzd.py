@@ -154,9 +154,8 @@ class PHZDConstraints:
         """:meth:`configuration_at` for a sweep along tau: from ``guess`` (another gait's solution at this
         tau, which saves Newton iterations) if its solution continues ``previous`` (the sweep's
         configuration before, (nq,)) to within :data:`BRANCH_JUMP`, else from ``previous``. Without the
-        check a guess from a trial point can carry a sweep onto another branch for good: measured on
-        subject 4's under-actuated gait, a swing thigh turned by pi at one node made the restricted map
-        periodic (residual 1e-11) where the continued sweep gives -0.032."""
+        check a guess from a trial point can carry a sweep onto another branch for good, and the
+        values then depend on the evaluations before (docs/limits.md)."""
         if guess is not None:
             try:
                 q = self.configuration_at(gait, tau, tau_start, guess)

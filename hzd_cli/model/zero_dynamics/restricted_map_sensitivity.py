@@ -177,6 +177,12 @@ def grid_weights(nodes: int) -> np.ndarray:
     return antiderivative_weights(nodes, np.linspace(-1.0, 1.0, 4 * nodes))
 
 
+@lru_cache(maxsize=4)
+def node_weights(nodes: int) -> np.ndarray:
+    """M (nodes, nodes) with W(tau_k) = tau_end / 2 (M @ integrand)_k at the Gauss nodes themselves."""
+    return antiderivative_weights(nodes, np.polynomial.legendre.leggauss(nodes)[0])
+
+
 def antiderivative_weights(nodes: int, points: np.ndarray) -> np.ndarray:
     """M (points, nodes) with W(tau(s_j)) = tau_end / 2 (M @ integrand)_j at the points s_j of [-1, 1]."""
     s, _ = np.polynomial.legendre.leggauss(nodes)
@@ -223,8 +229,8 @@ def duration_sensitivity(tau_end: tuple[float, np.ndarray], zeta_plus: tuple[flo
     zeta+, the nodes' a_k and the nodes' W integrand ((K,) and (K, n)); sign: that of L along the step.
     Zero where zeta reaches 0 at a node (the hip stops and T is infinite, as the map reports it)."""
     (t, dt), (z0, dz0), (a, da), (f, df) = tau_end, zeta_plus, momenta, integrand
-    nodes, weights = np.polynomial.legendre.leggauss(a.size)
-    N = antiderivative_weights(a.size, nodes)
+    weights = np.polynomial.legendre.leggauss(a.size)[1]
+    N = node_weights(a.size)
     zetas = z0 + 0.5 * t * (N @ f)
     if np.min(zetas) <= 0.0:
         return np.zeros_like(dt)
