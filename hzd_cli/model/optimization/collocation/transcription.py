@@ -82,14 +82,16 @@ class GaitTranscription:
         """The reference's cost and its gradient (n,) at z."""
         key = z.tobytes()
         if self._cached_cost is None or self._cached_cost[0] != key:
-            self._cached_cost = (key, self.cost_fn(self, z))
+            with np.errstate(all="ignore"):
+                self._cached_cost = (key, self.cost_fn(self, z))
         return self._cached_cost[1]
 
     def groups(self, z: np.ndarray) -> list[RowGroup]:
         """Every constraint row group at z."""
         key = z.tobytes()
         if self._cached is None or self._cached[0] != key:
-            self._cached = (key, self._groups(z))
+            with np.errstate(all="ignore"):       # a solver's far trial point is rejected by its values, unwarned
+                self._cached = (key, self._groups(z))
         return self._cached[1]
 
     def _groups(self, z: np.ndarray) -> list[RowGroup]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import replace
 from functools import lru_cache
 
@@ -247,6 +248,18 @@ def test_rows_without_a_value_at_a_far_point_are_nan_for_the_solver_to_step_back
     monkeypatch.setattr(tr, "_groups", no_value)
     assert np.isnan(tr.constraints(x)).all() and np.isnan(tr.jacobian_values(x)).all()
     assert np.isfinite(tr.objective(x))
+
+
+def test_a_far_trial_point_is_evaluated_without_a_warning() -> None:
+    """IPOPT's trial points can overflow the walking functions' exponentials; the values say so (inf or
+    NaN, which IPOPT steps back from), and nothing is printed on the user's terminal."""
+    tr = kneed_transcription(4)
+    far = tr.physical(tr.x0)
+    tr.layout.values(far, "alpha")[:] *= 1e3
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        g, f = tr.constraints(far / tr.layout.scale), tr.objective(far / tr.layout.scale)
+    assert not np.all(np.isfinite(g)) or not np.isfinite(f)
 
 
 def test_the_walking_functions_rates_are_bounded_in_the_solvers_variables():
