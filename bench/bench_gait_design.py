@@ -24,10 +24,10 @@ from hzd_cli.io.robot_library import robot_yaml_path
 HZD = [str(Path(sys.executable).with_name("hzd"))]   # the console script beside this interpreter
 
 
-def hzd_json(*args: str) -> tuple[dict, float]:
-    """One ``hzd`` command with ``--json``: its summary and its wall time [s]."""
+def hzd_json(*args: str, env: dict[str, str] | None = None) -> tuple[dict, float]:
+    """One ``hzd`` command with ``--json`` (in environment ``env``, else this one): its summary and wall time [s]."""
     start = time.perf_counter()
-    done = subprocess.run([*HZD, *args, "--json"], capture_output=True, text=True)
+    done = subprocess.run([*HZD, *args, "--json"], capture_output=True, text=True, env=env)
     seconds = time.perf_counter() - start
     if done.returncode != 0:
         return {"error": (done.stderr or done.stdout).strip().splitlines()[-1]}, seconds
