@@ -132,6 +132,11 @@ class InfeasibleError(HzdError):
         where = f"domain '{domain}': " if domain else ""
         super().__init__(where + message, hint)
 
+    @property
+    def detail(self) -> str:
+        """The message without its domain prefix."""
+        return self._detail
+
     def __reduce__(self):
         """Pickled by its arguments (keyword-only, which Exception's pickling does not pass): it
         crosses from a forked search to this process as raised."""

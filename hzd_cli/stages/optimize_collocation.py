@@ -193,14 +193,16 @@ def _checked_once(config, system: HybridSystem, reference: HumanReference, setti
                   options: IpoptOptions, guess, same_cost: bool = True) -> tuple[GaitDesign, DesignCheck]:
     """A design that passed its check, else InfeasibleError. While it fails, the mesh is refined: the
     simulated orbit differs from the design by the mesh's error, and a design whose margins (a normal
-    force, the friction reserve, the step's end) that error uses up passes on a finer mesh."""
+    force, the friction reserve, the step's end) that error uses up passes on a finer mesh. IPOPT
+    finishes a failed projection on the first finer mesh only: on the second, its iterations cost four
+    times the coarse mesh's (docs/collocation.md)."""
     design = search_gait(system, reference, settings, options, guess, same_cost)
     check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
-    for _ in range(REFINEMENTS):
+    for refinement in range(REFINEMENTS):
         if check.passed:
             break
         log.info("%s: refining the mesh", check.reason())
-        design, settings = refine(system, reference, settings, design)
+        design, settings = refine(system, reference, settings, design, options if refinement == 0 else None)
         check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
     if not check.passed:
         domain = system.domains[-1].name if check.failure is None else check.failure.domain

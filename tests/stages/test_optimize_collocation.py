@@ -21,6 +21,7 @@ from hzd_cli.model.optimization.collocation.transcription import GaitTranscripti
 from hzd_cli.model.optimization.design_check import STEP_TOLERANCE, DesignCheck
 from hzd_cli.model.optimization.gait_design import read_design
 from hzd_cli.model.optimization.gait_search import refine
+from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
 from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.stages.optimize_collocation import CollocationOptimizeResult, intervals_of
@@ -68,12 +69,29 @@ def test_intervals_are_one_count_or_one_per_domain():
 def test_refinement_moves_a_design_onto_twice_the_mesh_and_meets_every_row():
     system, spec, reference, settings, coarse = shipped_step((3, 4, 3))
     assert coarse.max_violation > 1e-4                       # the shipped step misses the coarse mesh's defects
-    refined, finer = refine(system, reference, settings, coarse)
+    refined, finer = refine(system, reference, settings, coarse, IpoptOptions())
     assert finer.intervals == (6, 8, 6) and refined.size[0] > coarse.size[0]
     assert refined.feasible and refined.max_violation < 1e-8
     assert "refined onto 6,8,6 intervals" in refined.status
     moved = np.abs(refined.gait.vector() - spec.gait.vector()).max()
     assert 0 < moved < 0.05 and refined.cost == pytest.approx(coarse.cost, rel=0.05)
+
+
+def test_where_the_projection_fails_the_refinement_solves_the_finer_mesh_from_the_simulated_step(monkeypatch):
+    """A coarse design whose simulated step is too far from the finer mesh's rows for Newton's projection
+    (here: a projection that gives up at once) is solved again there by IPOPT from that step."""
+    from hzd_cli.errors import InfeasibleError
+    from hzd_cli.model.optimization import gait_search
+    from hzd_cli.model.optimization.constraint_projection import Projection
+
+    system, spec, reference, settings, coarse = shipped_step((3, 4, 3))
+    monkeypatch.setattr(gait_search, "project", lambda nlp, x0: Projection(x0, 1.0, 0, 0.0))
+    refined, finer = refine(system, reference, settings, coarse, IpoptOptions(max_iter=200, tol=1e-6))
+    assert finer.intervals == (6, 8, 6) and refined.feasible
+    assert "solved again on 6,8,6 intervals from its simulated step" in refined.status
+    assert refined.cost < coarse.cost and refined.iterations > 0
+    with pytest.raises(InfeasibleError, match="did not survive the refinement onto 6,8,6 intervals"):
+        refine(system, reference, settings, coarse, None)            # IPOPT not tried: the projection's answer
 
 
 def test_a_design_whose_step_does_not_finish_is_refused_by_the_refinement_naming_the_domain(monkeypatch):
@@ -90,7 +108,7 @@ def test_a_design_whose_step_does_not_finish_is_refused_by_the_refinement_naming
 
     monkeypatch.setattr(gait_search, "sampled_step", unfinished)
     with pytest.raises(InfeasibleError, match="did not finish a step to refine onto 6,8,6 intervals") as refused:
-        refine(system, reference, settings, coarse)
+        refine(system, reference, settings, coarse, IpoptOptions())
     assert refused.value.domain == "pre_impact"
 
 @pytest.mark.long

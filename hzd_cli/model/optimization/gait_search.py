@@ -25,6 +25,9 @@ from hzd_cli.model.simulation.closed_loop import ClosedLoop
 
 log = logging.getLogger(__name__)
 
+#: IPOPT's iterations on the finer mesh where Newton's projection fails (refine): enough to bridge a
+#: coarse mesh's error, while a finer mesh's iteration costs twice a coarse one's (docs/collocation.md).
+REFINE_ITERATIONS = 200
 #: IPOPT's WARM_START for a start that meets the rows but minimizes another cost (another subject's design):
 #: a barrier parameter of 1e-3 leaves the iterates room to leave the start's active bounds.
 OTHER_COST_START = {**WARM_START, "mu_init": 1e-3}
@@ -72,17 +75,20 @@ def sampled_step(system: HybridSystem, gait, x_minus, settings: TranscriptionSet
 
 
 def refine(system: HybridSystem, reference: Reference, settings: TranscriptionSettings,
-           coarse: GaitDesign) -> tuple[GaitDesign, TranscriptionSettings]:
+           coarse: GaitDesign, options: IpoptOptions | None) -> tuple[GaitDesign, TranscriptionSettings]:
     """The design on a mesh of twice the intervals, and that mesh's settings.
 
     The closed loop of the coarse design's gait, simulated from its state on the last guard and
     sampled on the finer mesh, meets the finer rows up to the coarse mesh's error in the
     periodicity and the entries (the defects hold to the integrator's tolerance); Newton's
     projection onto the rows removes it, moving the gait as little as it can. The cost is not
-    minimized again: the coarse mesh's minimizer moved by its discretization error.
+    minimized again: the coarse mesh's minimizer moved by its discretization error. Where that error
+    is too large for Newton's projection, IPOPT (``options``, at most REFINE_ITERATIONS iterations;
+    None: not tried) solves the finer mesh's problem from the sampled step.
 
     Raises:
-        InfeasibleError: The closed loop did not finish its step, or the projection did not meet every row.
+        InfeasibleError: The closed loop did not finish its step, or neither the projection nor IPOPT
+            met every row.
     """
     start = time.perf_counter()
     finer = replace(settings, intervals=tuple(2 * k for k in settings.intervals_of(len(system))))
@@ -100,12 +106,32 @@ def refine(system: HybridSystem, reference: Reference, settings: TranscriptionSe
     result = read_design(transcription, transcription.physical(projection.x), reference.cost_label,
                          f"{coarse.status}; refined onto {mesh} intervals", coarse.iterations,
                          coarse.seconds + time.perf_counter() - start)
+    if not result.feasible and options is not None:
+        result = _solved_on(system, reference, finer, options, guess, coarse, result.max_violation)
+        result.seconds = coarse.seconds + time.perf_counter() - start
     if not result.feasible:
         listing = "; ".join(f"{name} (by {value:.3g})" for name, value in result.worst(4))
         raise InfeasibleError(f"the gait did not survive the refinement onto {mesh} intervals; violated: {listing}",
                               domain=_domain_of(result, system), residuals=dict(result.worst(len(result.violations))),
                               hint="give a finer mesh (--intervals)")
     return result, finer
+
+
+def _solved_on(system: HybridSystem, reference: Reference, finer: TranscriptionSettings, options: IpoptOptions,
+               guess: Guess, coarse: GaitDesign, left: float) -> GaitDesign:
+    """IPOPT on the finer mesh from the coarse design's sampled step, where the projection left ``left``."""
+    mesh = ",".join(map(str, finer.intervals))
+    log.info("the projection onto %s intervals left %.1e: solving there from the simulated step", mesh, left)
+    capped = replace(options, max_iter=min(options.max_iter, REFINE_ITERATIONS))
+    try:
+        result = search_gait(system, reference, finer, capped, guess)
+    except InfeasibleError as error:
+        raise InfeasibleError(f"the gait did not survive the refinement onto {mesh} intervals: {error.detail}",
+                              domain=error.domain, residuals=error.residuals,
+                              hint="give a finer mesh (--intervals)") from error
+    result.status = f"{coarse.status}; solved again on {mesh} intervals from its simulated step ({result.status})"
+    result.iterations += coarse.iterations
+    return result
 
 
 def _domain_of(result: GaitDesign, system: HybridSystem) -> str:
