@@ -33,6 +33,7 @@ def test_no_iteration_is_refused_for_collocation_before_any_work(tmp_path: Path)
 
 
 @pytest.mark.slow
+@pytest.mark.filterwarnings("error::RuntimeWarning")        # IPOPT's far trial points print no numpy warning
 def test_impossible_step_time_is_a_clear_error_and_writes_nothing(tmp_path):
     out = tmp_path / "never.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--subject", str(SUBJECT), "-o", str(out), "--starts", "1",

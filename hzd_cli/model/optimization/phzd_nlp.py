@@ -147,13 +147,15 @@ class PHZDNLP:
 
     # -- the SparseNLP protocol --------------------------------------------------
     def objective(self, x: np.ndarray) -> float:
-        """Cost_HD(x), Ames (11)."""
-        return self.data.cost(*gait_terms(self.template.with_vector(x)))
+        """Cost_HD(x), Ames (11); inf where a trial point overflows the walking functions."""
+        with np.errstate(all="ignore"):                # rejected by value, like the rows
+            return self.data.cost(*gait_terms(self.template.with_vector(x)))
 
     def gradient(self, x: np.ndarray) -> np.ndarray:
         """dCost_HD/dx (n,), closed form."""
         functions, params = gait_terms(self.template.with_vector(x))
-        return np.concatenate([self.data.cost_gradient(n, functions[n], params[n]) for n in self.names])
+        with np.errstate(all="ignore"):
+            return np.concatenate([self.data.cost_gradient(n, functions[n], params[n]) for n in self.names])
 
     def constraints(self, x: np.ndarray) -> np.ndarray:
         """The rows of :attr:`row_names` (m,); NaN where x has no PHZD point."""
