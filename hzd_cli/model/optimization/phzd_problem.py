@@ -295,6 +295,8 @@ class PHZDProblem:
         row (:class:`ClosedFormPeriodicity` ``time_row``)."""
         t0 = time.perf_counter()
         result = None
+        if self.periodicity is not None:
+            self.periodicity.time_row = False         # each solve starts without it, whatever one before posed
         for fractions in (np.empty(0), CLEARANCE_FRACTIONS, DENSE_FRACTIONS):
             self.fractions, self._clearance_guess = fractions, None
             result = self._solve(start if result is None else result.gait, starts if result is None else 1,

@@ -57,6 +57,7 @@ class ClosedFormPeriodicity:
 
     @property
     def inequality_names(self) -> list[str]:
+        """One name per row of :meth:`inequalities`, for a solver's report of what is violated."""
         return ["restricted map contracts (1 - delta^2 > 0)", "the step completes (zeta_min > 0)"] + (
             [f"the step lasts at most {self.max_duration:.3f} s"] if self.timed else [])
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from hzd_cli.io.gait_file import closed_loop_of, load_gait
-from hzd_cli.model.optimization.phzd_problem import INFEASIBLE_VALUE, MAX_RATE, PHZDProblem
+from hzd_cli.model.optimization.phzd_problem import INFEASIBLE_VALUE, MAX_RATE, OptimizationResult, PHZDProblem
 from hzd_cli.model.optimization.walking_rates import rate_bounds
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
@@ -69,6 +69,25 @@ def under_actuated():
     p = subject1_under_actuated()
     return PHZDProblem(p.constraints, p.data, p.template, full_hzd=True,
                        periodicity=ClosedFormPeriodicity(p.zero_dynamics), step_length=0.6)
+
+
+def test_each_solve_starts_without_the_step_time_row_a_solve_before_posed(monkeypatch):
+    """The row is a re-solve's (ClosedFormPeriodicity.time_row): a problem solved again starts without it."""
+    p = subject1_under_actuated()
+    periodicity = ClosedFormPeriodicity(p.zero_dynamics, max_duration=1.0)
+    problem = PHZDProblem(p.constraints, p.data, p.template, periodicity=periodicity)
+    periodicity.time_row = True
+    posed = []
+
+    def solved(start, *args):
+        posed.append(periodicity.timed)
+        return OptimizationResult(start, None, 0.0, {}, {}, True, "stub", 1, 0, 0.0)
+
+    monkeypatch.setattr(problem, "_solve", solved)
+    monkeypatch.setattr(problem, "violation", lambda x: 0.0)
+    monkeypatch.setattr(periodicity, "too_slow", lambda gait, point: False)
+    problem.solve(problem.template, starts=1)
+    assert posed == [False]
 
 
 @pytest.mark.parametrize("speed", [None, 1.1])
