@@ -184,16 +184,17 @@ class PHZDNLP:
         e = self.evaluation(x)
         if e.point is None:
             return np.full(self.m * self.n, np.nan)
-        if e.sensitivity is None:
-            e.sensitivity = point_sensitivity(self.phzd, e.gait, e.point)
-        s = e.sensitivity
-        rows = [s.c1, s.c2, [s.c2_full] if self.targets.full_hzd else np.zeros((0, self.n))]
-        if self.targets.step_length is not None:
-            rows.append([s.step_length])
-        rows.append([s.c3, s.tau_end, s.tau_end, s.normal_impulse, s.trailing_lift])
-        if self.fractions.size:
-            rows.append(clearance_sensitivity(self.phzd, e.gait, e.point, s, self.fractions, e.configurations))
-        return np.vstack(rows).ravel()
+        with np.errstate(all="ignore"):                # rejected by value, like the rows
+            if e.sensitivity is None:
+                e.sensitivity = point_sensitivity(self.phzd, e.gait, e.point)
+            s = e.sensitivity
+            rows = [s.c1, s.c2, [s.c2_full] if self.targets.full_hzd else np.zeros((0, self.n))]
+            if self.targets.step_length is not None:
+                rows.append([s.step_length])
+            rows.append([s.c3, s.tau_end, s.tau_end, s.normal_impulse, s.trailing_lift])
+            if self.fractions.size:
+                rows.append(clearance_sensitivity(self.phzd, e.gait, e.point, s, self.fractions, e.configurations))
+            return np.vstack(rows).ravel()
 
     # -- violations --------------------------------------------------------------
     def violations(self, x: np.ndarray) -> dict[str, float]:
