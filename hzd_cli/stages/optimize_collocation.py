@@ -28,7 +28,7 @@ from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.optimization.background_search import BackgroundSearch
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
-from hzd_cli.model.optimization.design_check import DesignCheck, check_design
+from hzd_cli.model.optimization.design_check import DesignCheck, simulate_design, with_stability
 from hzd_cli.model.optimization.gait_design import GaitDesign
 from hzd_cli.model.optimization.gait_search import refine, sampled_step, search_gait
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
@@ -161,14 +161,16 @@ def settings_of(config, system: HybridSystem, reference: HumanReference) -> Tran
 
 def _checked(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
              options: IpoptOptions, guess, same_cost: bool = True) -> tuple[GaitDesign, DesignCheck]:
-    """A design that passed its check (:func:`_checked_once`), restarted from itself while IPOPT stopped
-    short of convergence (at most RESTARTS times) and kept only where the restart lowers the cost. A
-    warm start of this problem (``guess`` with ``same_cost``) is not restarted: it was a design already.
+    """A design that passed its check: simulated (:func:`_simulated`), restarted from itself while IPOPT
+    stopped short of convergence (at most RESTARTS times) and kept only where the restart lowers the cost
+    and is stable, then stable itself (:func:`_stable`). A warm start of this problem (``guess`` with
+    ``same_cost``) is not restarted: it was a design already. Only the kept design's Poincare map is
+    linearized, the check's costly part.
 
     IPOPT's limited-memory Hessian stalls on the way from a rough start (docs/collocation.md); a
     solve from the projected, checked design starts near the rows with a fresh Hessian model, its
     barrier at 1e-3 (``same_cost=False``): the design meets the rows but is no minimizer."""
-    design, check = _checked_once(config, system, reference, settings, options, guess, same_cost)
+    design, check = _simulated(config, system, reference, settings, options, guess, same_cost)
     restarts = 0 if guess is not None and same_cost else RESTARTS
     for _ in range(restarts):
         if design.converged:
@@ -176,42 +178,70 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
         log.info("IPOPT stopped short (%s, cost %.4f): restarting from the design", design.status, design.cost)
         try:
             start = sampled_step(system, design.gait, design.x_minus, settings)
-            again, again_check = _checked_once(config, system, reference, settings, options, start, same_cost=False)
+            again, again_check = _simulated(config, system, reference, settings, options, start, same_cost=False)
         except (InfeasibleError, SimulationError) as error:
             log.info("the restart was refused (%s); keeping the design", error)
             break
         if again.cost >= design.cost:
             break
+        again_check = _with_stability(config, system, again, again_check, settings)
+        if not again_check.passed:
+            log.info("the restart's design failed its check (%s); keeping the design", again_check.reason())
+            break
         again.status = f"{again.status}; restarted from its design of cost {design.cost:.4f}"
         again.iterations += design.iterations
         again.seconds += design.seconds
         design, check = again, again_check
-    return design, check
+    return _stable(config, system, design, check, settings)
 
 
-def _checked_once(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
-                  options: IpoptOptions, guess, same_cost: bool = True) -> tuple[GaitDesign, DesignCheck]:
-    """A design that passed its check, else InfeasibleError. While it fails, the mesh is refined: the
-    simulated orbit differs from the design by the mesh's error, and a design whose margins (a normal
-    force, the friction reserve, the step's end) that error uses up passes on a finer mesh. IPOPT
-    finishes a failed projection on the first finer mesh only: on the second, its iterations cost four
-    times the coarse mesh's (docs/collocation.md)."""
+def _simulated(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
+               options: IpoptOptions, guess, same_cost: bool = True) -> tuple[GaitDesign, DesignCheck]:
+    """A design whose simulated steps are admissible and the designed ones, else InfeasibleError. While
+    they are not, the mesh is refined: the simulated orbit differs from the design by the mesh's error,
+    and a design whose margins (a normal force, the friction reserve, the step's end) that error uses up
+    passes on a finer mesh. An unstable orbit is no mesh error, so stability is left to :func:`_stable`.
+    IPOPT finishes a failed projection on the first finer mesh only: on the second, its iterations cost
+    four times the coarse mesh's (docs/collocation.md)."""
     design = search_gait(system, reference, settings, options, guess, same_cost)
-    check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
+    check = simulate_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
     for refinement in range(REFINEMENTS):
-        if check.passed:
+        if check.simulated:
             break
         log.info("%s: refining the mesh", check.reason())
         design, settings = refine(system, reference, settings, design, options if refinement == 0 else None)
-        check = check_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
-    if not check.passed:
-        domain = system.domains[-1].name if check.failure is None else check.failure.domain
-        raise InfeasibleError(f"the designed gait (cost {design.cost:.4f}, {design.status}) failed its check: "
-                              f"{check.reason()}", domain=domain,
-                              residuals={"step_difference": check.state_difference,
-                                         "max_eigenvalue": check.max_eigenvalue},
-                              hint="refine the mesh (--intervals), or start from another gait (--start)")
+        check = simulate_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS,
+                                settings.friction)
+    if not check.simulated:
+        raise _refusal(system, design, check)
     return design, check
+
+
+def _with_stability(config, system: HybridSystem, design: GaitDesign, check: DesignCheck,
+                    settings: TranscriptionSettings) -> DesignCheck:
+    """``check`` with the design's Poincare map linearized (once)."""
+    if check.linearized:
+        return check
+    return with_stability(ClosedLoop(system, design.gait, config.epsilon), design, check, settings.friction)
+
+
+def _stable(config, system: HybridSystem, design: GaitDesign, check: DesignCheck,
+            settings: TranscriptionSettings) -> tuple[GaitDesign, DesignCheck]:
+    """The simulated design with its stability, else InfeasibleError (unstable, or no fixed point)."""
+    check = _with_stability(config, system, design, check, settings)
+    if not check.passed:
+        raise _refusal(system, design, check)
+    return design, check
+
+
+def _refusal(system: HybridSystem, design: GaitDesign, check: DesignCheck) -> InfeasibleError:
+    """The error of a design that failed its check, naming the domain and the check's part."""
+    domain = system.domains[-1].name if check.failure is None else check.failure.domain
+    return InfeasibleError(f"the designed gait (cost {design.cost:.4f}, {design.status}) failed its check: "
+                           f"{check.reason()}", domain=domain,
+                           residuals={"step_difference": check.state_difference,
+                                      "max_eigenvalue": check.max_eigenvalue},
+                           hint="refine the mesh (--intervals), or start from another gait (--start)")
 
 
 def _designed(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,

@@ -205,35 +205,47 @@ def test_a_failed_design_from_the_robot_yaml_design_falls_back_to_the_fit(monkey
         run_optimize(OptimizeConfig(robot="amber2", subject=MEAN))
 
 
-@pytest.mark.parametrize("second, kept", [
-    (4.0, 4.0),          # the restart is cheaper: it is the design
-    (6.0, 5.0),          # dearer: the first design stays
-    (None, 5.0),         # refused: the first design stays
+@pytest.mark.parametrize("second, stable, kept, maps", [
+    (4.0, True, 4.0, ["check 2"]),                  # the restart is cheaper: it is the design
+    (6.0, True, 5.0, ["check 1"]),                  # dearer: the first design stays
+    (None, True, 5.0, ["check 1"]),                 # refused: the first design stays
+    (4.0, False, 5.0, ["check 2", "check 1"]),      # cheaper but unstable: the first design stays
 ])
-def test_a_stopped_solve_is_restarted_from_its_design_and_the_cheaper_design_kept(monkeypatch, second, kept):
-    """IPOPT stopped short of convergence (the stall stop): one restart from the checked design,
-    kept only if it is cheaper; the iterations and seconds are those of both solves."""
+def test_a_stopped_solve_is_restarted_from_its_design_and_the_cheaper_stable_design_kept(monkeypatch, second,
+                                                                                        stable, kept, maps):
+    """IPOPT stopped short of convergence (the stall stop): one restart from the simulated design, kept
+    only if it is cheaper and stable; the iterations and seconds are those of both solves; only the
+    designs that may be kept have their Poincare map linearized."""
     from types import SimpleNamespace
 
     from hzd_cli.errors import InfeasibleError
     from hzd_cli.stages import optimize_collocation as stage
 
-    starts = []
+    starts, linearized = [], []
 
-    def once(config, system, reference, settings, options, guess, same_cost=True):
+    def simulated(config, system, reference, settings, options, guess, same_cost=True):
         starts.append((guess, same_cost))
         if len(starts) == 2 and second is None:
             raise InfeasibleError("the restart's design failed its check", domain="pre_impact")
         cost = 5.0 if len(starts) == 1 else second
         return SimpleNamespace(cost=cost, status="stopped: no cheaper near-feasible point", converged=False,
-                               iterations=100, seconds=10.0, gait=None, x_minus=None), "check"
+                               iterations=100, seconds=10.0, gait=None, x_minus=None), f"check {len(starts)}"
 
-    monkeypatch.setattr(stage, "_checked_once", once)
+    def with_stability(config, system, design, check, settings):
+        if not isinstance(check, str):       # linearized already (the real one returns it as it is)
+            return check
+        linearized.append(check)
+        return SimpleNamespace(passed=stable or check == "check 1", reason=lambda: "unstable", name=check)
+
+    monkeypatch.setattr(stage, "_simulated", simulated)
+    monkeypatch.setattr(stage, "_with_stability", with_stability)
     monkeypatch.setattr(stage, "sampled_step", lambda *args: "the design's step")
     design, check = stage._checked(None, None, None, None, None, None)
     assert starts == [(None, True), ("the design's step", False)] and design.cost == kept
     assert (design.iterations, design.seconds, "restarted from its design of cost 5.0000" in design.status) == \
         ((200, 20.0, True) if kept == 4.0 else (100, 10.0, False))
+    assert check.name == ("check 2" if kept == 4.0 else "check 1")
+    assert linearized == maps
 
 
 @pytest.mark.parametrize("converged, guess, same_cost", [
@@ -248,5 +260,25 @@ def test_a_converged_solve_or_a_warm_start_is_not_restarted(monkeypatch, converg
     calls = []
     design = SimpleNamespace(cost=5.0, status="Solve_Succeeded" if converged else "stopped", converged=converged,
                              iterations=80, seconds=8.0)
-    monkeypatch.setattr(stage, "_checked_once", lambda *args, **kwargs: calls.append(1) or (design, "check"))
-    assert stage._checked(None, None, None, None, None, guess, same_cost) == (design, "check") and calls == [1]
+    stable = SimpleNamespace(passed=True)
+    monkeypatch.setattr(stage, "_simulated", lambda *args, **kwargs: calls.append(1) or (design, "check"))
+    monkeypatch.setattr(stage, "_with_stability", lambda config, system, d, check, settings: stable)
+    assert stage._checked(None, None, None, None, None, guess, same_cost) == (design, stable) and calls == [1]
+
+
+def test_an_unstable_design_is_refused_naming_its_eigenvalue(monkeypatch):
+    """The design that is kept is linearized, and an unstable one is refused with its largest |lambda|."""
+    from types import SimpleNamespace
+
+    from hzd_cli.errors import InfeasibleError
+    from hzd_cli.stages import optimize_collocation as stage
+
+    design = SimpleNamespace(cost=5.0, status="Solve_Succeeded", converged=True)
+    unstable = SimpleNamespace(passed=False, failure=None, state_difference=1e-4, max_eigenvalue=1.2,
+                               reason=lambda: "the gait is unstable: largest Poincare eigenvalue magnitude 1.2000")
+    system = SimpleNamespace(domains=[SimpleNamespace(name="pre_impact")])
+    monkeypatch.setattr(stage, "_simulated", lambda *args, **kwargs: (design, "check"))
+    monkeypatch.setattr(stage, "_with_stability", lambda *args: unstable)
+    with pytest.raises(InfeasibleError, match="unstable: largest Poincare eigenvalue magnitude 1.2") as error:
+        stage._checked(None, system, None, None, None, None)
+    assert error.value.domain == "pre_impact"

@@ -9,7 +9,7 @@ at every domain's end; then Newton's fixed point of the Poincare map and its eig
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -30,6 +30,8 @@ MAP_TOLERANCES = Tolerances(rtol=1e-8, atol=1e-8, max_domain_time=3.0)
 #: Largest difference between a designed and a simulated domain end (state [rad, m, rad/s, m/s]) for
 #: the design to count as the closed loop's own step.
 STEP_TOLERANCE = 5e-3
+#: ``stability_error`` of a design the simulation refused: its map is not linearized.
+NOT_COMPUTED = "not computed: the design failed the simulation"
 
 
 @dataclass
@@ -58,9 +60,18 @@ class DesignCheck:
         return float(np.max(self.stability.magnitudes)) if self.stability is not None else float("nan")
 
     @property
+    def simulated(self) -> bool:
+        """The simulation's part of the check passed: admissible steps that are the designed one."""
+        return self.failure is None and self.state_difference <= STEP_TOLERANCE
+
+    @property
+    def linearized(self) -> bool:
+        """The Poincare map was linearized, or found to have no fixed point."""
+        return self.stability is not None or (self.stability_error is not None and self.simulated)
+
+    @property
     def passed(self) -> bool:
-        return (self.failure is None and self.state_difference <= STEP_TOLERANCE and self.stability is not None
-                and self.stability.stable)
+        return self.simulated and self.stability is not None and self.stability.stable
 
     def reason(self) -> str:
         """Why the design fails the check (empty if it passes)."""
@@ -95,11 +106,19 @@ def state_difference(loop: ClosedLoop, a: np.ndarray, b: np.ndarray) -> float:
 
 def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction: bool = True) -> DesignCheck:
     """Simulate ``steps`` steps from the design's x^- and, if they pass, compute its Poincare stability."""
+    check = simulate_design(loop, design, steps, friction)
+    return with_stability(loop, design, check, friction) if check.simulated else check
+
+
+def simulate_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction: bool = True) -> DesignCheck:
+    """The check's simulation alone: ``steps`` admissible steps from the design's x^- and the first one
+    against the design; ``stability`` and ``stability_error`` stay None where it passes (see
+    :func:`with_stability`), since the map's linearization is the check's costly part."""
     sim = Simulator(loop, CHECK_TOLERANCES, enforce_friction=friction)
     try:
         first = sim.run(design.x_minus, 1, record=True, check=True)
     except SimulationError as error:
-        return DesignCheck(np.inf, np.inf, 0, error, None, None)
+        return DesignCheck(np.inf, np.inf, 0, error, None, NOT_COMPUTED)
     ends = [seg.x[-1] for seg in first.segments]
     designed = [d.x[-1] for d in design.steps]
     state = max(state_difference(loop, e, d) for e, d in zip(ends, designed))
@@ -111,8 +130,13 @@ def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction:
         walked = steps
     except SimulationError as error:
         failure, walked = error, error.step
-    if failure is not None or state > STEP_TOLERANCE:     # refused already: the map's linearization is the costly part
-        return DesignCheck(state, time, walked, failure, None, "not computed: the design failed the simulation")
+    simulated = failure is None and state <= STEP_TOLERANCE
+    return DesignCheck(state, time, walked, failure, None, None if simulated else NOT_COMPUTED)
+
+
+def with_stability(loop: ClosedLoop, design: GaitDesign, check: DesignCheck, friction: bool = True) -> DesignCheck:
+    """``check`` (of :func:`simulate_design`) with the Poincare map's fixed point and eigenvalues (Zhao
+    (44)-(50)) from the design's x^-, or why no fixed point was found."""
     result, message = None, None
     try:
         last, step = loop.system.domains[-1], Simulator(loop, MAP_TOLERANCES, enforce_friction=friction)
@@ -120,4 +144,4 @@ def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction:
                            last.contacts, section_point(last), design.x_minus)
     except HzdError as error:
         message = str(error)
-    return DesignCheck(state, time, walked, failure, result, message)
+    return replace(check, stability=result, stability_error=message)

@@ -21,6 +21,7 @@ from hzd_cli.model.optimization.design_check import (
     CHECK_TOLERANCES,
     STEP_TOLERANCE,
     check_design,
+    simulate_design,
     state_difference,
 )
 from hzd_cli.model.optimization.gait_design import read_design
@@ -230,10 +231,13 @@ def test_the_shipped_gait_read_as_a_design_is_its_simulated_step_and_a_moved_one
     simulated = Simulator(loop, CHECK_TOLERANCES).run(design.x_minus, 1).segments
     assert [len(simulated), len(design.steps)] == [3, 3]
     assert max(state_difference(loop, seg.x[-1], d.x[-1]) for seg, d in zip(simulated, design.steps)) < 1e-6
+    alone = simulate_design(loop, design, steps=1)
+    assert alone.simulated and not alone.linearized and alone.stability is None and alone.stability_error is None
     moved = replace(design, steps=[replace(design.steps[0], x=design.steps[0].x + 0.01), *design.steps[1:]])
     refused = check_design(loop, moved, steps=1)
     assert refused.state_difference >= 0.01 > STEP_TOLERANCE and not refused.passed and refused.stability is None
     assert "differs from the designed one" in refused.reason() and "not computed" in refused.stability_error
+    assert not refused.simulated and not refused.linearized
 
 
 def test_rows_without_a_value_at_a_far_point_are_nan_for_the_solver_to_step_back(monkeypatch) -> None:
