@@ -8,6 +8,8 @@ For each gait (by default AMBER2's and ATRIAS's shipped gaits) this times, once 
   PD tracking with feed-forward torques, or with ``--controller io`` the human-inspired
   controller on hzd's model),
 * hzd's own simulation of as many steps (the reference the steps are compared with),
+* hzd's closed loop walking each engine step again from the engine's states at its strike (the
+  split of each step's difference into what it inherited, its strike and its flow),
 
 and prints the seconds, the physics steps per second of the replay, and the walk's verdict.
 Usage: ``.venv/bin/python bench/bench_validate.py [--steps N] [--controller pd+ff|pd|io] [GAIT ...]``.
@@ -22,6 +24,7 @@ from pathlib import Path
 from hzd_cli.io.gait_file import closed_loop_of, load_gait, start_state
 from hzd_cli.model.validation.mujoco_model import build_mujoco_robot
 from hzd_cli.model.validation.replay import Replay, ReplaySettings
+from hzd_cli.model.validation.step_attribution import attribute_steps
 from hzd_cli.model.validation.step_figures import hzd_steps
 from hzd_cli.model.validation.validation_summary import summarize
 from hzd_cli.model.zero_dynamics.reconstruction import integrate_cycle, reconstruct_step
@@ -46,11 +49,13 @@ def bench_gait(path: Path, steps: int, controller: str = "pd+ff") -> dict[str, f
     t3 = time.perf_counter()
     reference = hzd_steps(loop, x0, steps)
     t4 = time.perf_counter()
+    attribution = attribute_steps(loop, record)
+    t5 = time.perf_counter()
     summary = summarize(loop.robot, record, reference, loop.robot.torque_limits(tuple(trajectory.actuators)), steps,
-                        0.05)
+                        0.05, attribution)
     verdict = f"{'PASSED' if summary.passed else 'FAILED'}: {summary.walked}/{steps} steps, {summary.outcome}, " \
               f"max |dT|/T {100 * summary.max_time_difference:.2f} %"
-    return {"export": t1 - t0, "build": t2 - t1, "replay": t3 - t2, "reference": t4 - t3,
+    return {"export": t1 - t0, "build": t2 - t1, "replay": t3 - t2, "reference": t4 - t3, "split": t5 - t4,
             "physics_rate": len(record.t) / (t3 - t2), "verdict": verdict}
 
 
@@ -62,11 +67,12 @@ def main() -> None:
                         help="validation controller [default: pd+ff]")
     args = parser.parse_args()
     print(f"{'gait':<40} {'export [s]':>10} {'build [s]':>9} {'replay [s]':>10} {'hzd ref. [s]':>12} "
-          f"{'steps/s':>8}  verdict")
+          f"{'split [s]':>9} {'steps/s':>8}  verdict")
     for path in args.gaits:
         r = bench_gait(path, args.steps, args.controller)
         print(f"{str(path.relative_to(REPO) if path.is_relative_to(REPO) else path):<40} {r['export']:>10.2f} "
-              f"{r['build']:>9.2f} {r['replay']:>10.2f} {r['reference']:>12.2f} {r['physics_rate']:>8.0f}  "
+              f"{r['build']:>9.2f} {r['replay']:>10.2f} {r['reference']:>12.2f} {r['split']:>9.2f} "
+              f"{r['physics_rate']:>8.0f}  "
               f"{r['verdict']}")
 
 

@@ -36,6 +36,7 @@ from hzd_cli.model.validation.engine import mujoco_module
 from hzd_cli.model.validation.engine_settings import EngineSettings
 from hzd_cli.model.validation.mujoco_model import build_mujoco_robot
 from hzd_cli.model.validation.replay import Replay, ReplayRecord, ReplaySettings
+from hzd_cli.model.validation.step_attribution import SETTLE, attribute_steps
 from hzd_cli.model.validation.step_figures import (
     StepFigures,
     figures_of_strikes,
@@ -105,7 +106,9 @@ def run_validate(config: ValidateConfig) -> ValidateResult:
     seconds = time.perf_counter() - t0
     reference, label = _reference(config, loop, x0)
     limits = loop.robot.torque_limits(tuple(trajectory.actuators))
-    summary = summarize(loop.robot, record, reference, limits, config.steps, config.stride_tolerance)
+    log.info(f"validate: hzd walking each step from the engine's states at its strike (+{1e3 * SETTLE:g} ms)")
+    summary = summarize(loop.robot, record, reference, limits, config.steps, config.stride_tolerance,
+                        attribute_steps(loop, record))
     result = ValidateResult(spec, loop, record, summary, label, config, settings, seconds)
     if config.video is not None:
         write_video(config.video, render_frames(engine, record.t, record.q, VIDEO_FPS), VIDEO_FPS)

@@ -111,13 +111,30 @@ def test_amber2s_shipped_gait_walks_three_steps_in_mujoco_at_hzds_step_time(ambe
     assert (folder / "walk.mp4").read_bytes()[4:8] == b"ftyp"
 
 
+def test_each_step_is_walked_again_by_hzd_from_the_engine_states_at_its_strike(amber2):
+    """hzd's closed loop from the engine's state before each strike (through hzd's impact) and 30 ms after
+    it: the first step starts on hzd's fixed point, so it inherits nothing; the shares add up to dT; on
+    AMBER2's shipped gait, whose steps agree with hzd's to 0.4 %, each share is a fraction of a percent."""
+    _, summary = amber2
+    table = {k: np.array(v) for k, v in summary["table"].items()}
+    time, hzd_time, pre, rest = table["time"], table["hzd_time"], table["pre_time"], table["rest_time"]
+    assert np.all(np.isfinite(pre)) and np.all(np.isfinite(rest)) and len(pre) == 3
+    assert abs(pre[0] - hzd_time[0]) < 1e-4 * hzd_time[0]
+    shares = summary["shares"]
+    assert set(shares) == {"inherited", "strike", "flow"} and max(shares.values()) < 0.01
+    np.testing.assert_allclose(shares["flow"], np.max(np.abs(time - rest) / hzd_time))
+
+
 def test_a_thigh_thirty_percent_heavier_in_mujoco_only_shows_as_divergence(amber2):
+    """The wrong copy's steps part from hzd's in the flow, where the two models' dynamics differ: hzd's closed
+    loop from the engine's state after each strike no longer ends the step at the engine's time."""
     folder, correct = amber2
     result = _invoke("validate", folder / "traj.h5", "--steps", "3", "--scale-link", "left_thigh=1.3",
                      "-o", folder / "wrong.h5", "--json")
     wrong = json.loads(result.output)
     assert max(wrong["table"]["angle_difference"]) > 3.0 * max(correct["table"]["angle_difference"])
     assert max(wrong["tracking_rms"].values()) > 2.0 * max(correct["tracking_rms"].values())
+    assert wrong["shares"]["flow"] > 10.0 * correct["shares"]["flow"] and wrong["shares"]["flow"] > 0.02
 
 
 def test_a_csv_trajectory_needs_its_gait_and_a_simulate_artifact_can_be_the_reference(amber2, tmp_path):

@@ -273,7 +273,7 @@ class Simulator:
         return sol
 
     def run(self, x: np.ndarray, steps: int, *, domain: int | None = None, start_with_reset: bool = True,
-            record: bool = True, check: bool = True) -> Trajectory:
+            record: bool = True, check: bool = True, tau_start: float | None = None) -> Trajectory:
         """Simulate ``steps`` steps.
 
         Args:
@@ -284,6 +284,8 @@ class Simulator:
             start_with_reset: Apply the reset of the last domain first.
             record: Keep samples for figures (else only the segment end points).
             check: Check admissibility along the way (raises SimulationError).
+            tau_start: The first step's tau offset (Ames (15)) where ``x`` is not where that step began
+                (a state within it); by default the closed loop's at ``x``.
         """
         system = self.loop.system
         last = len(system) - 1
@@ -293,7 +295,7 @@ class Simulator:
         t = 0.0
         if start_with_reset:
             x, impact, _ = self._reset(last, x, 0, check, 0.0)
-        tau_start = self.loop.tau_start(x)
+        tau_start = self.loop.tau_start(x) if tau_start is None else tau_start
         step = 0
         while step < steps:
             seg = self.flow(i, x, t, tau_start, step, record)

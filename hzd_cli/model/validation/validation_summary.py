@@ -17,6 +17,7 @@ import numpy as np
 from hzd_cli.model.robot.robot import Robot
 from hzd_cli.model.validation.position_kinematics import PositionKinematics
 from hzd_cli.model.validation.replay import ReplayRecord
+from hzd_cli.model.validation.step_attribution import StepAttribution
 from hzd_cli.model.validation.step_figures import StepFigures, figures_of_strikes
 
 #: An impact has settled when the striking point moves down at less than this fraction of its touch-down speed.
@@ -35,6 +36,9 @@ class StepTable:
         feedback_rms: Largest per-actuator rms of (torque - u_ff) over the step [N m].
         max_torque: Largest |torque| [N m]; slip: largest slip of a touching point [m];
         penetration: largest penetration [m]; impact_duration: of the opening strike [s].
+        pre_time, rest_time: The step as hzd's closed loop walks it from the engine's state just before
+            its opening strike and from the engine's state just after it [s]
+            (:mod:`~hzd_cli.model.validation.step_attribution`; NaN where that flow does not end the step).
     """
 
     time: np.ndarray
@@ -48,6 +52,8 @@ class StepTable:
     slip: np.ndarray
     penetration: np.ndarray
     impact_duration: np.ndarray
+    pre_time: np.ndarray
+    rest_time: np.ndarray
 
     def columns(self) -> dict[str, np.ndarray]:
         return dict(self.__dict__)
@@ -66,6 +72,9 @@ class ValidationSummary:
         max_slip, max_penetration [m]; impact_duration: mean and max over strikes [s];
         max_closure_violation: largest loop-closure violation [rad];
         max_time_difference: largest |T - T_hzd| / T_hzd over the compared steps;
+        shares: The largest |share| / T_hzd over the compared steps of the step time's difference T - T_hzd
+            that the step inherited (T_pre - T_hzd), that its strike made (T_rest - T_pre) and its flow
+            (T - T_rest) (NaN where no step has the times);
         passed: walked every step, no fall, no slip, every step time within ``stride_tolerance``.
     """
 
@@ -83,6 +92,7 @@ class ValidationSummary:
     impact_duration: tuple[float, float]
     max_closure_violation: float
     max_time_difference: float
+    shares: dict[str, float]
     stride_tolerance: float
     passed: bool
 
@@ -95,12 +105,13 @@ class ValidationSummary:
 
 
 def summarize(robot: Robot, record: ReplayRecord, hzd: StepFigures, limits: np.ndarray, steps: int,
-              stride_tolerance: float) -> ValidationSummary:
-    """The summary of ``record`` against hzd's steps; ``limits`` (m,) are the actuators' torque limits [N m]."""
+              stride_tolerance: float, attribution: StepAttribution) -> ValidationSummary:
+    """The summary of ``record`` against hzd's steps; ``limits`` (m,) are the actuators' torque limits [N m];
+    ``attribution`` hzd's steps from the engine's states at each strike."""
     strikes = record.strikes
     engine = figures_of_strikes(robot, np.array([s.time for s in strikes]), np.array([s.q for s in strikes])) \
         if len(strikes) > 1 else StepFigures(np.zeros(0), np.zeros(0), np.zeros((0, robot.nq)))
-    table = _table(robot, record, engine, hzd)
+    table = _table(robot, record, engine, hzd, attribution)
     done = (record.step >= 1) & (record.step <= record.steps_walked)
     names = record.actuators
     rms = _per_actuator(names, np.sqrt(np.mean(record.error[done] ** 2, axis=0)) if done.any() else None)
@@ -117,18 +128,31 @@ def summarize(robot: Robot, record: ReplayRecord, hzd: StepFigures, limits: np.n
         float(np.max(record.depth, initial=0.0)),
         (float(np.mean(durations)) if durations.size else float("nan"),
          float(np.max(durations)) if durations.size else float("nan")),
-        float(np.max(record.closure, initial=0.0)), float(np.max(time_difference, initial=0.0)), stride_tolerance,
-        passed)
+        float(np.max(record.closure, initial=0.0)), float(np.max(time_difference, initial=0.0)),
+        shares_of(table), stride_tolerance, passed)
 
 
-def _table(robot: Robot, record: ReplayRecord, engine: StepFigures, hzd: StepFigures) -> StepTable:
+def _table(robot: Robot, record: ReplayRecord, engine: StepFigures, hzd: StepFigures,
+           attribution: StepAttribution) -> StepTable:
     count = min(len(engine), len(hzd))
     rows = [_step_row(record, k) for k in range(1, count + 1)]
     column = (lambda i: np.array([r[i] for r in rows])) if rows else (lambda i: np.zeros(0))
     difference = np.array([np.max(np.abs(segment_pitches(robot, a) - segment_pitches(robot, b)))
                            for a, b in zip(engine.pre_impact[:count], hzd.pre_impact[:count])])
     return StepTable(engine.times[:count], hzd.times[:count], engine.lengths[:count], hzd.lengths[:count], difference,
-                     column(0), column(1), column(2), column(3), column(4), column(5))
+                     column(0), column(1), column(2), column(3), column(4), column(5), attribution.pre[:count],
+                     attribution.rest[:count])
+
+
+def shares_of(table: StepTable) -> dict[str, float]:
+    """The largest |inherited|, |strike| and |flow| share of T - T_hzd over the steps, each / T_hzd."""
+    parts = {"inherited": table.pre_time - table.hzd_time, "strike": table.rest_time - table.pre_time,
+             "flow": table.time - table.rest_time}
+    out = {}
+    for name, part in parts.items():
+        finite = np.abs(part / table.hzd_time)[np.isfinite(part)]
+        out[name] = float(np.max(finite)) if finite.size else float("nan")
+    return out
 
 
 def segment_pitches(robot: Robot, q: np.ndarray) -> np.ndarray:
