@@ -26,7 +26,9 @@ impulse of its own: the strike is then a double support, which the model of the 
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -197,7 +199,8 @@ class Simulator:
             start, x_start = float(sol.t_events[0][0]), sol.y_events[0][0]
             pieces.append(sol)
         lowest = self._height_minimum(i)
-        sol = self._integrate(rhs, start, t_max, x_start, [guard] + lowest, record, step, domain.name)
+        sol = self._integrate(rhs, start, t_max, x_start, [guard] + lowest, record, step, domain.name,
+                              closest=(lambda s: closest_approach(guard, s, domain.spec.guard[1])) if lowest else None)
         dips = [t for t, y in zip(sol.t_events[1], sol.y_events[1]) if guard(t, y) < 0.0] if lowest else []
         if dips:
             sol = self._crossing_before(rhs, start, x_start, float(dips[0]), guard, step, domain.name) or sol
@@ -251,9 +254,10 @@ class Simulator:
         return sol
 
     def _integrate(self, rhs, t0: float, t1: float, x0: np.ndarray, events: list, dense: bool, step: int,
-                   domain: str):
+                   domain: str, closest: Callable[[Any], str] | None = None):
         """solve_ivp (DOP853) of the flow from (t0, x0) to t1 or a terminal event; an integration
-        failure, or one that needs more than MAX_EVALUATIONS of the dynamics, is a SimulationError."""
+        failure, or one that needs more than MAX_EVALUATIONS of the dynamics, is a SimulationError (with
+        ``closest``'s account of the integrated part where one is given)."""
         evaluations = [0]
 
         def counted(t: float, x: np.ndarray) -> np.ndarray:
@@ -268,8 +272,11 @@ class Simulator:
         sol = solve_ivp(counted, (t0, t1), x0, method="DOP853", rtol=self.tol.rtol, atol=self.tol.atol, events=events,
                         dense_output=dense)
         if sol.status == -1:
-            raise SimulationError(f"integration failed ({sol.message})", step=step, time=float(sol.t[-1]),
-                                  domain=domain, reason="integration")
+            account = closest(sol) if closest is not None else ""
+            raise SimulationError(f"integration failed ({sol.message}){account}", step=step, time=float(sol.t[-1]),
+                                  domain=domain, reason="integration",
+                                  hint="the swing foot grazes the ground: the gait needs more clearance, or the "
+                                       "state is far from its orbit" if account else "")
         return sol
 
     def run(self, x: np.ndarray, steps: int, *, domain: int | None = None, start_with_reset: bool = True,
@@ -419,3 +426,16 @@ class Simulator:
             raise SimulationError(f"'{domain.spec.guard[1]}' struck the ground behind the stance contact "
                                   "(scuffing)", step=seg.step, time=float(seg.t[-1]), domain=domain.name,
                                   reason="scuff", hint="the swing foot does not clear the ground")
+
+
+def closest_approach(guard: Callable[[float, np.ndarray], float], sol: Any, point: str) -> str:
+    """Where a height guard's point came lowest above the ground along an integration's steps without
+    crossing it (a strike the flow grazed and missed, after which the step runs past its phase), as a
+    clause of the error; empty where it went below or the integration has no step."""
+    heights = np.array([guard(t, y) for t, y in zip(sol.t, sol.y.T)])
+    falling = np.flatnonzero(np.diff(heights) < 0.0)
+    if falling.size == 0 or not np.all(heights > 0.0):
+        return ""
+    k = int(falling[0] + np.argmin(heights[falling[0]:]))
+    return (f"; '{point}' came lowest {1e3 * heights[k]:.3g} mm above the ground at t = {sol.t[k]:.4f} s "
+            "without striking it")

@@ -205,3 +205,25 @@ def test_an_impact_after_which_the_trailing_foot_moves_into_the_ground_is_record
     assert (e.step, e.time, e.domain, e.reason) == (0, 0.0, "single_support", "lift_off")
     assert "'stance_foot' moves into the ground at -0.00236 m/s after the impact on 'swing_foot'" in str(e)
     assert e.hint
+
+
+def test_a_failed_integration_says_where_the_swing_foot_grazed_the_ground_without_striking():
+    """A flow that skims the ground and runs on fails in the integrator; the error names the lowest
+    height above the ground after the foot began to come down, and its time. A foot that went below the
+    ground, or one still rising, gets no such clause."""
+    from types import SimpleNamespace
+
+    from hzd_cli.model.simulation.simulator import closest_approach
+
+    t = np.linspace(0.0, 1.4, 141)
+    height = np.where(t < 1.1, 0.2 * np.sin(np.pi * t / 1.03) ** 2 + 3e-5, 0.3)   # down to 0.03 mm near 1.03 s
+    sol = SimpleNamespace(t=t, y=height[None, :])
+    clause = closest_approach(lambda _t, y: float(y[0]), sol, "swing_ankle")
+    k = int(np.argmin(height[10:])) + 10
+    assert clause == (f"; 'swing_ankle' came lowest {1e3 * height[k]:.3g} mm above the ground at t = {t[k]:.4f} s "
+                      "without striking it")
+    assert abs(t[k] - 1.03) < 0.011 and 1e3 * height[k] < 0.05
+    below = SimpleNamespace(t=t, y=(height - 1e-4)[None, :])
+    rising = SimpleNamespace(t=t, y=(0.01 + t)[None, :])
+    assert closest_approach(lambda _t, y: float(y[0]), below, "swing_ankle") == ""
+    assert closest_approach(lambda _t, y: float(y[0]), rising, "swing_ankle") == ""
