@@ -151,7 +151,7 @@ class SimulationError(HzdError):
     """The closed-loop hybrid system left its admissible set (a fall, a scuff, slipping).
 
     Attributes:
-        step: 0-based step index at which it happened.
+        step: 0-based step index at which it happened (the message counts from 1, as the reports do).
         time: Simulation time in [s].
         domain: Name of the domain in which it happened.
         reason: Short machine-readable reason ("foot_below_ground", "normal_force", ...).
@@ -163,7 +163,7 @@ class SimulationError(HzdError):
         self.time = time
         self.domain = domain
         self.reason = reason
-        super().__init__(f"step {step}, t = {time:.4f} s, domain '{domain}': {message}", hint)
+        super().__init__(f"step {step + 1}, t = {time:.4f} s, domain '{domain}': {message}", hint)   # as users count
 
 
 class EngineError(HzdError):
