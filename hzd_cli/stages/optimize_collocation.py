@@ -32,6 +32,7 @@ from hzd_cli.model.optimization.design_check import DesignCheck, simulate_design
 from hzd_cli.model.optimization.gait_design import GaitDesign
 from hzd_cli.model.optimization.gait_search import refine, sampled_step, search_gait
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
+from hzd_cli.model.optimization.near_feasible import POLISH_STALL_ITERATIONS, STALL_ITERATIONS
 from hzd_cli.model.optimization.references.human import HumanReference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.model.zero_dynamics.hybrid_zero_dynamics import why_not_closed_form
@@ -164,14 +165,17 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
     """A design that passed its check: simulated (:func:`_simulated`), restarted from itself while IPOPT
     stopped short of convergence (at most RESTARTS times) and kept only where the restart lowers the cost
     and is stable, then stable itself (:func:`_stable`). A warm start of this problem (``guess`` with
-    ``same_cost``) is not restarted: it was a design already. Only the kept design's Poincare map is
-    linearized, the check's costly part.
+    ``same_cost``) is a design already: its solve is a polish, stopped after POLISH_STALL_ITERATIONS
+    without a cheaper point, and not restarted. Only the kept design's Poincare map is linearized, the
+    check's costly part.
 
     IPOPT's limited-memory Hessian stalls on the way from a rough start (docs/collocation.md); a
     solve from the projected, checked design starts near the rows with a fresh Hessian model, its
     barrier at 1e-3 (``same_cost=False``): the design meets the rows but is no minimizer."""
-    design, check = _simulated(config, system, reference, settings, options, guess, same_cost)
-    restarts = 0 if guess is not None and same_cost else RESTARTS
+    polish = guess is not None and same_cost
+    design, check = _simulated(config, system, reference, settings, options, guess, same_cost,
+                               POLISH_STALL_ITERATIONS if polish else STALL_ITERATIONS)
+    restarts = 0 if polish else RESTARTS
     for _ in range(restarts):
         if design.converged:
             break
@@ -196,14 +200,15 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
 
 
 def _simulated(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
-               options: IpoptOptions, guess, same_cost: bool = True) -> tuple[GaitDesign, DesignCheck]:
+               options: IpoptOptions, guess, same_cost: bool = True,
+               stall_iterations: int = STALL_ITERATIONS) -> tuple[GaitDesign, DesignCheck]:
     """A design whose simulated steps are admissible and the designed ones, else InfeasibleError. While
     they are not, the mesh is refined: the simulated orbit differs from the design by the mesh's error,
     and a design whose margins (a normal force, the friction reserve, the step's end) that error uses up
     passes on a finer mesh. An unstable orbit is no mesh error, so stability is left to :func:`_stable`.
     IPOPT finishes a failed projection on the first finer mesh only: on the second, its iterations cost
-    four times the coarse mesh's (docs/collocation.md)."""
-    design = search_gait(system, reference, settings, options, guess, same_cost)
+    four times the coarse mesh's (docs/collocation.md). ``stall_iterations``: IPOPT's stop (near_feasible)."""
+    design = search_gait(system, reference, settings, options, guess, same_cost, stall_iterations)
     check = simulate_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
     for refinement in range(REFINEMENTS):
         if check.simulated:

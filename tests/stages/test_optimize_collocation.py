@@ -223,7 +223,7 @@ def test_a_stopped_solve_is_restarted_from_its_design_and_the_cheaper_stable_des
 
     starts, linearized = [], []
 
-    def simulated(config, system, reference, settings, options, guess, same_cost=True):
+    def simulated(config, system, reference, settings, options, guess, same_cost=True, stall_iterations=40):
         starts.append((guess, same_cost))
         if len(starts) == 2 and second is None:
             raise InfeasibleError("the restart's design failed its check", domain="pre_impact")
@@ -257,13 +257,16 @@ def test_a_converged_solve_or_a_warm_start_is_not_restarted(monkeypatch, converg
 
     from hzd_cli.stages import optimize_collocation as stage
 
+    from hzd_cli.model.optimization.near_feasible import POLISH_STALL_ITERATIONS, STALL_ITERATIONS
+
     calls = []
     design = SimpleNamespace(cost=5.0, status="Solve_Succeeded" if converged else "stopped", converged=converged,
                              iterations=80, seconds=8.0)
     stable = SimpleNamespace(passed=True)
-    monkeypatch.setattr(stage, "_simulated", lambda *args, **kwargs: calls.append(1) or (design, "check"))
+    monkeypatch.setattr(stage, "_simulated", lambda *args: calls.append(args[-1]) or (design, "check"))
     monkeypatch.setattr(stage, "_with_stability", lambda config, system, d, check, settings: stable)
-    assert stage._checked(None, None, None, None, None, guess, same_cost) == (design, stable) and calls == [1]
+    assert stage._checked(None, None, None, None, None, guess, same_cost) == (design, stable)
+    assert calls == [STALL_ITERATIONS if guess is None else POLISH_STALL_ITERATIONS]   # a warm start is polished
 
 
 def test_an_unstable_design_is_refused_naming_its_eigenvalue(monkeypatch):

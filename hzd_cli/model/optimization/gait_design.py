@@ -84,20 +84,22 @@ class GaitDesign:
         return sorted(((k, v) for k, v in self.violations.items() if v > DESIGN_TOLERANCE), key=lambda kv: -kv[1])[:count]
 
 
-def design(transcription: GaitTranscription, options: IpoptOptions, cost_label: str) -> GaitDesign:
+def design(transcription: GaitTranscription, options: IpoptOptions, cost_label: str,
+           stall_iterations: int = STALL_ITERATIONS) -> GaitDesign:
     """Solve the transcription with IPOPT from its start and read the gait off the solution.
 
     Where IPOPT does not converge (its iteration limit, or the stop of :mod:`near_feasible` once
-    its cheapest near-feasible point stalls), that point, projected onto the rows, is the design
-    if the projection meets them all; the status says so.
+    its cheapest near-feasible point has stalled for ``stall_iterations``), that point, projected onto
+    the rows, is the design if the projection meets them all; the status says so.
     """
     start = time.perf_counter()
-    watched = CheapestNearFeasible(transcription)
+    watched = CheapestNearFeasible(transcription, stall_iterations)
     result = solve(watched, options, monitor=watched)
     status = result.status
     if result.status == "User_Requested_Stop":
         status = (f"stopped: no point within {NEAR:g} of every row in {FIND_ITERATIONS} iterations"
-                  if watched.best is None else f"stopped: no cheaper near-feasible point in {STALL_ITERATIONS} iterations")
+                  if watched.best is None
+                  else f"stopped: no cheaper near-feasible point in {stall_iterations} iterations")
     solved = read_design(transcription, transcription.physical(result.x), cost_label, status, result.iterations)
     if (result.success and solved.feasible) or watched.best is None:
         solved.seconds = time.perf_counter() - start

@@ -20,6 +20,7 @@ from hzd_cli.model.optimization.collocation.transcription import GaitTranscripti
 from hzd_cli.model.optimization.constraint_projection import project
 from hzd_cli.model.optimization.gait_design import GaitDesign, design, read_design
 from hzd_cli.model.optimization.ipopt_solver import WARM_START, IpoptOptions
+from hzd_cli.model.optimization.near_feasible import STALL_ITERATIONS
 from hzd_cli.model.optimization.references.reference import Reference
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 
@@ -34,7 +35,8 @@ OTHER_COST_START = {**WARM_START, "mu_init": 1e-3}
 
 
 def search_gait(system: HybridSystem, reference: Reference, settings: TranscriptionSettings, options: IpoptOptions,
-                start: Guess | None = None, same_cost: bool = True) -> GaitDesign:
+                start: Guess | None = None, same_cost: bool = True,
+                stall_iterations: int = STALL_ITERATIONS) -> GaitDesign:
     """The gait closest to the reference that meets every constraint (module docstring).
 
     Args:
@@ -45,6 +47,8 @@ def search_gait(system: HybridSystem, reference: Reference, settings: Transcript
         start: A warm start sampled on the mesh, or None to start from the reference's reconstruction.
         same_cost: Whether the start minimizes this reference's cost (WARM_START) or another's
             (OTHER_COST_START).
+        stall_iterations: Iterations without a cheaper near-feasible point after which IPOPT is stopped
+            (:mod:`near_feasible`).
 
     Raises:
         InfeasibleError: The solve ended with a constraint violated, naming the worst families.
@@ -57,7 +61,7 @@ def search_gait(system: HybridSystem, reference: Reference, settings: Transcript
              transcription.assembly.rows.size)
     barrier = WARM_START if same_cost else OTHER_COST_START
     warm = replace(options, extra={**barrier, **options.extra}) if start is not None else options
-    result = design(transcription, warm, reference.cost_label)
+    result = design(transcription, warm, reference.cost_label, stall_iterations)
     if not result.feasible:
         listing = "; ".join(f"{name} (by {value:.3g})" for name, value in result.worst(4))
         raise InfeasibleError(f"the gait problem was not solved ({result.status} after {result.iterations} "

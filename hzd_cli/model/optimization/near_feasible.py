@@ -5,8 +5,8 @@ along it until its iteration limit, its last iterate no better than many it pass
 (docs/collocation.md). This wrapper of a :class:`SparseNLP` records every point whose rows
 IPOPT evaluates and keeps the cheapest one within NEAR of every row and bound, for
 :mod:`constraint_projection` to finish; as IPOPT's monitor it asks for a stop when that cost has
-not fallen by a relative STALL_RTOL for STALL_ITERATIONS iterations, or when none has come in
-FIND_ITERATIONS (the solve is going nowhere).
+not fallen by a relative STALL_RTOL for STALL_ITERATIONS iterations (or the caller's window), or when
+none has come in FIND_ITERATIONS (the solve is going nowhere).
 """
 
 from __future__ import annotations
@@ -23,6 +23,10 @@ from hzd_cli.model.optimization.sparse_nlp import SparseNLP
 NEAR = 1e-3
 #: Iterations without a cheaper near-feasible point after which the solve is stopped.
 STALL_ITERATIONS = 40
+#: The same for a warm start of its own problem (a design already, which the solve polishes): from
+#: AMBER2's robot YAML design, 20 iterations give cost 6.2338 in 21 s and 40 give 6.2314 in 36 s
+#: (docs/collocation.md).
+POLISH_STALL_ITERATIONS = 20
 #: Relative cost decrease that counts as an improvement.
 STALL_RTOL = 1e-3
 #: Iterations after which a solve that has evaluated no near-feasible point is abandoned (what AMBER2's
@@ -36,10 +40,12 @@ class CheapestNearFeasible:
     Attributes:
         best: That point (n,), or None; best_cost, best_violation: its cost and violation.
         improved_at: The iteration at which it last improved by STALL_RTOL.
+        stall_iterations: Iterations without such an improvement after which :meth:`stop` asks to stop.
     """
 
-    def __init__(self, nlp: SparseNLP) -> None:
+    def __init__(self, nlp: SparseNLP, stall_iterations: int = STALL_ITERATIONS) -> None:
         self.nlp = nlp
+        self.stall_iterations = stall_iterations
         self.best: np.ndarray | None = None
         self.best_cost = np.inf
         self.best_violation = np.inf
@@ -67,4 +73,4 @@ class CheapestNearFeasible:
         self._iteration = iteration
         if self.best is None:
             return iteration >= FIND_ITERATIONS
-        return iteration - self.improved_at >= STALL_ITERATIONS
+        return iteration - self.improved_at >= self.stall_iterations

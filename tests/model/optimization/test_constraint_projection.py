@@ -83,6 +83,12 @@ def test_the_cheapest_near_feasible_point_and_the_stall():
     assert watched.improved_at == 20 and watched.n == 2                     # the problem's own attributes
     assert not watched.stop(20 + near_feasible.STALL_ITERATIONS - 10)
     assert watched.stop(20 + near_feasible.STALL_ITERATIONS)
+    polish = CheapestNearFeasible(nlp, near_feasible.POLISH_STALL_ITERATIONS)   # a warm start's shorter window
+    for iteration, x in ((0, [0.7, 0.3]), (5, [0.2, 0.8])):
+        polish.stop(iteration)
+        polish.constraints(np.array(x))
+    assert not polish.stop(5 + near_feasible.POLISH_STALL_ITERATIONS - 1)
+    assert polish.stop(5 + near_feasible.POLISH_STALL_ITERATIONS) and near_feasible.POLISH_STALL_ITERATIONS < 40
     lost = CheapestNearFeasible(nlp)
     lost.constraints(np.array([5.0, 5.0]))
     assert not lost.stop(near_feasible.FIND_ITERATIONS - 10) and lost.stop(near_feasible.FIND_ITERATIONS)
