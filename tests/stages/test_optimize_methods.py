@@ -75,7 +75,7 @@ def test_a_strike_speed_from_the_robot_yaml_reaches_the_transcription_and_the_fl
 
     seen = {}
 
-    def stop(system, reference, settings, options, guess, same_cost=True):
+    def stop(system, reference, settings, options, guess, same_cost=True, stall_iterations=40):
         seen["strike_speed"] = settings.strike_speed
         raise RuntimeError("stopped before solving")
 
@@ -120,7 +120,7 @@ def test_amber2_is_designed_by_collocation_from_a_given_start_or_its_fit(monkeyp
 
     starts = []
 
-    def stop(system, reference, settings, options, guess, same_cost=True):
+    def stop(system, reference, settings, options, guess, same_cost=True, stall_iterations=40):
         starts.append(guess)
         raise RuntimeError("stopped before solving")
 

@@ -70,7 +70,7 @@ def test_a_start_from_another_cost_starts_ipopts_barrier_at_1e_3(monkeypatch) ->
     start = reference.scratch(system, reference.template(system), settings.fractions_of(system))
     barriers = []
 
-    def solved(transcription, options, label):
+    def solved(transcription, options, label, stall_iterations):
         barriers.append(options.extra["mu_init"])
         raise InfeasibleError("recorded")
 
