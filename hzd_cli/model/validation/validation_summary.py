@@ -4,7 +4,9 @@ Per step: duration and hip advance against hzd's, the largest difference of the 
 pitches (the YAML's segments and feet) at the closing strike, the tracking error rms (Zhao (54)'s e = b^T (q - q_d)), the
 largest torque, the largest slip and penetration of a contact, and the impact's duration:
 from the striking point's touch-down until its vertical speed has fallen below
-``IMPACT_SETTLED`` of its touch-down speed (the rigid model's impact takes no time).
+``IMPACT_SETTLED`` of its touch-down speed (the rigid model's impact takes no time); and the
+duration as hzd walks the step from the engine's states at its strike, which splits the
+difference from hzd's step into what it inherited, its strike and its flow (:mod:`step_attribution`).
 """
 
 from __future__ import annotations
