@@ -25,6 +25,19 @@ class HzdError(Exception):
         self.hint = hint
         super().__init__(message if not hint else f"{message}\n  hint: {hint}")
 
+    def __reduce__(self):
+        """Pickled with its attributes: the subclasses' arguments are keyword-only, which Exception's own
+        pickling does not pass, and an error crosses from a forked search or a Dask worker as raised."""
+        return (_rebuilt, (type(self), self.args, dict(self.__dict__)))
+
+
+def _rebuilt(cls: type, args: tuple, state: dict) -> HzdError:
+    """An HzdError of class ``cls`` with Exception's ``args`` and the attributes ``state``."""
+    error = cls.__new__(cls)
+    Exception.__init__(error, *args)
+    error.__dict__.update(state)
+    return error
+
 
 class ConfigError(HzdError):
     """A configuration value (YAML file or command-line flag) is wrong.
@@ -137,14 +150,6 @@ class InfeasibleError(HzdError):
         """The message without its domain prefix."""
         return self._detail
 
-    def __reduce__(self):
-        """Pickled by its arguments (keyword-only, which Exception's pickling does not pass): it
-        crosses from a forked search to this process as raised."""
-        return (_infeasible_error, (self._detail, self.domain, self.residuals, self.hint))
-
-
-def _infeasible_error(message: str, domain: str | None, residuals: dict[str, float], hint: str) -> InfeasibleError:
-    return InfeasibleError(message, domain=domain, residuals=residuals, hint=hint)
 
 
 class SimulationError(HzdError):

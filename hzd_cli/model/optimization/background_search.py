@@ -14,7 +14,7 @@ import signal
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
-from hzd_cli.errors import InfeasibleError
+from hzd_cli.errors import HzdError, InfeasibleError
 from hzd_cli.model.optimization.gait_search import search_gait
 
 if TYPE_CHECKING:
@@ -81,12 +81,13 @@ class BackgroundSearch:
 
 
 def _search(args: tuple, sender: Connection) -> None:
-    """The forked process: the search's design, or its InfeasibleError, sent back. Ctrl-C is the
-    parent's to handle (it ends this process), so it prints nothing here."""
+    """The forked process: the search's design, or the error it raised (any HzdError, as the search
+    in this process would raise it), sent back. Ctrl-C is the parent's to handle (it ends this
+    process), so it prints nothing here."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         answer = ("design", search_gait(*args))
-    except InfeasibleError as error:
+    except HzdError as error:
         answer = ("error", error)
     sender.send(answer)
     sender.close()

@@ -79,3 +79,17 @@ def test_a_start_from_another_cost_starts_ipopts_barrier_at_1e_3(monkeypatch) ->
         with pytest.raises(InfeasibleError, match="recorded"):
             gait_search.search_gait(system, reference, settings, IpoptOptions(), start, same_cost)
     assert barriers == [gait_search.WARM_START["mu_init"], gait_search.OTHER_COST_START["mu_init"]] == [1e-6, 1e-3]
+
+
+def test_any_error_of_the_forked_search_comes_back_as_raised(monkeypatch) -> None:
+    """Not only InfeasibleError: the forked search raises what the search in this process would."""
+    from hzd_cli.errors import SimulationError
+
+    def failing(*args):
+        raise SimulationError("the sampled step fell", step=0, time=0.25, domain="single_support", reason="fall")
+
+    monkeypatch.setattr(background_search, "search_gait", failing)
+    with BackgroundSearch(None, None, None, IpoptOptions(), parallel=True) as forked:
+        with pytest.raises(SimulationError, match="the sampled step fell") as raised:
+            forked.result()
+    assert (raised.value.step, raised.value.domain, raised.value.reason) == (0, "single_support", "fall")
