@@ -130,8 +130,8 @@ def simulate_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, fricti
         walked = steps
     except SimulationError as error:
         failure, walked = error, error.step
-    simulated = failure is None and state <= STEP_TOLERANCE
-    return DesignCheck(state, time, walked, failure, None, None if simulated else NOT_COMPUTED)
+    check = DesignCheck(state, time, walked, failure, None, None)
+    return check if check.simulated else replace(check, stability_error=NOT_COMPUTED)
 
 
 def with_stability(loop: ClosedLoop, design: GaitDesign, check: DesignCheck, friction: bool = True) -> DesignCheck:

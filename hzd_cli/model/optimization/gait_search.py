@@ -56,11 +56,18 @@ def search_gait(system: HybridSystem, reference: Reference, settings: Transcript
     template = reference.template(system)
     guess = start if start is not None else reference.scratch(system, template, settings.fractions_of(system))
     transcription = GaitTranscription(system, template, settings, reference.cost, guess)
+    return _solved(transcription, reference, options, start is not None, same_cost, stall_iterations)
+
+
+def _solved(transcription: GaitTranscription, reference: Reference, options: IpoptOptions, warm_start: bool,
+            same_cost: bool = True, stall_iterations: int = STALL_ITERATIONS) -> GaitDesign:
+    """:func:`search_gait` on its transcription (from its start, a warm start if ``warm_start``)."""
+    system, settings = transcription.system, transcription.settings
     log.info("%s intervals, %d variables, %d constraints, %d Jacobian nonzeros",
              ",".join(map(str, settings.intervals_of(len(system)))), transcription.n, transcription.m,
              transcription.assembly.rows.size)
     barrier = WARM_START if same_cost else OTHER_COST_START
-    warm = replace(options, extra={**barrier, **options.extra}) if start is not None else options
+    warm = replace(options, extra={**barrier, **options.extra}) if warm_start else options
     result = design(transcription, warm, reference.cost_label, stall_iterations)
     if not result.feasible:
         listing = "; ".join(f"{name} (by {value:.3g})" for name, value in result.worst(4))
@@ -111,7 +118,7 @@ def refine(system: HybridSystem, reference: Reference, settings: TranscriptionSe
                          f"{coarse.status}; refined onto {mesh} intervals", coarse.iterations,
                          coarse.seconds + time.perf_counter() - start)
     if not result.feasible and options is not None:
-        result = _solved_on(system, reference, finer, options, guess, coarse, result.max_violation)
+        result = _solved_on(transcription, reference, options, coarse, result.max_violation)
         result.seconds = coarse.seconds + time.perf_counter() - start
     if not result.feasible:
         listing = "; ".join(f"{name} (by {value:.3g})" for name, value in result.worst(4))
@@ -121,14 +128,15 @@ def refine(system: HybridSystem, reference: Reference, settings: TranscriptionSe
     return result, finer
 
 
-def _solved_on(system: HybridSystem, reference: Reference, finer: TranscriptionSettings, options: IpoptOptions,
-               guess: Guess, coarse: GaitDesign, left: float) -> GaitDesign:
-    """IPOPT on the finer mesh from the coarse design's sampled step, where the projection left ``left``."""
-    mesh = ",".join(map(str, finer.intervals))
+def _solved_on(finer: GaitTranscription, reference: Reference, options: IpoptOptions, coarse: GaitDesign,
+               left: float) -> GaitDesign:
+    """IPOPT on the finer mesh's transcription (the projection's, from the coarse design's sampled step),
+    where the projection left ``left``."""
+    mesh = ",".join(map(str, finer.settings.intervals))
     log.info("the projection onto %s intervals left %.1e: solving there from the simulated step", mesh, left)
     capped = replace(options, max_iter=min(options.max_iter, REFINE_ITERATIONS))
     try:
-        result = search_gait(system, reference, finer, capped, guess)
+        result = _solved(finer, reference, capped, warm_start=True)
     except InfeasibleError as error:
         raise InfeasibleError(f"the gait did not survive the refinement onto {mesh} intervals: {error.detail}",
                               domain=error.domain, residuals=error.residuals,

@@ -60,7 +60,7 @@ def attribute_steps(loop: ClosedLoop, record: ReplayRecord, settle: float = SETT
             continue
         before = _canonical(loop, record, inside[0], k - 1)
         x_plus = np.concatenate(loop.system.reset(len(loop.system) - 1, before[:n], before[n:])[:2])
-        pre[k - 1] = _step_time(simulator, before, None, start_with_reset=True)
+        pre[k - 1] = _step_time(simulator, x_plus, None)
         later = inside[record.t[inside] >= times[k - 1] + settle]
         if later.size == 0:
             continue
@@ -71,11 +71,11 @@ def attribute_steps(loop: ClosedLoop, record: ReplayRecord, settle: float = SETT
     return StepAttribution(pre, rest)
 
 
-def _step_time(simulator: Simulator, x: np.ndarray, domain: int | None, start_with_reset: bool = False,
-               tau_start: float | None = None) -> float:
-    """Seconds from x to the step's closing strike in hzd's closed loop (NaN where it fails)."""
+def _step_time(simulator: Simulator, x: np.ndarray, domain: int | None, tau_start: float | None = None) -> float:
+    """Seconds from x, a state in ``domain`` (None: the first), to the step's closing strike in hzd's
+    closed loop (NaN where it fails)."""
     try:
-        run = simulator.run(x, 1, domain=domain, start_with_reset=start_with_reset, record=False, check=False,
+        run = simulator.run(x, 1, domain=domain, start_with_reset=False, record=False, check=False,
                             tau_start=tau_start)
     except SimulationError:
         return float("nan")
