@@ -23,9 +23,8 @@ from hzd_cli.model.optimization.sparse_nlp import SparseNLP
 NEAR = 1e-3
 #: Iterations without a cheaper near-feasible point after which the solve is stopped.
 STALL_ITERATIONS = 40
-#: The same for a warm start of its own problem (a design already, which the solve polishes): from
-#: AMBER2's robot YAML design, 20 iterations give cost 6.2338 in 21 s and 40 give 6.2314 in 36 s
-#: (docs/collocation.md).
+#: The same for a warm start of its own problem: a design already, which the solve only polishes
+#: (its cost and time against STALL_ITERATIONS: docs/collocation.md).
 POLISH_STALL_ITERATIONS = 20
 #: Relative cost decrease that counts as an improvement.
 STALL_RTOL = 1e-3
