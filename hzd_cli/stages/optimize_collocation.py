@@ -173,8 +173,8 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
     solve from the projected, checked design starts near the rows with a fresh Hessian model, its
     barrier at 1e-3 (``same_cost=False``): the design meets the rows but is no minimizer."""
     polish = guess is not None and same_cost
-    design, check = _simulated(config, system, reference, settings, options, guess, same_cost,
-                               POLISH_STALL_ITERATIONS if polish else STALL_ITERATIONS)
+    design, check, settings = _simulated(config, system, reference, settings, options, guess, same_cost,
+                                         POLISH_STALL_ITERATIONS if polish else STALL_ITERATIONS)
     restarts = 0 if polish else RESTARTS
     for _ in range(restarts):
         if design.converged:
@@ -182,7 +182,7 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
         log.info("IPOPT stopped short (%s, cost %.4f): restarting from the design", design.status, design.cost)
         try:
             start = sampled_step(system, design.gait, design.x_minus, settings)
-            again, again_check = _simulated(config, system, reference, settings, options, start, same_cost=False)
+            again, again_check, _ = _simulated(config, system, reference, settings, options, start, same_cost=False)
         except (InfeasibleError, SimulationError) as error:
             log.info("the restart was refused (%s); keeping the design", error)
             break
@@ -200,26 +200,61 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
 
 
 def _simulated(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
-               options: IpoptOptions, guess, same_cost: bool = True,
-               stall_iterations: int = STALL_ITERATIONS) -> tuple[GaitDesign, DesignCheck]:
-    """A design whose simulated steps are admissible and the designed ones, else InfeasibleError. While
-    they are not, the mesh is refined: the simulated orbit differs from the design by the mesh's error,
-    and a design whose margins (a normal force, the friction reserve, the step's end) that error uses up
-    passes on a finer mesh. An unstable orbit is no mesh error, so stability is left to :func:`_stable`.
-    IPOPT finishes a failed projection on the first finer mesh only: on the second, its iterations cost
-    four times the coarse mesh's (docs/collocation.md). ``stall_iterations``: IPOPT's stop (near_feasible)."""
+               options: IpoptOptions, guess, same_cost: bool = True, stall_iterations: int = STALL_ITERATIONS
+               ) -> tuple[GaitDesign, DesignCheck, TranscriptionSettings]:
+    """A design whose simulated steps are admissible and the designed ones (:func:`_refined`), and the
+    settings it was found with; else InfeasibleError. Where the simulation broke a row family that has a
+    margin (a friction cone, a normal force or impulse, the trailing foot's lift-off: the design meets
+    it at the mesh's points, the simulation between them too), the design is polished once from its
+    simulated step with that margin widened (``TranscriptionSettings.backed_off``)."""
+    design, check, error = _refined(config, system, reference, settings, options, guess, same_cost,
+                                    stall_iterations)
+    wider = None if check.simulated or check.failure is None else settings.backed_off(check.failure.reason)
+    if wider is not None:
+        log.info("%s: designing again with a wider margin on that row", check.reason())
+        try:
+            start = sampled_step(system, design.gait, design.x_minus, settings)
+            again, again_check, again_error = _refined(config, system, reference, wider, options, start, True,
+                                                       POLISH_STALL_ITERATIONS)
+        except (InfeasibleError, SimulationError) as failure:
+            log.info("the design with the wider margin was refused (%s)", failure)
+        else:
+            again.status = f"{again.status}; designed again with the margin of {check.failure.reason} widened"
+            again.iterations += design.iterations
+            again.seconds += design.seconds
+            if again_check.simulated:
+                return again, again_check, wider
+            design, check, error = again, again_check, again_error
+    if error is not None:
+        raise error
+    if not check.simulated:
+        raise _refusal(system, design, check)
+    return design, check, settings
+
+
+def _refined(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
+             options: IpoptOptions, guess, same_cost: bool, stall_iterations: int
+             ) -> tuple[GaitDesign, DesignCheck, InfeasibleError | None]:
+    """The design of one search, its simulated check, and why the mesh's refinement failed (or None).
+    While the simulated steps are not the admissible designed ones, the mesh is refined: the simulated
+    orbit differs from the design by the mesh's error, and a design whose margins (a normal force, the
+    friction reserve, the step's end) that error uses up passes on a finer mesh. An unstable orbit is no
+    mesh error, so stability is left to :func:`_stable`. IPOPT finishes a failed projection on the first
+    finer mesh only: on the second, its iterations cost four times the coarse mesh's
+    (docs/collocation.md). ``stall_iterations``: IPOPT's stop (near_feasible)."""
     design = search_gait(system, reference, settings, options, guess, same_cost, stall_iterations)
     check = simulate_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS, settings.friction)
     for refinement in range(REFINEMENTS):
         if check.simulated:
             break
         log.info("%s: refining the mesh", check.reason())
-        design, settings = refine(system, reference, settings, design, options if refinement == 0 else None)
+        try:
+            design, settings = refine(system, reference, settings, design, options if refinement == 0 else None)
+        except InfeasibleError as error:
+            return design, check, error
         check = simulate_design(ClosedLoop(system, design.gait, config.epsilon), design, CHECK_STEPS,
                                 settings.friction)
-    if not check.simulated:
-        raise _refusal(system, design, check)
-    return design, check
+    return design, check, None
 
 
 def _with_stability(config, system: HybridSystem, design: GaitDesign, check: DesignCheck,

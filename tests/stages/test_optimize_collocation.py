@@ -229,7 +229,7 @@ def test_a_stopped_solve_is_restarted_from_its_design_and_the_cheaper_stable_des
             raise InfeasibleError("the restart's design failed its check", domain="pre_impact")
         cost = 5.0 if len(starts) == 1 else second
         return SimpleNamespace(cost=cost, status="stopped: no cheaper near-feasible point", converged=False,
-                               iterations=100, seconds=10.0, gait=None, x_minus=None), f"check {len(starts)}"
+                               iterations=100, seconds=10.0, gait=None, x_minus=None), f"check {len(starts)}", settings
 
     def with_stability(config, system, design, check, settings):
         if not isinstance(check, str):       # linearized already (the real one returns it as it is)
@@ -263,7 +263,7 @@ def test_a_converged_solve_or_a_warm_start_is_not_restarted(monkeypatch, converg
     design = SimpleNamespace(cost=5.0, status="Solve_Succeeded" if converged else "stopped", converged=converged,
                              iterations=80, seconds=8.0)
     stable = SimpleNamespace(passed=True)
-    monkeypatch.setattr(stage, "_simulated", lambda *args: calls.append(args[-1]) or (design, "check"))
+    monkeypatch.setattr(stage, "_simulated", lambda *args: calls.append(args[-1]) or (design, "check", None))
     monkeypatch.setattr(stage, "_with_stability", lambda config, system, d, check, settings: stable)
     assert stage._checked(None, None, None, None, None, guess, same_cost) == (design, stable)
     assert calls == [STALL_ITERATIONS if guess is None else POLISH_STALL_ITERATIONS]   # a warm start is polished
@@ -280,8 +280,52 @@ def test_an_unstable_design_is_refused_naming_its_eigenvalue(monkeypatch):
     unstable = SimpleNamespace(passed=False, failure=None, state_difference=1e-4, max_eigenvalue=1.2,
                                reason=lambda: "the gait is unstable: largest Poincare eigenvalue magnitude 1.2000")
     system = SimpleNamespace(domains=[SimpleNamespace(name="pre_impact")])
-    monkeypatch.setattr(stage, "_simulated", lambda *args, **kwargs: (design, "check"))
+    monkeypatch.setattr(stage, "_simulated", lambda *args, **kwargs: (design, "check", None))
     monkeypatch.setattr(stage, "_with_stability", lambda *args: unstable)
     with pytest.raises(InfeasibleError, match="unstable: largest Poincare eigenvalue magnitude 1.2") as error:
         stage._checked(None, system, None, None, None, None)
     assert error.value.domain == "pre_impact"
+
+
+@pytest.mark.parametrize("reason, again_passes, searches", [
+    ("friction", True, 2),       # backed off: the polished design passes and is kept, with its settings
+    ("impulse", False, 2),       # backed off, and the polished design fails too: refused
+    ("scuff", None, 1),          # no margin to widen: refused without another search
+])
+def test_a_design_that_breaks_a_margin_in_simulation_is_polished_once_with_that_margin_widened(
+        monkeypatch, reason, again_passes, searches):
+    """The rows hold at the mesh's points, the simulation checks between them: where it breaks a row
+    family with a margin, one polish from the design's simulated step with that margin widened."""
+    from types import SimpleNamespace
+
+    from hzd_cli.errors import InfeasibleError, SimulationError
+    from hzd_cli.model.optimization.near_feasible import POLISH_STALL_ITERATIONS
+    from hzd_cli.stages import optimize_collocation as stage
+
+    settings, calls = TranscriptionSettings(epsilon=10.0), []
+
+    def refined(config, system, reference, used, options, guess, same_cost, stall_iterations):
+        calls.append((used, guess, same_cost, stall_iterations))
+        passes = len(calls) == 2 and again_passes
+        failure = None if passes else SimulationError(f"search {len(calls)} breaks its {reason} row", step=0,
+                                                      time=0.1, domain="intermediate", reason=reason)
+        check = DesignCheck(1e-4, 1e-5, 3 if passes else 0, failure, None, None)
+        return SimpleNamespace(cost=5.0, status="stopped", gait="gait", x_minus="x-", iterations=100,
+                               seconds=10.0), check, None
+
+    monkeypatch.setattr(stage, "_refined", refined)
+    monkeypatch.setattr(stage, "sampled_step", lambda system, gait, x_minus, used: ("sampled", gait, x_minus, used))
+    system = SimpleNamespace(domains=[SimpleNamespace(name="pre_impact")])
+    if again_passes:
+        design, check, used = stage._simulated(None, system, None, settings, None, None)
+        assert check.simulated and used == settings.backed_off(reason) and used.friction_margin == 0.03
+        assert design.status == "stopped; designed again with the margin of friction widened"
+        assert (design.iterations, design.seconds) == (200, 20.0)          # both searches'
+    else:
+        with pytest.raises(InfeasibleError, match=f"search {searches} breaks its {reason} row") as error:
+            stage._simulated(None, system, None, settings, None, None)
+        assert error.value.domain == "intermediate"
+    assert len(calls) == searches and calls[0] == (settings, None, True, 40)
+    if searches == 2:
+        assert calls[1] == (settings.backed_off(reason), ("sampled", "gait", "x-", settings), True,
+                            POLISH_STALL_ITERATIONS)

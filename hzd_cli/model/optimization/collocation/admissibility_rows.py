@@ -1,10 +1,10 @@
 """Admissibility at the collocation points of a domain, Zhao (15), (RC9-10), SC5-SC8.
 
 * normal forces of the held contacts at least a margin (compressive: the ground pushes);
-* friction cones of each foot, |F_x| <= mu (sum of the foot's normal forces): a foot held at its
-  heel (x, z) and toe (z) has one cone; where a foot lifts off at the domain's end (its normal
-  force is the guard and the next domain does not hold it), its tangential force vanishes
-  there too, the cone's limit;
+* friction cones of each foot, |F_x| <= mu (sum of the foot's normal forces), mu less the
+  settings' friction margin: a foot held at its heel (x, z) and toe (z) has one cone; where a
+  foot lifts off at the domain's end (its normal force is the guard and the next domain does
+  not hold it), its tangential force vanishes there too, the cone's limit;
 * every contact point that the domain does not hold above the ground, the swing foot's points
   above the clearance bump h_max (4 s (1 - s))^2 (RC9-10's h_quad made flat at its ends), s the
   fraction of the point's swing
@@ -49,7 +49,7 @@ def force_rows(robot, plans: list[DomainPlan], i: int, pts: list[PointData],
                 liftoff.diagonal([len(l_values)], [p.index["lam"][t]], 1.0 / W)
                 l_values.append(p.lam[t] / W)
                 continue
-            mu = robot.description.contacts[role].friction
+            mu = robot.description.contacts[role].friction * (1.0 - settings.friction_margin)
             same = [n for other, n in normals if robot.description.foot_of(other) == robot.description.foot_of(role)]
             for sign in (1.0, -1.0):
                 cols = [p.index["lam"][n] for n in same] + [p.index["lam"][t]]

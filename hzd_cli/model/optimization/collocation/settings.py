@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -10,6 +10,11 @@ from hzd_cli.model.optimization.collocation import hermite_simpson as hs
 
 #: Intervals per domain when a robot or the user does not say (Hermite-Simpson: 2 K + 1 points).
 DEFAULT_INTERVALS = 8
+#: The margin a back-off widens, per row family a simulated design broke (SimulationError.reason),
+#: and its value there: the rows hold at the mesh's points, the simulation checks between them too
+#: (docs/collocation.md, "Backing off a broken margin").
+BACK_OFF = {"friction": ("friction_margin", 0.03), "normal_force": ("force_margin", 0.02),
+            "impulse": ("impulse_tolerance", 5e-4), "lift_off": ("lift_speed", 0.04)}
 
 
 @dataclass(frozen=True)
@@ -44,6 +49,8 @@ class TranscriptionSettings:
             0.001 m/s (the kneed biped's Theorem 1 gait) the states of a neighbouring orbit already
             drive the foot into the ground (docs/validation.md).
         friction: Impose the friction cones (Zhao (15)); Ames 2011's pinned point feet have none.
+        friction_margin: Fraction of each contact's friction coefficient the design leaves unused
+            (the cones are |F_x| <= (1 - margin) mu F_z).
         first_interval: In domains that an impact starts, the first interval's length relative to
             the domain's others (the outputs' transients right after an impact are fastest).
         last_interval: In domains that end in an impact, the last interval's length relative to
@@ -70,6 +77,7 @@ class TranscriptionSettings:
     max_eigenvalue: float | None = None
     lift_speed: float = 0.02
     friction: bool = True
+    friction_margin: float = 0.0
     first_interval: float = 0.25
     last_interval: float = 0.25
     scale_by_start: bool = False
@@ -78,6 +86,16 @@ class TranscriptionSettings:
     @property
     def k1(self) -> float:
         return 2.0 * self.epsilon if self.y1_gain is None else float(self.y1_gain)
+
+    def backed_off(self, reason: str | None) -> TranscriptionSettings | None:
+        """These settings with the margin of the row family a simulation broke widened to BACK_OFF's
+        value; None where the reason has no margin or it is that wide already."""
+        if reason not in BACK_OFF:
+            return None
+        name, value = BACK_OFF[reason]
+        current = getattr(self, name)
+        wider = min(current, value) if name == "impulse_tolerance" else max(current, value)
+        return None if wider == current else replace(self, **{name: wider})
 
     def fractions_of(self, system) -> list[np.ndarray]:
         """Each domain's interval fractions (K,): graded where an impact enters or ends the domain."""

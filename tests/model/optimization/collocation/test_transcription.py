@@ -62,11 +62,11 @@ def amber2_reference() -> HumanReference:
 
 
 @lru_cache(maxsize=None)
-def amber2_transcription(intervals: tuple[int, ...]) -> GaitTranscription:
+def amber2_transcription(intervals: tuple[int, ...], friction_margin: float = 0.0) -> GaitTranscription:
     """The mean subject's problem (eps = 10, Zhao Appendix A) started from the shipped gait's step."""
     spec, reference = load_gait(SHIPPED_GAIT), amber2_reference()
     settings = TranscriptionSettings(epsilon=10.0, intervals=intervals, min_step_length=0.2,
-                                     max_step_time=2 * reference.data.duration)
+                                     max_step_time=2 * reference.data.duration, friction_margin=friction_margin)
     guess = from_closed_loop(ClosedLoop(amber2(), spec.gait, 10.0), spec.initial_state, settings.fractions_of(amber2()))
     return GaitTranscription(amber2(), reference.template(amber2()), settings, reference.cost, guess)
 
@@ -181,6 +181,22 @@ def test_amber2_derivatives_match_central_differences() -> None:
     worst = check_derivatives(tr, nudged(tr), gradient=False)
     assert worst.error < 1e-5, worst
     assert tr.assembly.rows.size < 0.1 * tr.n * tr.m                      # the Jacobian is sparse
+
+
+def test_a_friction_margin_narrows_every_cone_by_that_fraction_of_mu_with_exact_derivatives() -> None:
+    """The back-off's friction margin m: |F_x| <= (1 - m) mu F_z. Each cone is a pair of rows (mu F_z + F_x,
+    mu F_z - F_x) / W: their sum shrinks by 1 - m, their difference stays."""
+    plain, narrow = amber2_transcription((2, 2, 2)), amber2_transcription((2, 2, 2), friction_margin=0.03)
+
+    def cones(tr: GaitTranscription):
+        return [g for g in tr.groups(tr.z0) if g.name.startswith("friction cones")]
+
+    assert len(cones(narrow)) == 3 and all(g.values.size for g in cones(narrow))
+    for a, b in zip(cones(plain), cones(narrow)):
+        assert np.allclose(b.values[0::2] + b.values[1::2], 0.97 * (a.values[0::2] + a.values[1::2]), atol=1e-14)
+        assert np.allclose(b.values[0::2] - b.values[1::2], a.values[0::2] - a.values[1::2], atol=1e-14)
+    worst = check_derivatives(narrow, nudged(narrow), gradient=False)
+    assert worst.error < 1e-5, worst
 
 
 def test_a_simulated_step_meets_every_row_but_the_discretization() -> None:
