@@ -182,7 +182,8 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
         log.info("IPOPT stopped short (%s, cost %.4f): restarting from the design", design.status, design.cost)
         try:
             start = sampled_step(system, design.gait, design.x_minus, settings)
-            again, again_check, _ = _simulated(config, system, reference, settings, options, start, same_cost=False)
+            again, again_check, _ = _simulated(config, system, reference, settings, options, start, same_cost=False,
+                                               back_off=False)
         except (InfeasibleError, SimulationError) as error:
             log.info("the restart was refused (%s); keeping the design", error)
             break
@@ -200,16 +201,18 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
 
 
 def _simulated(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,
-               options: IpoptOptions, guess, same_cost: bool = True, stall_iterations: int = STALL_ITERATIONS
-               ) -> tuple[GaitDesign, DesignCheck, TranscriptionSettings]:
+               options: IpoptOptions, guess, same_cost: bool = True, stall_iterations: int = STALL_ITERATIONS,
+               back_off: bool = True) -> tuple[GaitDesign, DesignCheck, TranscriptionSettings]:
     """A design whose simulated steps are admissible and the designed ones (:func:`_refined`), and the
     settings it was found with; else InfeasibleError. Where the simulation broke a row family that has a
     margin (a friction cone, a normal force or impulse, the trailing foot's lift-off: the design meets
     it at the mesh's points, the simulation between them too), the design is polished once from its
-    simulated step with that margin widened (``TranscriptionSettings.backed_off``)."""
+    simulated step with that margin widened (``TranscriptionSettings.backed_off``), unless ``back_off`` is
+    False (a restart, which has a design to fall back on: the polish rarely beats it)."""
     design, check, error = _refined(config, system, reference, settings, options, guess, same_cost,
                                     stall_iterations)
-    wider = None if check.simulated or check.failure is None else settings.backed_off(check.failure.reason)
+    failed = back_off and not check.simulated and check.failure is not None
+    wider = settings.backed_off(check.failure.reason) if failed else None
     if wider is not None:
         log.info("%s: designing again with a wider margin on that row", check.reason())
         try:

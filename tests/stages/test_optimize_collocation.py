@@ -223,8 +223,9 @@ def test_a_stopped_solve_is_restarted_from_its_design_and_the_cheaper_stable_des
 
     starts, linearized = [], []
 
-    def simulated(config, system, reference, settings, options, guess, same_cost=True, stall_iterations=40):
-        starts.append((guess, same_cost))
+    def simulated(config, system, reference, settings, options, guess, same_cost=True, stall_iterations=40,
+                  back_off=True):
+        starts.append((guess, same_cost, back_off))
         if len(starts) == 2 and second is None:
             raise InfeasibleError("the restart's design failed its check", domain="pre_impact")
         cost = 5.0 if len(starts) == 1 else second
@@ -241,7 +242,7 @@ def test_a_stopped_solve_is_restarted_from_its_design_and_the_cheaper_stable_des
     monkeypatch.setattr(stage, "_with_stability", with_stability)
     monkeypatch.setattr(stage, "sampled_step", lambda *args: "the design's step")
     design, check = stage._checked(None, None, None, None, None, None)
-    assert starts == [(None, True), ("the design's step", False)] and design.cost == kept
+    assert starts == [(None, True, True), ("the design's step", False, False)] and design.cost == kept   # no back-off
     assert (design.iterations, design.seconds, "restarted from its design of cost 5.0000" in design.status) == \
         ((200, 20.0, True) if kept == 4.0 else (100, 10.0, False))
     assert check.name == ("check 2" if kept == 4.0 else "check 1")
@@ -287,13 +288,14 @@ def test_an_unstable_design_is_refused_naming_its_eigenvalue(monkeypatch):
     assert error.value.domain == "pre_impact"
 
 
-@pytest.mark.parametrize("reason, again_passes, searches", [
-    ("friction", True, 2),       # backed off: the polished design passes and is kept, with its settings
-    ("impulse", False, 2),       # backed off, and the polished design fails too: refused
-    ("scuff", None, 1),          # no margin to widen: refused without another search
+@pytest.mark.parametrize("reason, again_passes, back_off, searches", [
+    ("friction", True, True, 2),     # backed off: the polished design passes and is kept, with its settings
+    ("impulse", False, True, 2),     # backed off, and the polished design fails too: refused
+    ("scuff", None, True, 1),        # no margin to widen: refused without another search
+    ("friction", None, False, 1),    # a restart: refused without another search
 ])
 def test_a_design_that_breaks_a_margin_in_simulation_is_polished_once_with_that_margin_widened(
-        monkeypatch, reason, again_passes, searches):
+        monkeypatch, reason, again_passes, back_off, searches):
     """The rows hold at the mesh's points, the simulation checks between them: where it breaks a row
     family with a margin, one polish from the design's simulated step with that margin widened."""
     from types import SimpleNamespace
@@ -323,7 +325,7 @@ def test_a_design_that_breaks_a_margin_in_simulation_is_polished_once_with_that_
         assert (design.iterations, design.seconds) == (200, 20.0)          # both searches'
     else:
         with pytest.raises(InfeasibleError, match=f"search {searches} breaks its {reason} row") as error:
-            stage._simulated(None, system, None, settings, None, None)
+            stage._simulated(None, system, None, settings, None, None, back_off=back_off)
         assert error.value.domain == "intermediate"
     assert len(calls) == searches and calls[0] == (settings, None, True, 40)
     if searches == 2:
