@@ -193,10 +193,7 @@ def _checked(config, system: HybridSystem, reference: HumanReference, settings: 
         if not again_check.passed:
             log.info("the restart's design failed its check (%s); keeping the design", again_check.reason())
             break
-        again.status = f"{again.status}; restarted from its design of cost {design.cost:.4f}"
-        again.iterations += design.iterations
-        again.seconds += design.seconds
-        design, check = again, again_check
+        design, check = _following(again, design, f"restarted from its design of cost {design.cost:.4f}"), again_check
     return _stable(config, system, design, check, settings)
 
 
@@ -222,9 +219,7 @@ def _simulated(config, system: HybridSystem, reference: HumanReference, settings
         except (InfeasibleError, SimulationError) as failure:
             log.info("the design with the wider margin was refused (%s)", failure)
         else:
-            again.status = f"{again.status}; designed again with the margin of {check.failure.reason} widened"
-            again.iterations += design.iterations
-            again.seconds += design.seconds
+            again = _following(again, design, f"designed again with the margin of {check.failure.reason} widened")
             if again_check.simulated:
                 return again, again_check, wider
             design, check, error = again, again_check, again_error
@@ -233,6 +228,15 @@ def _simulated(config, system: HybridSystem, reference: HumanReference, settings
     if not check.simulated:
         raise _refusal(system, design, check)
     return design, check, settings
+
+
+def _following(later: GaitDesign, earlier: GaitDesign, how: str) -> GaitDesign:
+    """``later``, a design solved from ``earlier``'s step, with ``how`` in its status and the iterations
+    and seconds of both solves."""
+    later.status = f"{later.status}; {how}"
+    later.iterations += earlier.iterations
+    later.seconds += earlier.seconds
+    return later
 
 
 def _refined(config, system: HybridSystem, reference: HumanReference, settings: TranscriptionSettings,

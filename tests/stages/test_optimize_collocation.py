@@ -301,7 +301,7 @@ def test_a_design_that_breaks_a_margin_in_simulation_is_polished_once_with_that_
     from types import SimpleNamespace
 
     from hzd_cli.errors import InfeasibleError, SimulationError
-    from hzd_cli.model.optimization.near_feasible import POLISH_STALL_ITERATIONS
+    from hzd_cli.model.optimization.near_feasible import POLISH_STALL_ITERATIONS, STALL_ITERATIONS
     from hzd_cli.stages import optimize_collocation as stage
 
     settings, calls = TranscriptionSettings(epsilon=10.0), []
@@ -327,7 +327,7 @@ def test_a_design_that_breaks_a_margin_in_simulation_is_polished_once_with_that_
         with pytest.raises(InfeasibleError, match=f"search {searches} breaks its {reason} row") as error:
             stage._simulated(None, system, None, settings, None, None, back_off=back_off)
         assert error.value.domain == "intermediate"
-    assert len(calls) == searches and calls[0] == (settings, None, True, 40)
+    assert len(calls) == searches and calls[0] == (settings, None, True, STALL_ITERATIONS)
     if searches == 2:
         assert calls[1] == (settings.backed_off(reason), ("sampled", "gait", "x-", settings), True,
                             POLISH_STALL_ITERATIONS)
