@@ -21,6 +21,7 @@ import yaml
 from hzd_cli.io.artifact import write_artifact
 from hzd_cli.io.gait_file import GaitSpec
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
+from hzd_cli.model.optimization.design_check import DesignCheck
 from hzd_cli.model.optimization.multi_domain import MultiDomainResult
 from hzd_cli.model.outputs.gait import Gait
 from hzd_cli.model.outputs.human_outputs import HumanOutputs, gait_terms
@@ -31,13 +32,14 @@ MULTI_DOMAIN_TOL = 1e-6
 
 @dataclass
 class MultiDomainOptimizeResult:
-    """Result of ``hzd optimize`` on a multi-domain cycle."""
+    """Result of ``hzd optimize`` on a multi-domain cycle, with the check its gait passed."""
 
     spec: GaitSpec
     result: MultiDomainResult
     subject_name: str
     correlations: dict[str, float]
     coordinates: list[str]
+    check: DesignCheck
     artifact: Path | None = None
 
     def summary(self) -> dict[str, Any]:
@@ -46,6 +48,7 @@ class MultiDomainOptimizeResult:
                 "actuation": self.spec.actuation, "cost": r.cost, "success": r.success, "seconds": r.seconds,
                 "iterations": r.iterations, "evaluations": r.evaluations, "max_equality": r.max_equality,
                 "worst_inequality": r.worst_inequality, "extras": r.extras, "correlations": self.correlations,
+                "step_difference": self.check.state_difference, "max_eigenvalue": self.check.max_eigenvalue,
                 "v_hip": self.spec.gait.v_hip, "gait": self.spec.gait.to_dict(),
                 "fixed_point": r.x_minus.tolist(), "artifact": str(self.artifact) if self.artifact else None}
 
@@ -54,6 +57,9 @@ class MultiDomainOptimizeResult:
         lines = [f"{self.subject_name}: multi-domain '{self.spec.actuation}' on '{self.spec.robot.robot}', cost "
                  f"{r.cost:.4f}, {'converged' if r.success else 'NOT converged: ' + r.message}; {r.iterations} "
                  f"Jacobians, {r.evaluations} evaluations, {r.seconds:.1f} s"]
+        c = self.check
+        lines.append(f"check at eps = {self.spec.epsilon:g}: {c.simulated_steps} steps admissible, back at x^- to "
+                     f"{c.state_difference:.2e}; largest |lambda| {c.max_eigenvalue:.4f}")
         lines += correlation_lines(self.correlations)
         lines.append("equalities (largest |residual|):")
         lines += [f"  {k:<58}{v:10.2e}" for k, v in r.equalities.items()]
@@ -68,7 +74,9 @@ class MultiDomainOptimizeResult:
             h5.attrs["gait_yaml"] = yaml.safe_dump(self.spec.to_dict(), sort_keys=False)
             h5.attrs.update({"combination": "multi_domain", "subject": self.subject_name, "cost": r.cost,
                              "success": r.success, "message": r.message, "seconds": r.seconds,
-                             "iterations": r.iterations, "evaluations": r.evaluations, "multi_domain": True})
+                             "iterations": r.iterations, "evaluations": r.evaluations, "multi_domain": True,
+                             "step_difference": self.check.state_difference,
+                             "max_eigenvalue": self.check.max_eigenvalue})
             g = h5.create_group("constraints")
             g.create_group("equalities").attrs.update(r.equalities)
             g.create_group("inequalities").attrs.update(r.inequalities)

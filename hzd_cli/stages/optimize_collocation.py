@@ -28,7 +28,7 @@ from hzd_cli.io.subject_csv import read_subject_csv
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from hzd_cli.model.optimization.background_search import BackgroundSearch
 from hzd_cli.model.optimization.collocation.settings import TranscriptionSettings
-from hzd_cli.model.optimization.design_check import DesignCheck, simulate_design, with_stability
+from hzd_cli.model.optimization.design_check import CHECK_STEPS, DesignCheck, simulate_design, with_stability
 from hzd_cli.model.optimization.gait_design import GaitDesign
 from hzd_cli.model.optimization.gait_search import refine, sampled_step, search_gait
 from hzd_cli.model.optimization.ipopt_solver import IpoptOptions
@@ -52,8 +52,6 @@ ITERATIONS = 500
 #: Longest domain, in human step durations: the cost (in tau) does not see time, and without
 #: this bound the under-actuated kneed biped's design slows to the 2 s default (docs/collocation.md).
 DURATION_BOUND = 1.5
-#: Steps the check simulates admissibly before the Poincare map is linearized.
-CHECK_STEPS = 3
 #: Doublings of the mesh tried while the design fails its check (gait_search.refine).
 REFINEMENTS = 2
 #: Solves restarted from a design whose solve IPOPT stopped short of convergence (_checked).
@@ -269,7 +267,8 @@ def _with_stability(config, system: HybridSystem, design: GaitDesign, check: Des
     """``check`` with the design's Poincare map linearized (once)."""
     if check.linearized:
         return check
-    return with_stability(ClosedLoop(system, design.gait, config.epsilon), design, check, settings.friction)
+    return with_stability(ClosedLoop(system, design.gait, config.epsilon), design.x_minus, check,
+                          settings.friction)
 
 
 def _stable(config, system: HybridSystem, design: GaitDesign, check: DesignCheck,

@@ -216,15 +216,19 @@ def choose_gait(config: SlipConfig, tol: Tolerances) -> tuple[SlipGait, list[Ang
     return best, rows if config.search else []
 
 
-def run_slip(config: SlipConfig) -> SlipResult:
-    """The ``slip`` stage."""
+def slip_result(config: SlipConfig) -> SlipResult:
+    """The ``slip`` stage's gait, checked, with its centre-of-mass path; nothing written."""
     validate(config)
     t0 = time.perf_counter()
     tol = TOLERANCES
     gait, rows = choose_gait(config, tol)
     check = perturbation_check(gait, tol, steps=config.verify_steps)
-    result = SlipResult(config, gait, check, com_trajectory(gait, tol, config.rate), rows,
-                        time.perf_counter() - t0)
+    return SlipResult(config, gait, check, com_trajectory(gait, tol, config.rate), rows, time.perf_counter() - t0)
+
+
+def run_slip(config: SlipConfig) -> SlipResult:
+    """The ``slip`` stage."""
+    result = slip_result(config)
     path = config.output or Path("out") / "slip.h5"
     result.write(path)
     result.artifact = path

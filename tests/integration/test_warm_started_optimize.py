@@ -51,15 +51,16 @@ def test_amber2_from_its_design_writes_an_artifact_simulate_reads(amber2_run):
 
 def test_warm_started_optimize_on_atrias_writes_a_gait_simulate_walks(tmp_path):
     """hzd optimize --robot atrias (reference: slip, no subject) starts from the robot's shipped gait
-    (its YAML's start:): every row to 1e-6 at once, an artifact without human data whose gait
-    simulate walks (its outputs are the robot's declared ones, read back in a fresh load) and
-    export-trajectory writes as CSV."""
+    (its YAML's start:): every row to 1e-6 at once, checked (3 steps back at x^-, stable at eps = 50,
+    docs/multi_domain.md's 0.857), an artifact without human data whose gait simulate walks (its outputs
+    are the robot's declared ones, read back in a fresh load) and export-trajectory writes as CSV."""
     out = tmp_path / "atrias.optimize.h5"
-    result = CliRunner().invoke(hzd, ["optimize", "--robot", "atrias", "--epsilon", "100", "--max-iterations", "0",
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "atrias", "--epsilon", "50", "--max-iterations", "0",
                                       "--workers", "1", "-o", str(out), "--json"])
     assert result.exit_code == 0, result.output
     summary = json.loads(result.output)
     assert summary["success"] and summary["max_equality"] < 1e-6 and summary["worst_inequality"] >= -1e-8
+    assert summary["step_difference"] < 1e-5 and 0.80 < summary["max_eigenvalue"] < 0.90
     assert summary["subject"] == "slip" and (tmp_path / "atrias.optimize.slip.h5").is_file()
     with h5py.File(out) as h5:
         assert "human" not in h5 and "curves/com_x_slip" in h5
@@ -75,3 +76,16 @@ def test_warm_started_optimize_on_atrias_writes_a_gait_simulate_walks(tmp_path):
     exported = CliRunner().invoke(hzd, ["export-trajectory", str(out), "--format", "csv", "-o", str(traj)])
     assert exported.exit_code == 0, exported.output
     assert traj.stat().st_size > 1000
+
+
+@pytest.mark.long
+def test_atrias_at_zhaos_gain_is_refused_as_unstable_and_nothing_is_written(tmp_path):
+    """At Zhao's eps = 100 the shipped gait's orbit still meets every row of (63), but its Poincare map
+    is unstable (largest |lambda| 1.093, docs/multi_domain.md): no artifact and no SLIP reference, an
+    error naming the check, exit non-zero."""
+    out = tmp_path / "atrias.optimize.h5"
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "atrias", "--epsilon", "100", "--max-iterations", "0",
+                                      "--workers", "1", "-o", str(out)])
+    assert result.exit_code != 0
+    assert "unstable: largest Poincare eigenvalue magnitude 1.09" in result.output, result.output
+    assert list(tmp_path.iterdir()) == []

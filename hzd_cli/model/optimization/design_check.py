@@ -4,7 +4,8 @@ The designed step must be the simulated step: from the design's state on the las
 closed loop (with the design's eps) is simulated with every admissibility check (Zhao (15),
 friction cones enforced where the design imposed them) and compared with the transcription
 at every domain's end; then Newton's fixed point of the Poincare map and its eigenvalues
-(Zhao (44)-(50)) decide stability.
+(Zhao (44)-(50)) decide stability. A gait whose problem integrates the closed loop (the SLIP-inspired
+one) has no designed step to compare with: :func:`check_orbit` checks its return to x^- instead.
 """
 
 from __future__ import annotations
@@ -30,6 +31,8 @@ MAP_TOLERANCES = Tolerances(rtol=1e-8, atol=1e-8, max_domain_time=3.0)
 #: Largest difference between a designed and a simulated domain end (state [rad, m, rad/s, m/s]) for
 #: the design to count as the closed loop's own step.
 STEP_TOLERANCE = 5e-3
+#: Steps a check simulates admissibly before the Poincare map is linearized.
+CHECK_STEPS = 3
 #: ``stability_error`` of a design the simulation refused: its map is not linearized.
 NOT_COMPUTED = "not computed: the design failed the simulation"
 
@@ -46,6 +49,7 @@ class DesignCheck:
         failure: Why the simulation stopped, or None.
         stability: The Poincare map's fixed point and eigenvalues, or None (not reached).
         stability_error: Why the fixed point was not found, or None.
+        compared_with: What the simulated step's ends were compared with, for :meth:`reason`.
     """
 
     state_difference: float
@@ -54,6 +58,7 @@ class DesignCheck:
     failure: SimulationError | None
     stability: StabilityResult | None
     stability_error: str | None
+    compared_with: str = "the designed one at a domain's end"
 
     @property
     def max_eigenvalue(self) -> float:
@@ -78,8 +83,8 @@ class DesignCheck:
         if self.failure is not None:
             return f"the simulated gait is not admissible: {self.failure}"
         if self.state_difference > STEP_TOLERANCE:
-            return (f"the simulated step differs from the designed one by {self.state_difference:.3g} "
-                    f"(more than {STEP_TOLERANCE:g}) at a domain's end")
+            return (f"the simulated step differs from {self.compared_with} by {self.state_difference:.3g} "
+                    f"(more than {STEP_TOLERANCE:g})")
         if self.stability is None:
             return f"no fixed point of the Poincare map: {self.stability_error}"
         if not self.stability.stable:
@@ -104,13 +109,15 @@ def state_difference(loop: ClosedLoop, a: np.ndarray, b: np.ndarray) -> float:
     return float(np.max(np.abs((a - b)[keep])))
 
 
-def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction: bool = True) -> DesignCheck:
+def check_design(loop: ClosedLoop, design: GaitDesign, steps: int = CHECK_STEPS,
+                 friction: bool = True) -> DesignCheck:
     """Simulate ``steps`` steps from the design's x^- and, if they pass, compute its Poincare stability."""
     check = simulate_design(loop, design, steps, friction)
-    return with_stability(loop, design, check, friction) if check.simulated else check
+    return with_stability(loop, design.x_minus, check, friction) if check.simulated else check
 
 
-def simulate_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, friction: bool = True) -> DesignCheck:
+def simulate_design(loop: ClosedLoop, design: GaitDesign, steps: int = CHECK_STEPS,
+                    friction: bool = True) -> DesignCheck:
     """The check's simulation alone: ``steps`` admissible steps from the design's x^- and the first one
     against the design; ``stability`` and ``stability_error`` stay None where it passes (see
     :func:`with_stability`), since the map's linearization is the check's costly part."""
@@ -134,14 +141,31 @@ def simulate_design(loop: ClosedLoop, design: GaitDesign, steps: int = 3, fricti
     return check if check.simulated else replace(check, stability_error=NOT_COMPUTED)
 
 
-def with_stability(loop: ClosedLoop, design: GaitDesign, check: DesignCheck, friction: bool = True) -> DesignCheck:
-    """``check`` (of :func:`simulate_design`) with the Poincare map's fixed point and eigenvalues (Zhao
-    (44)-(50)) from the design's x^-, or why no fixed point was found."""
+def with_stability(loop: ClosedLoop, x_minus: np.ndarray, check: DesignCheck, friction: bool = True) -> DesignCheck:
+    """``check`` (of :func:`simulate_design` or :func:`check_orbit`) with the Poincare map's fixed point and
+    eigenvalues (Zhao (44)-(50)) from the gait's x^- (2 nv,), or why no fixed point was found."""
     result, message = None, None
     try:
         last, step = loop.system.domains[-1], Simulator(loop, MAP_TOLERANCES, enforce_friction=friction)
         result = stability(lambda x: step.run(x, 1, record=False, check=False).step_ends[0], loop.robot,
-                           last.contacts, section_point(last), design.x_minus)
+                           last.contacts, section_point(last), x_minus)
     except HzdError as error:
         message = str(error)
     return replace(check, stability=result, stability_error=message)
+
+
+def check_orbit(loop: ClosedLoop, x_minus: np.ndarray, steps: int = CHECK_STEPS, friction: bool = True) -> DesignCheck:
+    """The check of a gait whose problem integrates the closed loop itself (Zhao (63)): ``steps`` admissible
+    steps from x^- (2 nv,), the first one back at x^- (``state_difference``: the orbit's periodicity, with
+    the check's tolerances; ``time_difference`` 0, the step being the problem's own), then the Poincare
+    map's stability at the loop's eps, on which such a problem has no row."""
+    try:
+        run = Simulator(loop, CHECK_TOLERANCES, enforce_friction=friction).run(x_minus, steps, record=True,
+                                                                              check=True)
+    except SimulationError as error:
+        return DesignCheck(np.inf, np.inf, error.step, error, None, NOT_COMPUTED)
+    check = DesignCheck(state_difference(loop, run.step_ends[0], x_minus), 0.0, steps, None, None, None,
+                        compared_with="x^- at the step's end (the orbit is not periodic)")
+    if not check.simulated:
+        return replace(check, stability_error=NOT_COMPUTED)
+    return with_stability(loop, x_minus, check, friction)

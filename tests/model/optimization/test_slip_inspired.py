@@ -15,14 +15,14 @@ from hzd_cli.model.optimization import slip_inspired as so
 from hzd_cli.model.robot.kinematics import RobotKinematics
 from hzd_cli.model.simulation.closed_loop import ClosedLoop
 from hzd_cli.model.simulation.simulator import Simulator, Tolerances
-from hzd_cli.stages.slip_gait import SlipConfig, run_slip
+from hzd_cli.stages.slip_gait import SlipConfig, slip_result
 
 
 @pytest.fixture(scope="session")   # session: the slow test using it runs first, the others later (tests/conftest.py)
 def setup():
     robot = load_robot("atrias")
     system = HybridSystem(robot, "multi_domain")
-    slip = run_slip(SlipConfig(rate=50.0))
+    slip = slip_result(SlipConfig(rate=50.0))
     tr = slip.trajectory
     reference = (tr.t, tr.x, tr.z)
     start = so.kinematic_start(system, (tr.t, tr.x, tr.z, tr.liftoff_time), slip.gait.step_length)
