@@ -2,7 +2,8 @@
 # springs damped as in [S] (robots/atrias/README.md), every constraint to 1e-9: written by hzd optimize
 # --robot atrias --epsilon 50 --start GAIT --max-iterations 0, from the undamped model's gait re-solved for
 # the damping (README, ATRIAS). The orbit lies on PZ, so it does not depend on epsilon; its stability does:
-# eps = 50 is where hzd stability found it stable (README). hzd optimize --robot atrias starts here.
+# eps = 50 is where hzd stability found it stable (README). Unstable at Zhao's eps = 100 (1.093), so
+# hzd optimize --robot atrias starts from gait_slip_eps100.yaml instead (robot.yaml start:).
 robot: atrias
 actuation: multi_domain
 epsilon: 50.0

@@ -8,7 +8,8 @@ description: >-
   through series springs (4118.3 N m/rad) by motors with a 50:1 gear.
 urdf: {file: atrias.urdf}
 reference: slip              # hzd optimize fits the gait to a SLIP walking gait (Zhao Appendix B), not to human data
-start: gait_slip.yaml        # hzd optimize starts from this solution unless --start or --from-scratch (README)
+start: gait_slip_eps100.yaml # hzd optimize starts from this solution unless --start or --from-scratch (README);
+                             # stable at eps 20-100, where gait_slip.yaml (closer to the SLIP) is stable at 20-60 only
 base: [x, z, pitch]          # the torso: hip position and torso pitch (counter-clockwise, leaning back)
 sides: {stance: left, swing: right}
 points:

@@ -25,7 +25,9 @@ from tests.support.paths import REPO
 #: Every test here takes more than 10 s (docs/testing.md).
 pytestmark = pytest.mark.slow
 
-SHIPPED = REPO / "robots" / "atrias" / "gait_slip.yaml"
+SHIPPED = REPO / "robots" / "atrias" / "gait_slip_eps100.yaml"
+#: The gait closest to the SLIP, stable at eps 20-60 only (docs/multi_domain.md).
+CLOSER = REPO / "robots" / "atrias" / "gait_slip.yaml"
 DESIGN = ROBOTS_DIR / "amber2" / "design_subject_mean.yaml"
 
 
@@ -51,16 +53,17 @@ def test_amber2_from_its_design_writes_an_artifact_simulate_reads(amber2_run):
 
 def test_warm_started_optimize_on_atrias_writes_a_gait_simulate_walks(tmp_path):
     """hzd optimize --robot atrias (reference: slip, no subject) starts from the robot's shipped gait
-    (its YAML's start:): every row to 1e-6 at once, checked (3 steps back at x^-, stable at eps = 50,
-    docs/multi_domain.md's 0.857), an artifact without human data whose gait simulate walks (its outputs
-    are the robot's declared ones, read back in a fresh load) and export-trajectory writes as CSV."""
+    (its YAML's start:): every row to 1e-6 at once, checked at Zhao's eps = 100 (3 steps back at x^-,
+    stable: docs/multi_domain.md's 0.757 against Zhao's 0.7135), an artifact without human data whose
+    gait simulate walks (its outputs are the robot's declared ones, read back in a fresh load) and
+    export-trajectory writes as CSV."""
     out = tmp_path / "atrias.optimize.h5"
-    result = CliRunner().invoke(hzd, ["optimize", "--robot", "atrias", "--epsilon", "50", "--max-iterations", "0",
+    result = CliRunner().invoke(hzd, ["optimize", "--robot", "atrias", "--epsilon", "100", "--max-iterations", "0",
                                       "--workers", "1", "-o", str(out), "--json"])
     assert result.exit_code == 0, result.output
     summary = json.loads(result.output)
     assert summary["success"] and summary["max_equality"] < 1e-6 and summary["worst_inequality"] >= -1e-8
-    assert summary["step_difference"] < 1e-5 and 0.80 < summary["max_eigenvalue"] < 0.90
+    assert summary["step_difference"] < 1e-5 and 0.70 < summary["max_eigenvalue"] < 0.80
     assert summary["subject"] == "slip" and (tmp_path / "atrias.optimize.slip.h5").is_file()
     with h5py.File(out) as h5:
         assert "human" not in h5 and "curves/com_x_slip" in h5
@@ -79,13 +82,13 @@ def test_warm_started_optimize_on_atrias_writes_a_gait_simulate_walks(tmp_path):
 
 
 @pytest.mark.long
-def test_atrias_at_zhaos_gain_is_refused_as_unstable_and_nothing_is_written(tmp_path):
-    """At Zhao's eps = 100 the shipped gait's orbit still meets every row of (63), but its Poincare map
-    is unstable (largest |lambda| 1.093, docs/multi_domain.md): no artifact and no SLIP reference, an
+def test_a_gait_unstable_at_zhaos_gain_is_refused_and_nothing_is_written(tmp_path):
+    """At Zhao's eps = 100 the gait closest to the SLIP still meets every row of (63), but its Poincare
+    map is unstable (largest |lambda| 1.093, docs/multi_domain.md): no artifact and no SLIP reference, an
     error naming the check, exit non-zero."""
     out = tmp_path / "atrias.optimize.h5"
     result = CliRunner().invoke(hzd, ["optimize", "--robot", "atrias", "--epsilon", "100", "--max-iterations", "0",
-                                      "--workers", "1", "-o", str(out)])
+                                      "--start", str(CLOSER), "--workers", "1", "-o", str(out)])
     assert result.exit_code != 0
     assert "unstable: largest Poincare eigenvalue magnitude 1.09" in result.output, result.output
     assert list(tmp_path.iterdir()) == []

@@ -12,7 +12,7 @@ from hzd_cli.io.robot_library import ROBOTS_DIR, load_robot
 from hzd_cli.model.dynamics.hybrid_system import HybridSystem
 from tests.support.amber2 import MEAN, amber2
 
-ATRIAS_START = ROBOTS_DIR / "atrias" / "gait_slip.yaml"
+ATRIAS_START = ROBOTS_DIR / "atrias" / "gait_slip_eps100.yaml"
 
 
 def test_atrias_starts_from_its_shipped_gait_unless_told_otherwise(tmp_path: Path):

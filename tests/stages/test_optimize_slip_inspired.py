@@ -1,6 +1,6 @@
 """The SLIP-inspired stage keeps only a gait that passes the product's check (issue 17): its
 simulated step returns to x^- and its Poincare map is stable at the run's eps. A run at Zhao's
-eps = 100, where the shipped gait is unstable, is the long test of
+eps = 100 from robots/atrias/gait_slip.yaml, which is unstable there, is the long test of
 tests/integration/test_warm_started_optimize.py; here the refusal's contract, cheaply."""
 
 from __future__ import annotations
@@ -19,13 +19,13 @@ from hzd_cli.model.stability.poincare import StabilityResult
 from hzd_cli.stages import optimize_slip_inspired as stage
 from hzd_cli.stages.optimize_config import OptimizeConfig
 
-SHIPPED = ROBOTS_DIR / "atrias" / "gait_slip.yaml"
+GAIT = ROBOTS_DIR / "atrias" / "gait_slip.yaml"
 
 
 def test_an_orbit_that_does_not_return_to_its_start_is_refused_before_its_map_is_linearized():
     """From x^- with the torso's pitch rate 0.02 rad/s off, the step does not end at that state: the
     check names the periodicity and leaves the Poincare map (its costly part) uncomputed."""
-    spec = load_gait(SHIPPED)
+    spec = load_gait(GAIT)
     loop = closed_loop_of(spec, 50.0)
     x = start_state(spec, loop).copy()
     x[loop.n + loop.robot.coordinate_index("base_pitch")] += 0.02
