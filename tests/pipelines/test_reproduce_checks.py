@@ -68,9 +68,8 @@ def test_zhao2016s_outcome_checks_miss_what_the_fast_run_must_have_written(tmp_p
     is absent."""
     from hzd_cli.pipelines.reproduce.zhao2016 import outcome_checks
     summary = {"amber2_success": True, "amber2_error": None, "amber2_max_eigenvalue": 0.13, "atrias_success": True,
-               "atrias_steps": 3, "atrias_max_eigenvalue": 0.86, "atrias_max_eigenvalue_eps100": 1.09,
-               "atrias_perturbed_step_errors": [1e-3] * 30}
-    text = "| 0.1327 | 3.422e-09 |\n| 1.0928 | 0.7135 | eps = 100, Zhao's gain |"
+               "atrias_steps": 3, "atrias_max_eigenvalue": 0.76, "atrias_perturbed_step_errors": [1e-3] * 30}
+    text = "| 0.1327 | 3.422e-09 |\n| max Poincare eigenvalue magnitude (eps = 100, Zhao's gain) | 0.7568 | 0.7135 |"
     files = ["amber2/amber2_gait.yaml", "figures/amber2/simulate/simulate_outputs.png",
              "figures/atrias/optimize/optimize_com_paths.png", "figures/atrias/perturbed/simulate_outputs.png"]
     for name in files:
@@ -79,7 +78,7 @@ def test_zhao2016s_outcome_checks_miss_what_the_fast_run_must_have_written(tmp_p
     assert all(c.passed for c in outcome_checks(tmp_path, summary, text, 3))
     for key, value in [("amber2_success", False), ("amber2_error", "simulate: fell"), ("amber2_max_eigenvalue", 0.0),
                        ("atrias_success", False), ("atrias_steps", 2), ("atrias_max_eigenvalue", math.nan),
-                       ("atrias_max_eigenvalue_eps100", 0.0), ("atrias_perturbed_step_errors", [1e-3] * 29)]:
+                       ("atrias_perturbed_step_errors", [1e-3] * 29)]:
         assert sum(not c.passed for c in outcome_checks(tmp_path, summary | {key: value}, text, 3)) == 1, key
     assert sum(not c.passed for c in outcome_checks(tmp_path, summary, text.replace("0.7135", "0.71"), 3)) == 1
     (tmp_path / files[2]).write_bytes(b"x" * 10_000)                  # not above 10 kB

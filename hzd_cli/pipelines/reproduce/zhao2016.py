@@ -48,11 +48,9 @@ from hzd_cli.stages.stability import StabilityConfig, run_stability
 MEAN_SUBJECT = DATA_DIR / "subject_mean.csv"
 #: The shipped HIO gait of the mean subject, whose correlations the report shows beside the design's.
 AMBER2_HIO_GAIT = ROBOTS_DIR / "amber2" / "gait_subject_mean.yaml"
-#: Controller gain of ATRIAS's gait [1/s]: the shipped gait's eps (its orbit lies on PZ and does not
-#: depend on eps; its Poincare eigenvalues do: stable at 50, not at Zhao's 100, docs/multi_domain.md).
-ATRIAS_EPSILON = 50.0
-#: Zhao's gain (Ex. 14), at which the eigenvalues are reported too.
-ZHAO_ATRIAS_EPSILON = 100.0
+#: Controller gain of ATRIAS's gait [1/s]: Zhao's (Ex. 14). The orbit lies on PZ and does not depend on
+#: eps, its Poincare eigenvalues do: the robot YAML's start is stable here (docs/multi_domain.md).
+ATRIAS_EPSILON = 100.0
 #: Perturbation of the start of Fig. 11c: the torso pitched and the stance thigh link turned [rad]
 #: (with 0.003 and 0.002 the walk settled into a period-two orbit, step times 0.366 / 0.374 s).
 ATRIAS_PERTURBATION = ["base_pitch=0.001", "left_thigh=0.001"]
@@ -91,22 +89,20 @@ def hio_correlations(data: HumanOutputs) -> dict[str, float]:
     return correlations_of(data, load_gait(AMBER2_HIO_GAIT).gait)
 
 
-def atrias_experiment(out_dir: Path, fast: bool) -> tuple[Experiment, object | None, object | None]:
-    """ATRIAS's SLIP-inspired gait from its shipped solution, a simulation from a perturbed start
-    (Fig. 11c) and the stability at Zhao's eps; a failing stage is recorded."""
+def atrias_experiment(out_dir: Path, fast: bool) -> tuple[Experiment, object | None]:
+    """ATRIAS's SLIP-inspired gait from its shipped solution at Zhao's eps and a simulation from a
+    perturbed start (Fig. 11c); a failing stage is recorded."""
     config = OptimizeConfig(robot="atrias", epsilon=ATRIAS_EPSILON, max_iterations=0)
     exp = gait_experiment("atrias.slip", out_dir, config, 3 if fast else 10)
-    perturbed = at_zhao = None
+    perturbed = None
     if exp.optimize is not None:
         try:
             perturbed = run_simulate(SimulateConfig(gait=exp.optimize.artifact, steps=ATRIAS_PERTURBED_STEPS,
                                                     perturb=ATRIAS_PERTURBATION, unilateral=False,
                                                     output=out_dir / "atrias.perturbed.simulate.h5"))
-            at_zhao = run_stability(StabilityConfig(gait=exp.optimize.artifact, epsilon=ZHAO_ATRIAS_EPSILON,
-                                                    verify=False, output=out_dir / "atrias.stability_eps100.h5"))
         except HzdError as error:
-            exp.error = exp.error or f"perturbed simulate or stability at eps = {ZHAO_ATRIAS_EPSILON:g}: {error}"
-    return exp, perturbed, at_zhao
+            exp.error = exp.error or f"perturbed simulate: {error}"
+    return exp, perturbed
 
 
 def step_output_errors(sim) -> list[float]:
@@ -126,16 +122,15 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
     hio = hio_correlations(amber.optimize.reference.data) if amber.optimize else {}
     figures = write_figures(amber, out_dir / "figures" / "amber2") if amber.optimize else []
     slip = run_slip(SlipConfig(output=out_dir / "atrias" / "slip.h5"))
-    atrias, perturbed, at_zhao = atrias_experiment(out_dir / "atrias", fast)
+    atrias, perturbed = atrias_experiment(out_dir / "atrias", fast)
     errors = step_output_errors(perturbed) if perturbed is not None else []
-    max_at_zhao = float(np.max(at_zhao.result.magnitudes)) if at_zhao is not None else float("nan")
     atrias_figures = write_figures(atrias, out_dir / "figures" / "atrias") if atrias.optimize else []
     if perturbed is not None:
         atrias_figures += run_figures(FiguresConfig(artifact=perturbed.artifact,
                                                     output=out_dir / "figures" / "atrias" / "perturbed")).files
     sections = ["# Zhao et al. 2016 reproduced with hzd", _preamble(fast), amber2_section(amber, hio),
                 "## AMBER2 figures (Fig. 10, 11a-b)\n\n" + figure_list(figures, out_dir), slip_section(slip),
-                atrias_section(atrias, errors, max_at_zhao),
+                atrias_section(atrias, errors),
                 "## ATRIAS figures (Fig. 11c-d)\n\n" + figure_list(atrias_figures, out_dir)]
     summary = {"amber2_success": amber.optimize is not None,
                "amber2_max_eigenvalue": amber.max_eigenvalue, "amber2_error": amber.error,
@@ -145,7 +140,7 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
                "atrias_success": bool(atrias.optimize and atrias.optimize.result.success),
                "atrias_max_eigenvalue": atrias.max_eigenvalue, "atrias_error": atrias.error,
                "atrias_contraction": atrias.stability.contraction if atrias.stability else None,
-               "atrias_max_eigenvalue_eps100": max_at_zhao, "atrias_perturbed_step_errors": errors,
+               "atrias_perturbed_step_errors": errors,
                "atrias_steps": atrias.simulate.metrics()["steps"] if atrias.simulate else 0}
     nan = float("nan")
     knee = summary["amber2_correlations"].get("theta_sk", nan) - hio.get("theta_sk", nan)
@@ -156,7 +151,7 @@ def reproduce_zhao2016(out_dir: Path, fast: bool = False, starts: int = 3) -> tu
               above("Fig. 11b: AMBER2's stance knee follows the human's more closely than the shipped HIO gait's; "
                     "the difference of their correlations", knee, 0.0),
               *constraint_checks("ATRIAS", atrias),
-              stable(f"ATRIAS's shipped gait stable at eps = {ATRIAS_EPSILON:g}; its max abs eigenvalue",
+              stable(f"Ex. 14: ATRIAS's gait stable at Zhao's eps = {ATRIAS_EPSILON:g}; its max abs eigenvalue",
                      atrias.max_eigenvalue),
               Check("ATRIAS: the perturbed simulation of the stability check contracts; its contraction",
                     atrias.stability.contraction if atrias.stability else nan, high=1.0),
@@ -196,8 +191,6 @@ def outcome_checks(out_dir: Path, summary: dict, text: str, steps: int) -> list[
             Check(f"ATRIAS: simulated steps, all admissible (exactly {steps})", summary["atrias_steps"],
                   low=steps, high=steps + 1),
             above("ATRIAS: its max abs eigenvalue is positive (a computed map)", summary["atrias_max_eigenvalue"], 0.0),
-            above(f"ATRIAS: its max abs eigenvalue at eps = {ZHAO_ATRIAS_EPSILON:g} is positive (a computed map)",
-                  summary["atrias_max_eigenvalue_eps100"], 0.0),
             Check(f"Fig. 11c: the perturbed walk has every step (exactly {ATRIAS_PERTURBED_STEPS})",
                   len(summary["atrias_perturbed_step_errors"]), low=ATRIAS_PERTURBED_STEPS,
                   high=ATRIAS_PERTURBED_STEPS + 1),
@@ -285,16 +278,14 @@ def slip_section(slip) -> str:
             + slip.report().replace("\n", "\n\n"))
 
 
-def atrias_section(exp: Experiment, errors: list[float], max_at_zhao: float) -> str:
-    """The ATRIAS table; ``errors`` are the perturbed walk's largest |y2| per step (empty if it
-    failed), ``max_at_zhao`` the largest |lambda| at Zhao's eps."""
+def atrias_section(exp: Experiment, errors: list[float]) -> str:
+    """The ATRIAS table; ``errors`` are the perturbed walk's largest |y2| per step (empty if it failed)."""
     if exp.optimize is None:
         return f"## ATRIAS: SLIP-inspired optimization (Appendix B)\n\nFailed: {exp.error}"
     com = exp.optimize.result.curves
     checks = gait_checks(exp, "cost (59) [m^2]", "from the shipped solution",
-                         f"max Poincare eigenvalue magnitude (eps = {ATRIAS_EPSILON:g})", "-")
-    checks += [[f"max Poincare eigenvalue magnitude (eps = {ZHAO_ATRIAS_EPSILON:g}, Zhao's gain)",
-                max_at_zhao, ZHAO_ATRIAS_MAX_EIGENVALUE]]
+                         f"max Poincare eigenvalue magnitude (eps = {ATRIAS_EPSILON:g}, Zhao's gain)",
+                         ZHAO_ATRIAS_MAX_EIGENVALUE)
     if errors:
         checks += [[f"perturbed start (Fig. 11c: {', '.join(ATRIAS_PERTURBATION)}): largest abs(y2) [rad] in "
                     f"step 1, in any step, in step {len(errors)}",
@@ -304,9 +295,9 @@ def atrias_section(exp: Experiment, errors: list[float], max_at_zhao: float) -> 
                 "-"]]
     return ("## ATRIAS: SLIP-inspired optimization (Appendix B)\n\n"
             "Zhao's problem (63) with periodicity over four steps as an equality (Zhao checks it afterwards), "
-            f"springs damped as in the OSU simulator (robots/atrias/README.md), solved from the shipped solution "
-            f"`robots/atrias/gait_slip.yaml` in both variants. The orbit lies on PZ, so it is the same for every "
-            f"eps; its Poincare eigenvalues are not: eps = {ATRIAS_EPSILON:g} is the shipped gait's, and the row "
-            f"below gives them at Zhao's eps = {ZHAO_ATRIAS_EPSILON:g} too.\n\n"
+            f"springs damped as in the OSU simulator (robots/atrias/README.md), solved from the robot YAML's start "
+            f"`robots/atrias/gait_slip_eps100.yaml` (hzd's design from the kinematic SLIP-like start) in both "
+            f"variants, at Zhao's eps = {ATRIAS_EPSILON:g}. The orbit lies on PZ, so it is the same for every eps; "
+            f"its Poincare eigenvalues are not (docs/multi_domain.md).\n\n"
             + table(["quantity", "ours", "paper"], checks)
             + (f"\n\nStopped: {exp.error}" if exp.error else ""))
