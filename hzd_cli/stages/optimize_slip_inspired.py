@@ -39,6 +39,12 @@ log = logging.getLogger(__name__)
 
 #: Sampling rate of the SLIP's CoM path for the cost (59) [Hz] (about 37 samples over a step).
 REFERENCE_RATE = 100.0
+#: Controller gain [1/s] of the problem's simulated steps, whatever ``--epsilon``: (63)'s solutions lie on
+#: PZ, where the closed loop does not depend on eps, but its iterates start off PZ until SC3-SC4 hold,
+#: so the solver's path does. Fixed (at the command's default) so that every --epsilon gets the same
+#: gait, and only the check's verdict differs (docs/multi_domain.md: from the kinematic start, eps 20
+#: leads to the gait stable at 20-400, eps 100 to one unstable there).
+SOLVE_EPSILON = 20.0
 
 
 def run_slip_inspired(config, choice: RobotChoice, system: HybridSystem) -> MultiDomainOptimizeResult:
@@ -62,7 +68,7 @@ def run_slip_inspired(config, choice: RobotChoice, system: HybridSystem) -> Mult
     else:
         start = kinematic_start(system, (tr.t, tr.x, tr.z, tr.liftoff_time), slip.gait.step_length)
     result = optimize_slip_inspired(system, (tr.t, tr.x, tr.z), slip.gait.model.touchdown_angle, start,
-                                    epsilon=config.epsilon, workers=config.workers,
+                                    epsilon=SOLVE_EPSILON, workers=config.workers,
                                     restore_evaluations=config.restore_evaluations,
                                     cost_evaluations=config.max_iterations or 0)
     if not result.success:

@@ -38,15 +38,19 @@ def test_an_orbit_that_does_not_return_to_its_start_is_refused_before_its_map_is
 def test_a_gait_that_fails_its_check_writes_neither_the_artifact_nor_the_slip_reference(tmp_path: Path,
                                                                                         monkeypatch):
     """The shipped gait meets every row at once; with the check answering 'unstable', the stage raises
-    an error naming the domain, the eps and the eigenvalue, and leaves the output folder empty."""
+    an error naming the domain, the eps and the eigenvalue, and leaves the output folder empty. The
+    problem's steps ran at SOLVE_EPSILON, the check at --epsilon."""
     unstable = StabilityResult(np.zeros(38), np.eye(2), np.array([1.2, 0.5]), 0, 0.0, 0.0, 1e-4, None)
     answer = DesignCheck(1e-7, 0.0, 3, None, unstable, None)
-    seen = []
+    seen, solved = [], []
     monkeypatch.setattr(stage, "check_orbit", lambda loop, x: seen.append(loop.epsilon) or answer)
+    solve = stage.optimize_slip_inspired
+    monkeypatch.setattr(stage, "optimize_slip_inspired",
+                        lambda *args, **kwargs: solved.append(kwargs["epsilon"]) or solve(*args, **kwargs))
     config = OptimizeConfig(robot="atrias", epsilon=100.0, max_iterations=0, workers=1,
                             output=tmp_path / "atrias.optimize.h5")
     system = HybridSystem(load_robot("atrias"), "multi_domain")
     with pytest.raises(InfeasibleError, match=r"failed its check at eps = 100: the gait is unstable.*1\.2000") as error:
         stage.run_slip_inspired(config, RobotChoice("atrias"), system)
-    assert error.value.domain == "single_support" and seen == [100.0]
+    assert error.value.domain == "single_support" and seen == [100.0] and solved == [stage.SOLVE_EPSILON]
     assert list(tmp_path.iterdir()) == []
