@@ -39,11 +39,10 @@ log = logging.getLogger(__name__)
 
 #: Sampling rate of the SLIP's CoM path for the cost (59) [Hz] (about 37 samples over a step).
 REFERENCE_RATE = 100.0
-#: Controller gain [1/s] of the problem's simulated steps, whatever ``--epsilon``: (63)'s solutions lie on
-#: PZ, where the closed loop does not depend on eps, but its iterates start off PZ until SC3-SC4 hold,
-#: so the solver's path does. Fixed (at the command's default) so that every --epsilon gets the same
-#: gait, and only the check's verdict differs (docs/multi_domain.md: from the kinematic start, eps 20
-#: leads to the gait stable at 20-400, eps 100 to one unstable there).
+#: Controller gain [1/s] of the problem's simulated steps, whatever ``--epsilon`` (the command's default):
+#: (63)'s solutions lie on PZ, where the closed loop does not depend on eps, but its iterates start off PZ
+#: until SC3-SC4 hold, so the solver's path would; fixed, every --epsilon gets the same gait and only the
+#: check's verdict differs (docs/multi_domain.md).
 SOLVE_EPSILON = 20.0
 
 
